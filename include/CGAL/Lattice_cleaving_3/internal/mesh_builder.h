@@ -1,0 +1,163 @@
+// Copyright (c) 2026 Lattice Cleaving 3 contributors.
+// SPDX-License-Identifier: MIT
+//
+// Output assembly: walks every lattice tetrahedron once, in lattice order.
+// A tetrahedron outside the band is output as it is (its vertices may have
+// warped); a band tetrahedron is replaced by its generalized stencil.
+// Lattice vertex v becomes mesh vertex v, so vertex sharing is free; the
+// interface points that survive are appended after them in order of first
+// use. Interface triangles are found inside each band tetrahedron (they
+// never lie on lattice faces: both sides of a stencil triangle (v_i, cut,
+// triple) have material label(v_i)); box-boundary triangles come from the
+// lattice faces on the box.
+
+#ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_MESH_BUILDER_H
+#define CGAL_LATTICE_CLEAVING_3_INTERNAL_MESH_BUILDER_H
+
+#include <CGAL/Cleaved_mesh_3.h>
+#include <CGAL/Lattice_cleaving_3/Cleaving_statistics.h>
+#include <CGAL/Lattice_cleaving_3/internal/BCC_lattice_3.h>
+#include <CGAL/Lattice_cleaving_3/internal/band_complex.h>
+#include <CGAL/Lattice_cleaving_3/internal/generalized_stencil.h>
+
+#include <functional>
+#include <vector>
+
+namespace CGAL {
+namespace Lattice_cleaving_3 {
+namespace internal {
+
+template <class K, class Material_of>
+void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, Band_complex& band,
+                Generalized_stencil& stencil, const Material_of& material_of, Cleaved_mesh_3<K>& mesh,
+                Cleaving_statistics& stats, const std::function<void(double)>& progress) {
+  using Index = typename Cleaved_mesh_3<K>::Index;
+  using Point_3 = typename K::Point_3;
+  mesh.clear();
+  const std::uint64_t nv = lattice.number_of_vertices();
+  const std::uint64_t nt = lattice.number_of_tetrahedra();
+
+  std::vector<Vec3> extra;  // positions of the appended points
+  std::vector<std::int32_t> out_index(band.points.size(), -1);
+  auto index_of = [&](std::int32_t p) -> Index {
+    const Band_point& bp = band.points[std::size_t(p)];
+    if (bp.kind == Point_kind::VERTEX) return Index(band.vertices[bp.owner].id);
+    if (std::size_t(p) >= out_index.size()) out_index.resize(band.points.size(), -1);
+    std::int32_t& o = out_index[std::size_t(p)];
+    if (o < 0) {
+      o = std::int32_t(extra.size());
+      extra.push_back(bp.pos);
+    }
+    return Index(nv + std::uint64_t(o));
+  };
+
+  mesh.tetrahedra.reserve(std::size_t(nt - stats.cut_tetrahedra + 12 * stats.cut_tetrahedra));
+  mesh.materials.reserve(mesh.tetrahedra.capacity());
+
+  std::vector<Stencil_tet> cone;
+  // Faces of stencil tetrahedra, paired after the walk: interface triangles
+  // lie inside band tetrahedra or, when a quadruple collapsed onto a lattice
+  // face, on a face between two band tetrahedra.
+  struct Half {
+    std::array<Index, 3> key;  // sorted vertex indices
+    Index tet;
+    std::uint8_t face;  // local face (opposite vertex) of the tet
+    bool operator<(const Half& o) const { return key != o.key ? key < o.key : tet < o.tet; }
+  };
+  std::vector<Half> halves;
+  static const int outward[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+
+  // Lattice vertices of the band: a plain lattice tetrahedron can share a
+  // face with a band tetrahedron only through three of them.
+  std::vector<bool> in_band(std::size_t(nv), false);
+  for (const Band_vertex& bv : band.vertices) in_band[std::size_t(bv.id)] = true;
+
+  std::size_t next_band = 0;
+  const std::uint64_t report_every = std::max<std::uint64_t>(1, nt / 50);
+  for (std::uint64_t t = 0; t < nt; ++t) {
+    if (progress && t % report_every == 0) progress(double(t) / double(nt));
+    const auto lv = lattice.tetrahedron(t);
+    int box_face = -1;  // local face of the lattice tet lying on the box
+    if (lattice.kind(lv[0]) == BCC_lattice_3::Kind::BOUNDARY_CENTRE) box_face = 1;
+    if (lattice.kind(lv[1]) == BCC_lattice_3::Kind::BOUNDARY_CENTRE) box_face = 0;
+
+    if (next_band < band.tets.size() && band.tets[next_band].id == t) {
+      const std::uint32_t bt = std::uint32_t(next_band++);
+      cone.clear();
+      if (!stencil.stencil(bt, cone)) ++stats.unresolved_tetrahedra;
+      for (std::uint32_t c = 0; c < cone.size(); ++c) {
+        const Stencil_tet& st = cone[c];
+        std::array<Index, 4> ids;
+        for (int i = 0; i < 4; ++i) ids[std::size_t(i)] = index_of(st.p[std::size_t(i)]);
+        const Index tet = Index(mesh.tetrahedra.size());
+        mesh.tetrahedra.push_back(ids);
+        mesh.materials.push_back(material_of(band.vertices[st.material_vertex].label));
+        const bool base_on_box = box_face >= 0 && st.face == box_face;
+        if (base_on_box) {
+          mesh.triangles.push_back({ids[0], ids[2], ids[1]});
+          mesh.triangle_materials.push_back({mesh.materials.back(), Cleaved_mesh_3<K>::outside_material});
+        }
+        for (std::uint8_t fo = 0; fo < 4; ++fo) {
+          if (fo == 3 && base_on_box) continue;
+          std::array<Index, 3> key{ids[std::size_t(outward[fo][0])], ids[std::size_t(outward[fo][1])],
+                                   ids[std::size_t(outward[fo][2])]};
+          std::sort(key.begin(), key.end());
+          halves.push_back({key, tet, fo});
+        }
+      }
+      continue;
+    }
+
+    std::array<Index, 4> ids{Index(lv[0]), Index(lv[1]), Index(lv[2]), Index(lv[3])};
+    const Index tet = Index(mesh.tetrahedra.size());
+    for (std::uint8_t fo = 0; fo < 4; ++fo) {
+      if (fo == box_face) continue;
+      std::array<Index, 3> key{ids[std::size_t(outward[fo][0])], ids[std::size_t(outward[fo][1])],
+                               ids[std::size_t(outward[fo][2])]};
+      if (!in_band[key[0]] || !in_band[key[1]] || !in_band[key[2]]) continue;
+      std::sort(key.begin(), key.end());
+      halves.push_back({key, tet, fo});
+    }
+    mesh.tetrahedra.push_back(ids);
+    const auto m = material_of(labels[lv[0]]);
+    mesh.materials.push_back(m);
+    if (box_face >= 0)
+      mesh.triangles.push_back({ids[std::size_t(outward[box_face][0])], ids[std::size_t(outward[box_face][1])],
+                                ids[std::size_t(outward[box_face][2])]}),
+          mesh.triangle_materials.push_back({m, Cleaved_mesh_3<K>::outside_material});
+  }
+
+  std::sort(halves.begin(), halves.end());
+  for (std::size_t h = 0; h + 1 < halves.size(); ++h) {
+    if (halves[h].key != halves[h + 1].key) continue;
+    const Half& x = halves[h];
+    const Half& y = halves[h + 1];
+    ++h;
+    const auto mx = mesh.materials[x.tet], my = mesh.materials[y.tet];
+    if (mx == my) continue;
+    // Oriented out of the smaller material's tetrahedron.
+    const Half& A = mx < my ? x : y;
+    const auto& tet = mesh.tetrahedra[A.tet];
+    mesh.triangles.push_back({tet[std::size_t(outward[A.face][0])], tet[std::size_t(outward[A.face][1])],
+                              tet[std::size_t(outward[A.face][2])]});
+    mesh.triangle_materials.push_back({std::min(mx, my), std::max(mx, my)});
+  }
+
+  mesh.points.resize(std::size_t(nv + extra.size()));
+  for (std::uint64_t v = 0; v < nv; ++v) {
+    const Vec3 p = lattice.position(v);
+    mesh.points[std::size_t(v)] = Point_3(p[0], p[1], p[2]);
+  }
+  for (const Band_vertex& bv : band.vertices) {
+    const Vec3& p = band.points[std::size_t(&bv - band.vertices.data())].pos;
+    mesh.points[std::size_t(bv.id)] = Point_3(p[0], p[1], p[2]);
+  }
+  for (std::size_t i = 0; i < extra.size(); ++i)
+    mesh.points[std::size_t(nv + i)] = Point_3(extra[i][0], extra[i][1], extra[i][2]);
+}
+
+}  // namespace internal
+}  // namespace Lattice_cleaving_3
+}  // namespace CGAL
+
+#endif  // CGAL_LATTICE_CLEAVING_3_INTERNAL_MESH_BUILDER_H
