@@ -214,6 +214,9 @@ class Generalized_stencil {
         return true;
       }
     }
+#ifdef LC3_DEBUG_STENCIL
+    debug_dump(t, V, C, T);
+#endif
     emit(V, C, T, cand_.front(), out);
     tet_point_.push_back(cand_.front());
     return false;
@@ -227,6 +230,66 @@ class Generalized_stencil {
     using P2 = Exact_kernel::Point_2;
     return CGAL::orientation(P2(a[std::size_t(u)], a[std::size_t(w)]), P2(b[std::size_t(u)], b[std::size_t(w)]),
                              P2(c[std::size_t(u)], c[std::size_t(w)]));
+  }
+
+  /// Carrier of resolved point p on the simplex with band vertices v[0..n):
+  /// bit i is set when p lies on a face of the simplex containing v[i]
+  /// (from its barycentric coordinates, so a point clamped onto an edge
+  /// counts as on the edge). Points on or near a common sub-simplex are
+  /// collinear or coplanar by construction, whatever rounding says.
+  unsigned carrier(std::int32_t p, const std::uint32_t* v, int n) const {
+    const Band_point& bp = band_.points[std::size_t(p)];
+    auto bit = [&](std::uint32_t x) {
+      for (int i = 0; i < n; ++i)
+        if (v[i] == x) return 1u << i;
+      return 0u;
+    };
+    switch (bp.kind) {
+      case Point_kind::VERTEX:
+        return bit(bp.owner);
+      case Point_kind::CUT: {
+        const Band_edge& e = band_.edges[bp.owner];
+        return (bp.bary[0] > 0 ? bit(e.v[0]) : 0u) | (bp.bary[1] > 0 ? bit(e.v[1]) : 0u);
+      }
+      case Point_kind::TRIPLE: {
+        const Band_face& f = band_.faces[bp.owner];
+        unsigned m = 0;
+        for (int i = 0; i < 3; ++i)
+          if (bp.bary[std::size_t(i)] > 0) m |= bit(f.v[i]);
+        return m;
+      }
+      case Point_kind::QUAD: {
+        const Band_tet& t = band_.tets[bp.owner];
+        unsigned m = 0;
+        for (int i = 0; i < 4; ++i)
+          if (bp.bary[std::size_t(i)] > 0) m |= bit(t.v[i]);
+        return m;
+      }
+      default:
+        return (1u << n) - 1;  // Steiner points are tet-local and interior
+    }
+  }
+
+  static int popcount(unsigned m) {
+    int c = 0;
+    for (; m; m &= m - 1) ++c;
+    return c;
+  }
+
+  /// Hall's condition: generic points on these carriers are affinely
+  /// independent iff every k of them span at least k simplex vertices.
+  static bool independent(const unsigned* m, int n) {
+    for (unsigned subset = 1; subset < (1u << n); ++subset) {
+      unsigned u = 0;
+      int k = 0;
+      for (int i = 0; i < n; ++i)
+        if (subset & (1u << i)) {
+          u |= m[i];
+          ++k;
+        }
+      if (popcount(u) < k) return false;
+    }
+    return true;
   }
 
   bool fan_is_valid(const Band_face& f, std::int32_t T) const {
@@ -248,6 +311,8 @@ class Generalized_stencil {
         const std::int32_t x = V[a];
         if (x == c || c == T || x == T) continue;
         // (a, b, m) is an even permutation of (0,1,2) iff it is a rotation.
+        const unsigned m[3] = {carrier(x, f.v, 3), carrier(c, f.v, 3), carrier(T, f.v, 3)};
+        if (!independent(m, 3)) return false;
         const bool even = (b == (a + 1) % 3);
         const CGAL::Orientation expected = even ? s0 : CGAL::opposite(s0);
         if (orientation_2(band_.position(x), band_.position(c), pt, drop) != expected) return false;
@@ -258,9 +323,13 @@ class Generalized_stencil {
 
   bool cone_is_valid(const std::int32_t V[4], const std::int32_t C[6], const std::int32_t T[4], std::int32_t Q,
                      const Vec3& q) const {
+    const std::uint32_t tv[4] = {std::uint32_t(V[0]), std::uint32_t(V[1]), std::uint32_t(V[2]), std::uint32_t(V[3])};
+    const unsigned mq = std::size_t(Q) < band_.points.size() ? carrier(Q, tv, 4) : 15u;
     for (const Flag& fl : flags()) {
       const std::int32_t a = V[fl.i], b = C[local_edge(fl.i, fl.j)], c = T[fl.l];
       if (a == b || a == c || b == c || a == Q || b == Q || c == Q) continue;
+      const unsigned m[4] = {carrier(a, tv, 4), carrier(b, tv, 4), carrier(c, tv, 4), mq};
+      if (!independent(m, 4)) return false;
       const CGAL::Orientation o = orientation_3(band_.position(a), band_.position(b), band_.position(c), q);
       if (o != (fl.odd ? CGAL::NEGATIVE : CGAL::POSITIVE)) return false;
     }
@@ -279,6 +348,27 @@ class Generalized_stencil {
       out.push_back(st);
     }
   }
+
+#ifdef LC3_DEBUG_STENCIL
+  void debug_dump(std::uint32_t t, const std::int32_t V[4], const std::int32_t C[6], const std::int32_t T[4]) const {
+    auto kind = [&](std::int32_t p) { return int(band_.points[std::size_t(p)].kind); };
+    std::fprintf(stderr, "unresolved tet %u labels %d %d %d %d quad %d\n", t, band_.label(V[0]), band_.label(V[1]),
+                 band_.label(V[2]), band_.label(V[3]), band_.tets[t].quad);
+    for (int i = 0; i < 4; ++i) {
+      const Vec3& p = band_.position(V[i]);
+      std::fprintf(stderr, " V%d=%d (%g %g %g) warped %d\n", i, V[i], p[0], p[1], p[2], int(band_.vertices[V[i]].warped));
+    }
+    for (int e = 0; e < 6; ++e) {
+      const Vec3& p = band_.position(C[e]);
+      std::fprintf(stderr, " C%d%d=%d kind %d (%g %g %g)\n", tet_edge[e][0], tet_edge[e][1], C[e], kind(C[e]), p[0], p[1], p[2]);
+    }
+    for (int l = 0; l < 4; ++l) {
+      const Vec3& p = band_.position(T[l]);
+      std::fprintf(stderr, " T%d=%d kind %d (%g %g %g) real %d fanvalid %d\n", l, T[l], kind(T[l]), p[0], p[1], p[2],
+                   band_.faces[band_.tets[t].f[l]].triple, int(fan_is_valid(band_.faces[band_.tets[t].f[l]], T[l])));
+    }
+  }
+#endif
 
   Band_complex& band_;
   Cleaving_statistics& stats_;

@@ -92,13 +92,7 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
         const Index tet = Index(mesh.tetrahedra.size());
         mesh.tetrahedra.push_back(ids);
         mesh.materials.push_back(material_of(band.vertices[st.material_vertex].label));
-        const bool base_on_box = box_face >= 0 && st.face == box_face;
-        if (base_on_box) {
-          mesh.triangles.push_back({ids[0], ids[2], ids[1]});
-          mesh.triangle_materials.push_back({mesh.materials.back(), Cleaved_mesh_3<K>::outside_material});
-        }
         for (std::uint8_t fo = 0; fo < 4; ++fo) {
-          if (fo == 3 && base_on_box) continue;
           std::array<Index, 3> key{ids[std::size_t(outward[fo][0])], ids[std::size_t(outward[fo][1])],
                                    ids[std::size_t(outward[fo][2])]};
           std::sort(key.begin(), key.end());
@@ -127,9 +121,40 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
           mesh.triangle_materials.push_back({m, Cleaved_mesh_3<K>::outside_material});
   }
 
+  mesh.points.resize(std::size_t(nv + extra.size()));
+  for (std::uint64_t v = 0; v < nv; ++v) {
+    const Vec3 p = lattice.position(v);
+    mesh.points[std::size_t(v)] = Point_3(p[0], p[1], p[2]);
+  }
+  for (const Band_vertex& bv : band.vertices) {
+    const Vec3& p = band.points[std::size_t(&bv - band.vertices.data())].pos;
+    mesh.points[std::size_t(bv.id)] = Point_3(p[0], p[1], p[2]);
+  }
+  for (std::size_t i = 0; i < extra.size(); ++i)
+    mesh.points[std::size_t(nv + i)] = Point_3(extra[i][0], extra[i][1], extra[i][2]);
+
   std::sort(halves.begin(), halves.end());
-  for (std::size_t h = 0; h + 1 < halves.size(); ++h) {
-    if (halves[h].key != halves[h + 1].key) continue;
+  // A stencil face seen once lies on the box (a quadruple may have
+  // collapsed onto a boundary face, so this is not only the base of the
+  // cone): it is a boundary triangle.
+  auto on_box = [&](const std::array<Index, 3>& f) {
+    for (int a = 0; a < 3; ++a)
+      for (double c : {lattice.lo()[std::size_t(a)], lattice.hi()[std::size_t(a)]})
+        if (CGAL::to_double(mesh.points[f[0]][a]) == c && CGAL::to_double(mesh.points[f[1]][a]) == c &&
+            CGAL::to_double(mesh.points[f[2]][a]) == c)
+          return true;
+    return false;
+  };
+  for (std::size_t h = 0; h < halves.size(); ++h) {
+    if (h + 1 == halves.size() || halves[h].key != halves[h + 1].key) {
+      const Half& x = halves[h];
+      if (!on_box(x.key)) continue;
+      const auto& tet = mesh.tetrahedra[x.tet];
+      mesh.triangles.push_back({tet[std::size_t(outward[x.face][0])], tet[std::size_t(outward[x.face][1])],
+                                tet[std::size_t(outward[x.face][2])]});
+      mesh.triangle_materials.push_back({mesh.materials[x.tet], Cleaved_mesh_3<K>::outside_material});
+      continue;
+    }
     const Half& x = halves[h];
     const Half& y = halves[h + 1];
     ++h;
@@ -143,17 +168,6 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
     mesh.triangle_materials.push_back({std::min(mx, my), std::max(mx, my)});
   }
 
-  mesh.points.resize(std::size_t(nv + extra.size()));
-  for (std::uint64_t v = 0; v < nv; ++v) {
-    const Vec3 p = lattice.position(v);
-    mesh.points[std::size_t(v)] = Point_3(p[0], p[1], p[2]);
-  }
-  for (const Band_vertex& bv : band.vertices) {
-    const Vec3& p = band.points[std::size_t(&bv - band.vertices.data())].pos;
-    mesh.points[std::size_t(bv.id)] = Point_3(p[0], p[1], p[2]);
-  }
-  for (std::size_t i = 0; i < extra.size(); ++i)
-    mesh.points[std::size_t(nv + i)] = Point_3(extra[i][0], extra[i][1], extra[i][2]);
 }
 
 }  // namespace internal

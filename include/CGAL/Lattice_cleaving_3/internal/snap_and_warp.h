@@ -239,6 +239,13 @@ class Snap_and_warp {
     }
     Vec3 x{0, 0, 0};
     for (int i = 0; i < n; ++i) x = x + bp.bary[std::size_t(i)] * vpos(v[i]);
+    // A point on a simplex lying in a box plane (or any axis plane) keeps
+    // that coordinate exactly: boundary faces must stay exactly on the box.
+    for (std::size_t a = 0; a < 3; ++a) {
+      bool same = true;
+      for (int i = 1; i < n && same; ++i) same = vpos(v[i])[a] == vpos(v[0])[a];
+      if (same) x[a] = vpos(v[0])[a];
+    }
     bp.pos = x;
   }
 
