@@ -1,0 +1,175 @@
+// Copyright (c) 2026 Lattice Cleaving 3 contributors.
+// SPDX-License-Identifier: MIT
+//
+// Exact face matching on index meshes: groups the triangular faces of
+// tetrahedra (and, optionally, a list of triangles) that have the same three
+// vertex indices. Used by the mesh checker and the medit reader.
+
+#ifndef CGAL_LATTICE_CLEAVING_3_MESH_FACES_H
+#define CGAL_LATTICE_CLEAVING_3_MESH_FACES_H
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Lattice_cleaving_3 {
+namespace internal {
+
+/// Vertices of the face of a tetrahedron opposite its local vertex `f`,
+/// ordered so that the face's normal (right-hand rule) points *out of* a
+/// positively oriented tetrahedron.
+inline std::array<std::uint32_t, 3> tetrahedron_face(const std::array<std::uint32_t, 4>& t, int f) {
+  // (face, t[f]) must be an odd permutation of (t0,t1,t2,t3): then
+  // orientation(face, t[f]) is NEGATIVE, t[f] lies behind the face.
+  switch (f) {
+    case 0:
+      return {t[1], t[2], t[3]};
+    case 1:
+      return {t[0], t[3], t[2]};
+    case 2:
+      return {t[0], t[1], t[3]};
+    default:
+      return {t[0], t[2], t[1]};
+  }
+}
+
+/// One element of a face group: either face `local` of tetrahedron `index`,
+/// or triangle `index` of the triangle list (`local == -1`).
+struct Face_entry {
+  std::uint32_t index;
+  int local;
+  bool is_triangle() const { return local < 0; }
+};
+
+/// Groups all faces of `tetrahedra` (skipping the ones for which
+/// `skip_tetrahedron(t)` is true) and all `triangles` (skipping
+/// `skip_triangle(i)`) by their unordered vertex triple and calls
+/// `visit(const Face_entry* first, std::size_t count)` once per distinct
+/// triple. Entries of a group are in increasing order of (kind, index) with
+/// tetrahedron faces first.
+///
+/// Exact (vertex indices, no geometry) and without any map of faces: faces are
+/// bucketed by their smallest vertex with a counting sort (4 bytes per face),
+/// then each bucket, a few dozen faces, is sorted on the packed 64-bit key of
+/// the two other vertices. This is linear in the mesh size apart from the tiny
+/// per-vertex sorts, and handles any number of vertices below 2^32.
+/// All indices of non-skipped elements must be `< number_of_points` and
+/// distinct within an element.
+template <class Tetrahedra, class Triangles, class Skip_tetrahedron, class Skip_triangle, class Visitor>
+void for_each_face_group(std::size_t number_of_points, const Tetrahedra& tetrahedra,
+                         const Triangles& triangles, Skip_tetrahedron skip_tetrahedron,
+                         Skip_triangle skip_triangle, Visitor visit) {
+  const std::size_t nt = tetrahedra.size();
+  const std::size_t ntri = triangles.size();
+  // Face ids: 4*t + f for tetrahedron faces, 4*nt + i for triangle i.
+  if (4 * static_cast<std::uint64_t>(nt) + ntri >= (std::uint64_t(1) << 32))
+    throw std::length_error("for_each_face_group: more than 2^32 faces");
+  const std::uint32_t triangle_base = static_cast<std::uint32_t>(4 * nt);
+
+  auto face_of = [&](std::uint32_t id) -> std::array<std::uint32_t, 3> {
+    if (id < triangle_base) {
+      const auto& t = tetrahedra[id / 4];
+      return tetrahedron_face({t[0], t[1], t[2], t[3]}, static_cast<int>(id % 4));
+    }
+    const auto& tr = triangles[id - triangle_base];
+    return {tr[0], tr[1], tr[2]};
+  };
+  auto min_of = [](const std::array<std::uint32_t, 3>& f) { return std::min(f[0], std::min(f[1], f[2])); };
+
+  // Counting sort of face ids by smallest vertex.
+  std::vector<std::uint32_t> offsets(number_of_points + 1, 0);
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (skip_tetrahedron(t)) continue;
+    for (int f = 0; f < 4; ++f) ++offsets[min_of(face_of(static_cast<std::uint32_t>(4 * t + f))) + 1];
+  }
+  for (std::size_t i = 0; i < ntri; ++i) {
+    if (skip_triangle(i)) continue;
+    ++offsets[min_of(face_of(static_cast<std::uint32_t>(triangle_base + i))) + 1];
+  }
+  for (std::size_t v = 0; v < number_of_points; ++v) offsets[v + 1] += offsets[v];
+  std::vector<std::uint32_t> ids(offsets[number_of_points]);
+  {
+    std::vector<std::uint32_t> cursor(offsets.begin(), offsets.end() - 1);
+    for (std::size_t t = 0; t < nt; ++t) {
+      if (skip_tetrahedron(t)) continue;
+      for (int f = 0; f < 4; ++f) {
+        const auto id = static_cast<std::uint32_t>(4 * t + f);
+        ids[cursor[min_of(face_of(id))]++] = id;
+      }
+    }
+    for (std::size_t i = 0; i < ntri; ++i) {
+      if (skip_triangle(i)) continue;
+      const auto id = static_cast<std::uint32_t>(triangle_base + i);
+      ids[cursor[min_of(face_of(id))]++] = id;
+    }
+  }
+
+  struct Keyed {
+    std::uint64_t key;  // (middle vertex << 32) | largest vertex
+    std::uint32_t id;
+  };
+  std::vector<Keyed> bucket;
+  std::vector<Face_entry> group;
+  for (std::size_t v = 0; v < number_of_points; ++v) {
+    const std::uint32_t begin = offsets[v], end = offsets[v + 1];
+    if (begin == end) continue;
+    bucket.clear();
+    for (std::uint32_t k = begin; k < end; ++k) {
+      auto f = face_of(ids[k]);
+      std::sort(f.begin(), f.end());
+      bucket.push_back({(std::uint64_t(f[1]) << 32) | f[2], ids[k]});
+    }
+    // Ids were inserted in increasing order, so a stable sort keeps the
+    // entries of each group ordered by id (tetrahedron faces first).
+    std::stable_sort(bucket.begin(), bucket.end(),
+                     [](const Keyed& a, const Keyed& b) { return a.key < b.key; });
+    for (std::size_t i = 0; i < bucket.size();) {
+      std::size_t j = i + 1;
+      while (j < bucket.size() && bucket[j].key == bucket[i].key) ++j;
+      group.clear();
+      for (std::size_t k = i; k < j; ++k) {
+        const std::uint32_t id = bucket[k].id;
+        if (id < triangle_base)
+          group.push_back({id / 4, static_cast<int>(id % 4)});
+        else
+          group.push_back({id - triangle_base, -1});
+      }
+      visit(group.data(), group.size());
+      i = j;
+    }
+  }
+}
+
+/// Parity of the permutation taking `(a[0..3])` to `(b[0..3])` (both made of
+/// the same four distinct values): +1 even, -1 odd.
+inline int permutation_parity(const std::array<std::uint32_t, 4>& a, const std::array<std::uint32_t, 4>& b) {
+  std::array<int, 4> p{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      if (b[i] == a[j]) p[i] = j;
+  int inversions = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      if (p[i] > p[j]) ++inversions;
+  return inversions % 2 == 0 ? 1 : -1;
+}
+
+/// For a triangle `tri` that is a face of tetrahedron `t` (opposite local
+/// vertex `f`): true if the triangle's normal points into `t`, assuming `t` is
+/// positively oriented. Purely combinatorial, hence exact.
+inline bool triangle_normal_points_into(const std::array<std::uint32_t, 3>& tri,
+                                        const std::array<std::uint32_t, 4>& t, int f) {
+  // orientation(tri0, tri1, tri2, t[f]) has the sign of the permutation from t.
+  return permutation_parity(t, {tri[0], tri[1], tri[2], t[f]}) > 0;
+}
+
+}  // namespace internal
+}  // namespace Lattice_cleaving_3
+}  // namespace CGAL
+
+#endif  // CGAL_LATTICE_CLEAVING_3_MESH_FACES_H

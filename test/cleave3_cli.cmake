@@ -1,0 +1,47 @@
+# Command-line behaviour of cleave3: exit codes and error messages.
+# Run by CTest: cmake -DCLEAVE3=... -DDATA_DIR=... -DWORK_DIR=... -P cleave3_cli.cmake
+file(MAKE_DIRECTORY ${WORK_DIR})
+set(failures 0)
+
+# expect(<exit code> <regex matched against stdout+stderr> args...)
+function(expect code regex)
+  execute_process(COMMAND ${CLEAVE3} ${ARGN}
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  set(all "${out}${err}")
+  if(NOT rc STREQUAL "${code}" OR NOT all MATCHES "${regex}")
+    message(SEND_ERROR "cleave3 ${ARGN}: exit ${rc} (expected ${code}), output must match '${regex}':\n${all}")
+  else()
+    message(STATUS "ok: cleave3 ${ARGN} -> ${rc}")
+  endif()
+endfunction()
+
+set(good ${DATA_DIR}/kuhn_box_two_materials.mesh)
+file(WRITE ${WORK_DIR}/garbage.mesh "MeshVersionFormatted 1\nDimension 3\nVertices\n2\n0 0 0 0\n1 oops 0 0\nEnd\n")
+# One vertex moved through the opposite face of its tetrahedra: inverted tets.
+file(READ ${good} text)
+string(REPLACE "\n0 0 0 0\n" "\n0.9 0.9 0.9 0\n" broken "${text}")
+file(WRITE ${WORK_DIR}/inverted.mesh "${broken}")
+
+expect(0 "Usage:" --help)
+expect(0 "cleave3 \\(Lattice Cleaving 3\\) [0-9]+\\.[0-9]+\\.[0-9]+" --version)
+expect(2 "no arguments")
+expect(0 "Validity: VALID" --check ${good})
+expect(0 "\"valid\": true" --check ${good} --json)
+expect(1 "Validity: INVALID" --check ${WORK_DIR}/inverted.mesh)
+expect(2 "cannot open '.*missing.mesh'" --check ${WORK_DIR}/missing.mesh)
+expect(2 "cannot read '.*garbage.mesh': medit, line 6: expected a vertex coordinate, found 'oops'"
+       --check ${WORK_DIR}/garbage.mesh)
+expect(2 "option --check needs a value" --check)
+expect(2 "unknown option '--frobnicate'" --check ${good} --frobnicate)
+expect(2 "--check takes one mesh file" --check ${good} -o x.mesh)
+expect(2 "no output file" ${good})
+expect(2 "option -o needs a value" ${good} -o)
+expect(2 "option --cell-size: 'abc' is not a number" ${good} -o ${WORK_DIR}/x.mesh --cell-size abc)
+expect(2 "option --cell-size: -1 must be positive" ${good} -o ${WORK_DIR}/x.mesh --cell-size -1)
+expect(2 "option --cell-size: 0 must be positive" ${good} -o ${WORK_DIR}/x.mesh --cell-size 0)
+expect(2 "option --alpha-short: 0.7 is not in \\(0, 0.5\\)" ${good} -o ${WORK_DIR}/x.mesh --alpha-short 0.7)
+expect(2 "option --alpha-long: '1,5' is not a number" ${good} -o ${WORK_DIR}/x.mesh --alpha-long 1,5)
+expect(2 "option --report needs a value" ${good} -o ${WORK_DIR}/x.mesh --report)
+expect(2 "more than one input file" a.nrrd b.nrrd -o ${WORK_DIR}/x.mesh)
+expect(2 "cannot open input '.*nothere.nrrd'" ${WORK_DIR}/nothere.nrrd -o ${WORK_DIR}/x.mesh)
+expect(2 "--json only goes with --check" ${good} -o ${WORK_DIR}/x.mesh --json)
