@@ -1011,3 +1011,26 @@ TEST(LabeledImageDomain, BadInput) {
   EXPECT_THROW(Domain(labels, dims, {{1, 1, 1}}, {{0, HUGE_VAL, 0}}), std::invalid_argument);
   EXPECT_THROW(Domain(Label_image{}), std::invalid_argument);
 }
+
+// What survives smoothing (documented in doc/label_images.md): an isolated
+// voxel, a 1-voxel-thick line and a 1-voxel-thick sheet of label 1 in label 0.
+TEST(LabeledImageDomain, ThinStructuresVersusSmoothingDegree) {
+  const std::size_t n = 9;
+  auto make = [&](int kind) {
+    std::vector<std::uint8_t> l(n * n * n, 0);
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t i = 0; i < n; ++i) {
+          const bool in = kind == 0 ? (i == 4 && j == 4 && k == 4) : kind == 1 ? (i == 4 && j == 4) : (i == 4);
+          l[i + n * (j + n * k)] = in ? 1 : 0;
+        }
+    return l;
+  };
+  // survives[kind][degree-1]: is the structure's own voxel centre labelled 1?
+  const bool survives[3][3] = {{true, false, false}, {true, true, false}, {true, true, true}};
+  for (int kind = 0; kind < 3; ++kind)
+    for (int deg = 1; deg <= 3; ++deg) {
+      const Domain d(make(kind), {{n, n, n}}, {{1, 1, 1}}, {{0, 0, 0}}, deg);
+      EXPECT_EQ(d.material_at(Point(4, 4, 4)) == 1, survives[kind][deg - 1]) << "kind " << kind << " degree " << deg;
+    }
+}
