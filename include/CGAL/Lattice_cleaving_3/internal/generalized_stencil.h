@@ -101,6 +101,13 @@ class Generalized_stencil {
       const Band_face& bf = band_.faces[f];
       cand.clear();
       if (bf.triple != no_point) {
+        // Fig. 7: when two cuts of the face went to the same vertex, one
+        // material has vanished from the face and the triple joins them.
+        for (int m = 0; m < 3; ++m)
+          for (int n = m + 1; n < 3; ++n) {
+            const std::int32_t a = cut(bf.e[m]);
+            if (a == cut(bf.e[n]) && band_.points[std::size_t(a)].kind == Point_kind::VERTEX) cand.push_back(a);
+          }
         cand.push_back(band_.find(bf.triple));
       } else {
         int virtual_edges = 0, m0 = -1;
