@@ -240,6 +240,9 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
   std::map<int, Compensated_sum> material_volume;
   r.dihedral_min = std::numeric_limits<double>::infinity();
   r.dihedral_max = -std::numeric_limits<double>::infinity();
+  int last_material = 0;
+  Compensated_sum* last_sum = nullptr;
+  Material_statistics* last_stats = nullptr;
   for (std::size_t t = 0; t < nt; ++t) {
     const auto& T = mesh.tetrahedra[t];
     bool in_range = true;
@@ -272,9 +275,16 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
     }
     const double vol = signed_volume(P[T[0]], P[T[1]], P[T[2]], P[T[3]]);
     total_volume.add(vol);
+    // Neighbouring tetrahedra mostly share a material: look the map up only
+    // when it changes (map nodes are stable, the pointers stay valid).
     const int m = material_of(t);
-    material_volume[m].add(vol);
-    ++r.materials[m].tetrahedra;
+    if (m != last_material || last_sum == nullptr) {
+      last_material = m;
+      last_sum = &material_volume[m];
+      last_stats = &r.materials[m];
+    }
+    last_sum->add(vol);
+    ++last_stats->tetrahedra;
 
     const std::array<double, 6> a = dihedral_angles(P[T[0]], P[T[1]], P[T[2]], P[T[3]]);
     double lo = a[0], hi = a[0];

@@ -124,10 +124,11 @@ void for_each_face_group(std::size_t number_of_points, const Tetrahedra& tetrahe
       std::sort(f.begin(), f.end());
       bucket.push_back({(std::uint64_t(f[1]) << 32) | f[2], ids[k]});
     }
-    // Ids were inserted in increasing order, so a stable sort keeps the
-    // entries of each group ordered by id (tetrahedron faces first).
-    std::stable_sort(bucket.begin(), bucket.end(),
-                     [](const Keyed& a, const Keyed& b) { return a.key < b.key; });
+    // Ties broken by id: entries of a group come ordered by id, tetrahedron
+    // faces first. (std::sort: stable_sort would allocate for every bucket.)
+    std::sort(bucket.begin(), bucket.end(), [](const Keyed& a, const Keyed& b) {
+      return a.key < b.key || (a.key == b.key && a.id < b.id);
+    });
     for (std::size_t i = 0; i < bucket.size();) {
       std::size_t j = i + 1;
       while (j < bucket.size() && bucket[j].key == bucket[i].key) ++j;
