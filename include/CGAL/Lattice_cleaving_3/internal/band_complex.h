@@ -22,7 +22,6 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
@@ -102,7 +101,6 @@ struct Band_complex {
   std::vector<Band_face> faces;
   std::vector<Band_tet> tets;
   std::vector<Band_point> points;
-  std::unordered_map<Vertex_id, std::uint32_t> vertex_index;  // lattice id -> band vertex
 
   Csr vertex_edges, vertex_faces, vertex_tets, edge_faces, edge_tets;
 
@@ -113,29 +111,29 @@ struct Band_complex {
   const Vec3& position(std::int32_t p) const { return points[std::size_t(find(p))].pos; }
   bool is_root(std::int32_t p) const { return points[std::size_t(p)].parent == no_point; }
   Label label(std::uint32_t band_vertex) const { return vertices[band_vertex].label; }
+  /// Band vertex of a lattice vertex, or -1 (vertices are sorted by id).
+  std::int64_t band_vertex(Vertex_id v) const {
+    auto it = std::lower_bound(vertices.begin(), vertices.end(), v,
+                               [](const Band_vertex& a, Vertex_id b) { return a.id < b; });
+    return it != vertices.end() && it->id == v ? std::int64_t(it - vertices.begin()) : -1;
+  }
   Vertex_id lattice_id(std::uint32_t band_vertex) const { return vertices[band_vertex].id; }
 
   std::size_t memory_bytes() const {
     auto csr = [](const Csr& c) { return (c.start.capacity() + c.data.capacity()) * sizeof(std::uint32_t); };
     return vertices.capacity() * sizeof(Band_vertex) + edges.capacity() * sizeof(Band_edge) +
            faces.capacity() * sizeof(Band_face) + tets.capacity() * sizeof(Band_tet) +
-           points.capacity() * sizeof(Band_point) + vertex_index.size() * 32 + csr(vertex_edges) +
+           points.capacity() * sizeof(Band_point) + csr(vertex_edges) +
            csr(vertex_faces) + csr(vertex_tets) + csr(edge_faces) + csr(edge_tets);
-  }
-};
-
-struct Face_key_hash {
-  std::size_t operator()(const std::array<std::uint32_t, 3>& k) const {
-    std::uint64_t h = k[0] * 0x9E3779B97F4A7C15ull;
-    h ^= (k[1] + 0x632BE59BD9B4E019ull + (h << 6) + (h >> 2));
-    h ^= (k[2] + 0x85EBCA77C2B2AE63ull + (h << 6) + (h >> 2));
-    return std::size_t(h);
   }
 };
 
 /// Builds the band from the vertex labels: collects the cut lattice
 /// tetrahedra (in increasing lattice id, so everything downstream is
 /// deterministic), their vertices, edges and faces, and the adjacency.
+/// Edges and faces are numbered by sorting their keys (pairs and triples of
+/// band vertex indices): deterministic, and several times faster than
+/// hashing the millions of entries of a large band.
 inline void build_band(const BCC_lattice_3& lattice, const std::vector<Label>& labels, double alpha_short,
                        double alpha_long, Band_complex& band) {
   const auto& n = lattice.cells();
@@ -163,7 +161,6 @@ inline void build_band(const BCC_lattice_3& lattice, const std::vector<Label>& l
   vids.erase(std::unique(vids.begin(), vids.end()), vids.end());
   band.vertices.resize(vids.size());
   band.points.resize(vids.size());
-  band.vertex_index.reserve(vids.size() * 2);
   for (std::size_t i = 0; i < vids.size(); ++i) {
     Band_vertex& bv = band.vertices[i];
     bv.id = vids[i];
@@ -173,49 +170,83 @@ inline void build_band(const BCC_lattice_3& lattice, const std::vector<Label>& l
     band.points[i].pos = bv.original;
     band.points[i].owner = std::uint32_t(i);
     band.points[i].kind = Point_kind::VERTEX;
-    band.vertex_index.emplace(vids[i], std::uint32_t(i));
   }
-
-  std::unordered_map<std::uint64_t, std::uint32_t> edge_index;
-  std::unordered_map<std::array<std::uint32_t, 3>, std::uint32_t, Face_key_hash> face_index;
-  edge_index.reserve(cut_tets.size() * 3);
-  face_index.reserve(cut_tets.size() * 3);
-  auto get_edge = [&](std::uint32_t a, std::uint32_t b) {
-    if (a > b) std::swap(a, b);  // band indices follow lattice id order
-    const std::uint64_t key = (std::uint64_t(a) << 32) | b;
-    auto it = edge_index.find(key);
-    if (it != edge_index.end()) return it->second;
-    Band_edge e;
-    e.v[0] = a;
-    e.v[1] = b;
-    e.alpha = float(lattice.is_long_edge(band.vertices[a].id, band.vertices[b].id) ? alpha_long : alpha_short);
-    band.edges.push_back(e);
-    const std::uint32_t idx = std::uint32_t(band.edges.size() - 1);
-    edge_index.emplace(key, idx);
-    return idx;
-  };
-  auto get_face = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    std::array<std::uint32_t, 3> k{a, b, c};
-    std::sort(k.begin(), k.end());
-    auto it = face_index.find(k);
-    if (it != face_index.end()) return it->second;
-    Band_face f;
-    for (int i = 0; i < 3; ++i) f.v[i] = k[std::size_t(i)];
-    for (int i = 0; i < 3; ++i) f.e[i] = get_edge(k[std::size_t((i + 1) % 3)], k[std::size_t((i + 2) % 3)]);
-    band.faces.push_back(f);
-    const std::uint32_t idx = std::uint32_t(band.faces.size() - 1);
-    face_index.emplace(k, idx);
-    return idx;
-  };
 
   band.tets.resize(cut_tets.size());
   for (std::size_t ti = 0; ti < cut_tets.size(); ++ti) {
     Band_tet& bt = band.tets[ti];
     bt.id = cut_tets[ti];
     const auto lv = lattice.tetrahedron(cut_tets[ti]);
-    for (int i = 0; i < 4; ++i) bt.v[i] = band.vertex_index.at(lv[std::size_t(i)]);
-    for (int i = 0; i < 6; ++i) bt.e[i] = get_edge(bt.v[tet_edge[i][0]], bt.v[tet_edge[i][1]]);
-    for (int i = 0; i < 4; ++i) bt.f[i] = get_face(bt.v[(i + 1) % 4], bt.v[(i + 2) % 4], bt.v[(i + 3) % 4]);
+    for (int i = 0; i < 4; ++i) bt.v[i] = std::uint32_t(band.band_vertex(lv[std::size_t(i)]));
+  }
+  {
+    struct Slot {
+      std::uint64_t key;
+      std::uint32_t slot;  // tet * 6 + local edge
+      bool operator<(const Slot& o) const { return key != o.key ? key < o.key : slot < o.slot; }
+    };
+    std::vector<Slot> slots;
+    slots.reserve(band.tets.size() * 6);
+    for (std::uint32_t t = 0; t < band.tets.size(); ++t)
+      for (int e = 0; e < 6; ++e) {
+        std::uint32_t a = band.tets[t].v[tet_edge[e][0]], b = band.tets[t].v[tet_edge[e][1]];
+        if (a > b) std::swap(a, b);  // band indices follow lattice id order
+        slots.push_back({(std::uint64_t(a) << 32) | b, t * 6 + std::uint32_t(e)});
+      }
+    std::sort(slots.begin(), slots.end());
+    band.edges.reserve(slots.size() / 3);
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+      if (i == 0 || slots[i].key != slots[i - 1].key) {
+        Band_edge e;
+        e.v[0] = std::uint32_t(slots[i].key >> 32);
+        e.v[1] = std::uint32_t(slots[i].key & 0xffffffffu);
+        e.alpha = float(lattice.is_long_edge(band.vertices[e.v[0]].id, band.vertices[e.v[1]].id) ? alpha_long
+                                                                                                   : alpha_short);
+        band.edges.push_back(e);
+      }
+      band.tets[slots[i].slot / 6].e[slots[i].slot % 6] = std::uint32_t(band.edges.size() - 1);
+    }
+  }
+  {
+    struct Slot {
+      std::array<std::uint32_t, 3> key;
+      std::uint32_t slot;  // tet * 4 + local face
+      bool operator<(const Slot& o) const {
+        if (key[0] != o.key[0]) return key[0] < o.key[0];
+        if (key[1] != o.key[1]) return key[1] < o.key[1];
+        if (key[2] != o.key[2]) return key[2] < o.key[2];
+        return slot < o.slot;
+      }
+      bool same_key(const Slot& o) const { return key[0] == o.key[0] && key[1] == o.key[1] && key[2] == o.key[2]; }
+    };
+    std::vector<Slot> slots;
+    slots.reserve(band.tets.size() * 4);
+    for (std::uint32_t t = 0; t < band.tets.size(); ++t)
+      for (int i = 0; i < 4; ++i) {
+        const Band_tet& bt = band.tets[t];
+        std::array<std::uint32_t, 3> k{bt.v[(i + 1) % 4], bt.v[(i + 2) % 4], bt.v[(i + 3) % 4]};
+        std::sort(k.begin(), k.end());
+        slots.push_back({k, t * 4 + std::uint32_t(i)});
+      }
+    std::sort(slots.begin(), slots.end());
+    band.faces.reserve(slots.size() / 2 + 1);
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+      if (i == 0 || !slots[i].same_key(slots[i - 1])) {
+        Band_face f;
+        for (int j = 0; j < 3; ++j) f.v[j] = slots[i].key[std::size_t(j)];
+        const Band_tet& bt = band.tets[slots[i].slot / 4];
+        // e[j] is the edge opposite v[j]: one of the tet's edges.
+        for (int j = 0; j < 3; ++j) {
+          const std::uint32_t a = f.v[(j + 1) % 3], b = f.v[(j + 2) % 3];
+          for (int e = 0; e < 6; ++e) {
+            const std::uint32_t x = bt.v[tet_edge[e][0]], y = bt.v[tet_edge[e][1]];
+            if ((x == a && y == b) || (x == b && y == a)) f.e[j] = bt.e[e];
+          }
+        }
+        band.faces.push_back(f);
+      }
+      band.tets[slots[i].slot / 4].f[slots[i].slot % 4] = std::uint32_t(band.faces.size() - 1);
+    }
   }
 
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;

@@ -79,6 +79,10 @@ struct Stencil_tet {
   std::array<std::int32_t, 4> p;  // p[3] is the quadruple
   std::uint32_t material_vertex;
   std::uint8_t face;  // local lattice face (opposite vertex) holding the base p[0..2]
+  // Bit f set: the face opposite p[f] lies on a face of the lattice
+  // tetrahedron (always for f = 3, the base); lattice_face[f] says which.
+  std::uint8_t on_lattice_face;
+  std::array<std::uint8_t, 4> lattice_face;
 };
 
 class Generalized_stencil {
@@ -345,6 +349,8 @@ class Generalized_stencil {
 
   void emit(const std::int32_t V[4], const std::int32_t C[6], const std::int32_t T[4], std::int32_t Q,
             std::vector<Stencil_tet>& out) const {
+    const std::uint32_t tv[4] = {std::uint32_t(V[0]), std::uint32_t(V[1]), std::uint32_t(V[2]), std::uint32_t(V[3])};
+    const unsigned mq = carrier(Q, tv, 4);
     for (const Flag& fl : flags()) {
       const std::int32_t a = V[fl.i], b = C[local_edge(fl.i, fl.j)], c = T[fl.l];
       if (a == b || a == c || b == c || a == Q || b == Q || c == Q) continue;
@@ -352,6 +358,19 @@ class Generalized_stencil {
       st.p = fl.odd ? std::array<std::int32_t, 4>{b, a, c, Q} : std::array<std::int32_t, 4>{a, b, c, Q};
       st.material_vertex = std::uint32_t(a);
       st.face = fl.l;
+      unsigned m[4] = {carrier(st.p[0], tv, 4), carrier(st.p[1], tv, 4), carrier(st.p[2], tv, 4), mq};
+      st.on_lattice_face = 0;
+      st.lattice_face = {0, 0, 0, 0};
+      for (int f = 0; f < 4; ++f) {
+        const unsigned u = m[(f + 1) % 4] | m[(f + 2) % 4] | m[(f + 3) % 4];
+        if (u != 15u)
+          for (int l = 0; l < 4; ++l)
+            if (!(u & (1u << l))) {
+              st.on_lattice_face |= std::uint8_t(1u << f);
+              st.lattice_face[std::size_t(f)] = std::uint8_t(l);
+              break;
+            }
+      }
       out.push_back(st);
     }
   }

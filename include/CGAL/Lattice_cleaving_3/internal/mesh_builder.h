@@ -55,22 +55,45 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
   mesh.materials.reserve(mesh.tetrahedra.capacity());
 
   std::vector<Stencil_tet> cone;
-  // Faces of stencil tetrahedra, paired after the walk: interface triangles
-  // lie inside band tetrahedra or, when a quadruple collapsed onto a lattice
-  // face, on a face between two band tetrahedra.
+  // Faces of stencil tetrahedra that lie on a face of their lattice
+  // tetrahedron are paired after the walk (a quadruple collapsed onto a
+  // lattice face puts interface triangles there); faces inside a lattice
+  // tetrahedron are paired on the spot.
   struct Half {
-    std::array<Index, 3> key;  // sorted vertex indices
+    std::uint64_t k0, k1;  // sorted vertex indices (a,b) and c
     Index tet;
-    std::uint8_t face;  // local face (opposite vertex) of the tet
-    bool operator<(const Half& o) const { return key != o.key ? key < o.key : tet < o.tet; }
+    std::uint8_t face;               // local face (opposite vertex) of the tet
+    std::int32_t neighbour_material;  // material across the lattice face if no stencil face pairs
+    bool operator<(const Half& o) const {
+      if (k0 != o.k0) return k0 < o.k0;
+      if (k1 != o.k1) return k1 < o.k1;
+      return tet < o.tet;
+    }
+    bool same(const Half& o) const { return k0 == o.k0 && k1 == o.k1; }
   };
-  std::vector<Half> halves;
+  auto make_half = [](std::array<Index, 3> f, Index tet, std::uint8_t face, std::int32_t nm) {
+    std::sort(f.begin(), f.end());
+    return Half{(std::uint64_t(f[0]) << 32) | f[1], f[2], tet, face, nm};
+  };
   static const int outward[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
-
-  // Lattice vertices of the band: a plain lattice tetrahedron can share a
-  // face with a band tetrahedron only through three of them.
-  std::vector<bool> in_band(std::size_t(nv), false);
-  for (const Band_vertex& bv : band.vertices) in_band[std::size_t(bv.id)] = true;
+  std::vector<Half> halves, local;
+  // An interface triangle, oriented out of the smaller material's side.
+  auto emit_interface = [&](const Half& A, std::int32_t ma, std::int32_t mb, bool flip) {
+    const auto& tet = mesh.tetrahedra[A.tet];
+    std::array<Index, 3> t{tet[std::size_t(outward[A.face][0])], tet[std::size_t(outward[A.face][1])],
+                           tet[std::size_t(outward[A.face][2])]};
+    if (flip) std::swap(t[1], t[2]);
+    mesh.triangles.push_back(t);
+    mesh.triangle_materials.push_back({ma, mb});
+  };
+  auto emit_pair = [&](const Half& x, const Half& y) {
+    const auto mx = mesh.materials[x.tet], my = mesh.materials[y.tet];
+    if (mx == my) return;
+    if (mx < my)
+      emit_interface(x, mx, my, false);
+    else
+      emit_interface(y, my, mx, false);
+  };
 
   std::size_t next_band = 0;
   const std::uint64_t report_every = std::max<std::uint64_t>(1, nt / 50);
@@ -85,6 +108,8 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
       const std::uint32_t bt = std::uint32_t(next_band++);
       cone.clear();
       if (!stencil.stencil(bt, cone)) ++stats.unresolved_tetrahedra;
+      local.clear();
+      const Band_tet& B = band.tets[bt];
       for (std::uint32_t c = 0; c < cone.size(); ++c) {
         const Stencil_tet& st = cone[c];
         std::array<Index, 4> ids;
@@ -93,25 +118,28 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
         mesh.tetrahedra.push_back(ids);
         mesh.materials.push_back(material_of(band.vertices[st.material_vertex].label));
         for (std::uint8_t fo = 0; fo < 4; ++fo) {
-          std::array<Index, 3> key{ids[std::size_t(outward[fo][0])], ids[std::size_t(outward[fo][1])],
-                                   ids[std::size_t(outward[fo][2])]};
-          std::sort(key.begin(), key.end());
-          halves.push_back({key, tet, fo});
+          const std::array<Index, 3> f{ids[std::size_t(outward[fo][0])], ids[std::size_t(outward[fo][1])],
+                                       ids[std::size_t(outward[fo][2])]};
+          if (st.on_lattice_face & (1u << fo)) {
+            const int l = st.lattice_face[fo];
+            halves.push_back(make_half(f, tet, fo, material_of(band.vertices[B.v[(l + 1) % 4]].label)));
+          } else {
+            local.push_back(make_half(f, tet, fo, 0));
+          }
         }
       }
+      for (std::size_t h = 0; h < local.size(); ++h)
+        for (std::size_t g = h + 1; g < local.size(); ++g) {
+          if (!local[h].same(local[g])) continue;
+          emit_pair(local[h], local[g]);
+          std::swap(local[g], local.back());
+          local.pop_back();
+          break;
+        }
       continue;
     }
 
     std::array<Index, 4> ids{Index(lv[0]), Index(lv[1]), Index(lv[2]), Index(lv[3])};
-    const Index tet = Index(mesh.tetrahedra.size());
-    for (std::uint8_t fo = 0; fo < 4; ++fo) {
-      if (fo == box_face) continue;
-      std::array<Index, 3> key{ids[std::size_t(outward[fo][0])], ids[std::size_t(outward[fo][1])],
-                               ids[std::size_t(outward[fo][2])]};
-      if (!in_band[key[0]] || !in_band[key[1]] || !in_band[key[2]]) continue;
-      std::sort(key.begin(), key.end());
-      halves.push_back({key, tet, fo});
-    }
     mesh.tetrahedra.push_back(ids);
     const auto m = material_of(labels[lv[0]]);
     mesh.materials.push_back(m);
@@ -134,10 +162,12 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
     mesh.points[std::size_t(nv + i)] = Point_3(extra[i][0], extra[i][1], extra[i][2]);
 
   std::sort(halves.begin(), halves.end());
-  // A stencil face seen once lies on the box (a quadruple may have
-  // collapsed onto a boundary face, so this is not only the base of the
-  // cone): it is a boundary triangle.
-  auto on_box = [&](const std::array<Index, 3>& f) {
+  // A lattice-face stencil face seen once lies on the box, or faces a
+  // plain lattice tetrahedron (whose material is that of the lattice face).
+  auto on_box = [&](const Half& x) {
+    const auto& tet = mesh.tetrahedra[x.tet];
+    const Index f[3] = {tet[std::size_t(outward[x.face][0])], tet[std::size_t(outward[x.face][1])],
+                        tet[std::size_t(outward[x.face][2])]};
     for (int a = 0; a < 3; ++a)
       for (double c : {lattice.lo()[std::size_t(a)], lattice.hi()[std::size_t(a)]})
         if (CGAL::to_double(mesh.points[f[0]][a]) == c && CGAL::to_double(mesh.points[f[1]][a]) == c &&
@@ -146,28 +176,23 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
     return false;
   };
   for (std::size_t h = 0; h < halves.size(); ++h) {
-    if (h + 1 == halves.size() || halves[h].key != halves[h + 1].key) {
-      const Half& x = halves[h];
-      if (!on_box(x.key)) continue;
-      const auto& tet = mesh.tetrahedra[x.tet];
-      mesh.triangles.push_back({tet[std::size_t(outward[x.face][0])], tet[std::size_t(outward[x.face][1])],
-                                tet[std::size_t(outward[x.face][2])]});
-      mesh.triangle_materials.push_back({mesh.materials[x.tet], Cleaved_mesh_3<K>::outside_material});
+    const Half& x = halves[h];
+    if (h + 1 < halves.size() && x.same(halves[h + 1])) {
+      emit_pair(x, halves[h + 1]);
+      ++h;
       continue;
     }
-    const Half& x = halves[h];
-    const Half& y = halves[h + 1];
-    ++h;
-    const auto mx = mesh.materials[x.tet], my = mesh.materials[y.tet];
-    if (mx == my) continue;
-    // Oriented out of the smaller material's tetrahedron.
-    const Half& A = mx < my ? x : y;
-    const auto& tet = mesh.tetrahedra[A.tet];
-    mesh.triangles.push_back({tet[std::size_t(outward[A.face][0])], tet[std::size_t(outward[A.face][1])],
-                              tet[std::size_t(outward[A.face][2])]});
-    mesh.triangle_materials.push_back({std::min(mx, my), std::max(mx, my)});
+    const auto mx = mesh.materials[x.tet];
+    if (on_box(x)) {
+      emit_interface(x, mx, Cleaved_mesh_3<K>::outside_material, false);
+    } else if (x.neighbour_material != mx) {
+      // Seen from the plain tetrahedron when its material is the smaller.
+      if (mx < x.neighbour_material)
+        emit_interface(x, mx, x.neighbour_material, false);
+      else
+        emit_interface(x, x.neighbour_material, mx, true);
+    }
   }
-
 }
 
 }  // namespace internal

@@ -340,8 +340,8 @@ class Snap_and_warp {
   }
 
   Vec3 current_position(Vertex_id v) const {
-    auto it = band_.vertex_index.find(v);
-    if (it != band_.vertex_index.end()) return band_.points[it->second].pos;
+    const std::int64_t b = band_.band_vertex(v);
+    if (b >= 0) return band_.points[std::size_t(b)].pos;
     return lattice_.position(v);
   }
 
