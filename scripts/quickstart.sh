@@ -12,10 +12,10 @@ cmake --build "$build_dir" -j "${LC3_JOBS:-2}" --target cleave3
 input=test/data/totalseg_abdomen_small.nrrd   # TotalSegmentator CT labels, 122x101x30, 3 mm, Apache-2.0
 output="$build_dir/abdomen.mesh"
 
-# ONE-LINE SWITCH: set to 1 once `cleave3 INPUT -o OUT.mesh` meshes (until then
-# run_meshing() in tools/cleave3_meshing.h is a placeholder and we check the
-# bundled reference mesh instead, so the script still shows the checker).
-meshing_available=0
+# ONE-LINE SWITCH: 1 = mesh the input with `cleave3 INPUT -o OUT.mesh` (wired in
+# tools/cleave3_meshing.h); 0 = only check the bundled reference mesh (for use
+# while the meshing driver is broken or absent).
+meshing_available=1
 
 if [ "$meshing_available" = 1 ]; then
   "$build_dir/bin/cleave3" "$input" -o "$output" --report "$build_dir/abdomen.json"
