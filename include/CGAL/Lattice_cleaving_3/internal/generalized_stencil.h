@@ -184,46 +184,82 @@ class Generalized_stencil {
     for (int e = 0; e < 6; ++e) cand_.push_back(C[e]);
     for (int i = 0; i < 4; ++i) cand_.push_back(V[i]);
 
+    // The first valid candidate wins when its worst stencil tetrahedron is
+    // good; otherwise every valid candidate (and tet-local Steiner points)
+    // is scored by its worst dihedral angle and the best one wins. Only a
+    // small fraction of band tetrahedra takes the slow path.
+    std::int32_t best = no_point;
+    double best_quality = -1;
+    std::size_t best_index = 0;
     for (std::size_t c = 0; c < cand_.size(); ++c) {
       if (std::find(cand_.begin(), cand_.begin() + std::ptrdiff_t(c), cand_[c]) != cand_.begin() + std::ptrdiff_t(c))
         continue;
-      if (cone_is_valid(V, C, T, cand_[c], band_.position(cand_[c]))) {
-        if (c >= preferred) ++stats_.quad_fallbacks;
-        emit(V, C, T, cand_[c], out);
-        tet_point_.push_back(cand_[c]);
-        return true;
+      const Vec3& q = band_.position(cand_[c]);
+      if (!cone_is_valid(V, C, T, cand_[c], q)) continue;
+      const double quality = cone_quality(V, C, T, cand_[c], q);
+      if (quality > best_quality) {
+        best = cand_[c];
+        best_quality = quality;
+        best_index = c;
+      }
+      if (best_quality >= good_enough_angle) break;
+    }
+    Vec3 steiner{0, 0, 0};
+    bool use_steiner = false;
+    if (best_quality < good_enough_angle) {
+      // Tet-local Steiner points: the centroid of the distinct boundary
+      // points, then of the tetrahedron. Taken only when clearly better.
+      for (int attempt = 0; attempt < 2; ++attempt) {
+        Vec3 x{0, 0, 0};
+        if (attempt == 0) {
+          std::int32_t ids[14];
+          int n = 0;
+          for (std::int32_t id : V) ids[n++] = id;
+          for (std::int32_t id : C) ids[n++] = id;
+          for (std::int32_t id : T) ids[n++] = id;
+          std::sort(ids, ids + n);
+          n = int(std::unique(ids, ids + n) - ids);
+          for (int i = 0; i < n; ++i) x = x + band_.position(ids[i]);
+          x = (1.0 / n) * x;
+        } else {
+          for (std::int32_t id : V) x = x + band_.position(id);
+          x = 0.25 * x;
+        }
+        const std::int32_t fresh = std::int32_t(band_.points.size());
+        if (!cone_is_valid(V, C, T, fresh, x)) continue;
+        const double quality = cone_quality(V, C, T, fresh, x);
+        if (quality > best_quality + steiner_margin_angle || best == no_point) {
+          steiner = x;
+          use_steiner = true;
+          best_quality = quality;
+          best = fresh;
+        }
       }
     }
-    // Tet-local Steiner points: the centroid of the distinct boundary
-    // points, then of the tetrahedron.
-    for (int attempt = 0; attempt < 2; ++attempt) {
-      Vec3 x{0, 0, 0};
-      if (attempt == 0) {
-        std::int32_t ids[14];
-        int n = 0;
-        for (std::int32_t id : V) ids[n++] = id;
-        for (std::int32_t id : C) ids[n++] = id;
-        for (std::int32_t id : T) ids[n++] = id;
-        std::sort(ids, ids + n);
-        n = int(std::unique(ids, ids + n) - ids);
-        for (int i = 0; i < n; ++i) x = x + band_.position(ids[i]);
-        x = (1.0 / n) * x;
-      } else {
-        for (std::int32_t id : V) x = x + band_.position(id);
-        x = 0.25 * x;
-      }
-      if (cone_is_valid(V, C, T, std::int32_t(band_.points.size()), x)) {
-        Band_point sp;
-        sp.pos = x;
-        sp.kind = Point_kind::STEINER;
-        sp.owner = t;
-        band_.points.push_back(sp);
-        const std::int32_t id = std::int32_t(band_.points.size() - 1);
-        ++stats_.steiner_points;
-        emit(V, C, T, id, out);
-        tet_point_.push_back(id);
-        return true;
-      }
+    if (use_steiner) {
+      Band_point sp;
+      sp.pos = steiner;
+      sp.kind = Point_kind::STEINER;
+      sp.owner = t;
+      band_.points.push_back(sp);
+      ++stats_.steiner_points;
+    } else if (best != no_point && best_index >= preferred) {
+      ++stats_.quad_fallbacks;
+    }
+#ifdef LC3_DEBUG_STENCIL
+    if (best_quality < 3) {
+      const auto lq = min_max_dihedral_angles(band_.position(V[0]), band_.position(V[1]), band_.position(V[2]),
+                                              band_.position(V[3]));
+      std::fprintf(stderr, "bad tet %u quality %.2f steiner %d lattice tet %.2f %.2f labels %d %d %d %d real quad %d\n", t,
+                   best_quality, int(use_steiner), lq.min, lq.max, band_.label(V[0]), band_.label(V[1]),
+                   band_.label(V[2]), band_.label(V[3]), int(bt.quad != no_point));
+      debug_dump(t, V, C, T);
+    }
+#endif
+    if (best != no_point) {
+      emit(V, C, T, best, out);
+      tet_point_.push_back(best);
+      return true;
     }
 #ifdef LC3_DEBUG_STENCIL
     debug_dump(t, V, C, T);
@@ -331,6 +367,23 @@ class Generalized_stencil {
     }
     return true;
   }
+
+  /// Worst stencil tetrahedron of the cone from q: the smaller of its
+  /// minimum dihedral angle and 180 minus its maximum, in degrees.
+  double cone_quality(const std::int32_t V[4], const std::int32_t C[6], const std::int32_t T[4], std::int32_t Q,
+                      const Vec3& q) const {
+    double worst = 180;
+    for (const Flag& fl : flags()) {
+      const std::int32_t a = V[fl.i], b = C[local_edge(fl.i, fl.j)], c = T[fl.l];
+      if (a == b || a == c || b == c || a == Q || b == Q || c == Q) continue;
+      const auto r = min_max_dihedral_angles(band_.position(a), band_.position(b), band_.position(c), q);
+      worst = std::min(worst, std::min(r.min, 180 - r.max));
+    }
+    return worst;
+  }
+
+  static constexpr double good_enough_angle = 12.0;
+  static constexpr double steiner_margin_angle = 2.0;
 
   bool cone_is_valid(const std::int32_t V[4], const std::int32_t C[6], const std::int32_t T[4], std::int32_t Q,
                      const Vec3& q) const {
