@@ -36,6 +36,7 @@ struct Cleaving_parameters {
   // tetrahedron keeps a minimum dihedral angle above this (degrees).
   double warp_guard_angle_ = 1.0;
   std::size_t max_lattice_vertices_ = std::size_t(1) << 31;
+  unsigned threads_ = 0;  // 0: all hardware threads; the result never depends on it
   Progress_callback progress_;
 
   Cleaving_parameters cell_size(double h) const { auto p = *this; p.cell_size_ = h; return p; }
@@ -44,6 +45,7 @@ struct Cleaving_parameters {
   Cleaving_parameters warp_guard_angle(double deg) const { auto p = *this; p.warp_guard_angle_ = deg; return p; }
   Cleaving_parameters max_lattice_vertices(std::size_t n) const { auto p = *this; p.max_lattice_vertices_ = n; return p; }
   Cleaving_parameters progress(Progress_callback f) const { auto p = *this; p.progress_ = std::move(f); return p; }
+  Cleaving_parameters threads(unsigned n) const { auto p = *this; p.threads_ = n; return p; }
 };
 
 }  // namespace Lattice_cleaving_3
@@ -58,6 +60,7 @@ inline Lattice_cleaving_3::Cleaving_parameters alpha_long(double a) { return Lat
 inline Lattice_cleaving_3::Cleaving_parameters warp_guard_angle(double d) { return Lattice_cleaving_3::Cleaving_parameters().warp_guard_angle(d); }
 inline Lattice_cleaving_3::Cleaving_parameters max_lattice_vertices(std::size_t n) { return Lattice_cleaving_3::Cleaving_parameters().max_lattice_vertices(n); }
 inline Lattice_cleaving_3::Cleaving_parameters progress(Lattice_cleaving_3::Progress_callback f) { return Lattice_cleaving_3::Cleaving_parameters().progress(std::move(f)); }
+inline Lattice_cleaving_3::Cleaving_parameters threads(unsigned n) { return Lattice_cleaving_3::Cleaving_parameters().threads(n); }
 }  // namespace parameters
 
 /// Meshing criteria for `make_cleaved_mesh_3`: the lattice cell size (in the
@@ -76,6 +79,7 @@ class Cleaving_criteria_3 {
   double warp_guard_angle() const { return p_.warp_guard_angle_; }
   std::size_t max_lattice_vertices() const { return p_.max_lattice_vertices_; }
   const Lattice_cleaving_3::Progress_callback& progress() const { return p_.progress_; }
+  unsigned threads() const { return p_.threads_; }
   const Lattice_cleaving_3::Cleaving_parameters& parameters() const { return p_; }
 
  private:

@@ -57,11 +57,12 @@ inline std::size_t physical_memory_bytes() {
 /// The result does not depend on the number of threads.
 template <class Domain>
 void label_lattice(const Domain& domain, const BCC_lattice_3& lattice, std::vector<Label>& labels,
-                   const Progress_callback& progress) {
+                   const Progress_callback& progress, unsigned requested_threads) {
   using Point_3 = typename Domain::Point_3;
   const std::uint64_t n = lattice.number_of_vertices();
   labels.resize(std::size_t(n));
-  const unsigned threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  const unsigned threads =
+      requested_threads > 0 ? requested_threads : std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
   const std::uint64_t chunk = 1 << 16;
   std::atomic<std::uint64_t> next{0};
   std::exception_ptr error;
@@ -162,7 +163,7 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
 
   auto t0 = std::chrono::steady_clock::now();
   std::vector<Label> labels;
-  label_lattice(domain, lattice, labels, progress);
+  label_lattice(domain, lattice, labels, progress, criteria.threads());
   stats.seconds_labels = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
