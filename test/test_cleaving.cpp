@@ -42,9 +42,10 @@ struct Result {
   LC::Mesh_check_report report;
 };
 
-Result mesh_functions(const std::vector<Function>& f, double h, const K::Iso_cuboid_3& box = kBox) {
+Result mesh_functions(const std::vector<Function>& f, double h, const K::Iso_cuboid_3& box = kBox,
+                      bool graded = true) {
   CGAL::Implicit_functions_cleaving_domain_3<K> domain(f, box);
-  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size(h));
+  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size(h).grading(graded));
   Result r;
   r.mesh = CGAL::make_cleaved_mesh_3(domain, criteria, &r.stats);
   LC::Mesh_check_options options;
@@ -215,7 +216,7 @@ TEST(Cleaving, FourMaterialsMeetAtPoint) {
 }
 
 TEST(Cleaving, SingleMaterialIsTheLattice) {
-  Result r = mesh_functions({[](const P&) { return 1.0; }}, 0.25);
+  Result r = mesh_functions({[](const P&) { return 1.0; }}, 0.25, kBox, /*graded=*/false);
   expect_valid(r);
   EXPECT_EQ(r.stats.cut_tetrahedra, 0u);
   EXPECT_EQ(r.mesh.tetrahedra.size(), r.stats.lattice_tetrahedra);
@@ -324,6 +325,78 @@ TEST(Cleaving, BundledLabelVolume) {
   }
 }
 
+TEST(Cleaving, SingleMaterialGradedIsCoarse) {
+  // 32^3 cells, one material: the octree fills the box with its coarsest
+  // cells (the box is 2 wide, cells of 2/32; levels up to 16 cells = 1.0).
+  Result r = mesh_functions({[](const P&) { return 1.0; }}, 2.0 / 32);
+  expect_valid(r);
+  EXPECT_GE(r.stats.octree_levels, 4u);
+  EXPECT_LT(r.mesh.tetrahedra.size(), r.stats.lattice_tetrahedra / 100);
+}
+
+// Graded and uniform meshes share the fine region, so the interfaces, the
+// material volumes and the angle bounds must agree; the graded one must be
+// much smaller and crack-free at every level transition.
+TEST(Cleaving, GradedMatchesUniform) {
+  const double R = 0.5, h = 0.04;
+  const P c(0.013, -0.021, 0.007);
+  auto dist = [c](const P& p) { return norm(P(p.x() - c.x(), p.y() - c.y(), p.z() - c.z())); };
+  const std::vector<Function> f = {[=](const P& p) { return dist(p) - R; }, [=](const P& p) { return R - dist(p); }};
+  Result graded = mesh_functions(f, h, kBox, true);
+  Result uniform = mesh_functions(f, h, kBox, false);
+  expect_valid(graded);
+  expect_valid(uniform);
+  EXPECT_GE(graded.stats.octree_levels, 2u);
+  EXPECT_LT(graded.mesh.tetrahedra.size() * 2, uniform.mesh.tetrahedra.size());
+  for (int m = 0; m < 2; ++m)
+    EXPECT_NEAR(material_volume(graded, m), material_volume(uniform, m), 1e-9 * material_volume(uniform, m));
+  const Surface_topology t = interface_topology(graded.mesh, 0, 1);
+  EXPECT_TRUE(t.closed_manifold);
+  EXPECT_EQ(t.euler(), 2);
+  // Same interface: same number of interface triangles.
+  EXPECT_EQ(interface_topology(graded.mesh, 0, 1).faces, interface_topology(uniform.mesh, 0, 1).faces);
+}
+
+TEST(Cleaving, GradedManyMaterialsAndSizingField) {
+  const auto f = wavy_fields(5, 3);
+  Result a = mesh_functions(f, 0.05);
+  expect_valid(a);
+  // A user sizing field capping cells at 0.1 (two fine cells) everywhere.
+  CGAL::Implicit_functions_cleaving_domain_3<K> domain(f, kBox);
+  CGAL::Cleaving_criteria_3<K> criteria(
+      CGAL::parameters::cell_size(0.05).sizing_field([](double, double, double) { return 0.1; }));
+  Result b;
+  b.mesh = CGAL::make_cleaved_mesh_3(domain, criteria, &b.stats);
+  LC::Mesh_check_options options;
+  options.box = CGAL::Bbox_3(-1, -1, -1, 1, 1, 1);
+  b.report = LC::check_mesh(b.mesh, options);
+  expect_valid(b);
+  EXPECT_LE(b.stats.octree_levels, 1u);
+  EXPECT_GE(b.mesh.tetrahedra.size(), a.mesh.tetrahedra.size());
+  // Max cell size caps the octree depth too.
+  Result c = mesh_functions({[](const P&) { return 1.0; }}, 2.0 / 32);
+  CGAL::Implicit_functions_cleaving_domain_3<K> one(std::vector<Function>{[](const P&) { return 1.0; }}, kBox);
+  LC::Cleaving_statistics s;
+  CGAL::make_cleaved_mesh_3(one, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(2.0 / 32).max_cell_size(0.25)), &s);
+  EXPECT_EQ(s.octree_levels, 2u);
+}
+
+TEST(Cleaving, GradedRealVolume) {
+  const LC::Label_image image = LC::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/cleaver_mickey.nrrd");
+  CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
+  Result g, u;
+  g.mesh = CGAL::make_cleaved_mesh_3(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(1.0)), &g.stats);
+  g.report = LC::check_mesh(g.mesh);
+  u.mesh = CGAL::make_cleaved_mesh_3(
+      domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(1.0).grading(false)), &u.stats);
+  u.report = LC::check_mesh(u.mesh);
+  expect_valid(g);
+  expect_valid(u);
+  EXPECT_LT(g.mesh.tetrahedra.size() * 3, u.mesh.tetrahedra.size());
+  for (const auto& [label, m] : u.report.materials)
+    EXPECT_NEAR(material_volume(g, label), m.volume, 0.005 * m.volume) << "label " << label;
+}
+
 TEST(Cleaving, BadInputIsReported) {
   const Function nan = [](const P&) { return std::nan(""); };
   EXPECT_THROW(mesh_functions({nan, [](const P& p) { return p.x(); }}, 0.2), std::domain_error);
@@ -331,6 +404,7 @@ TEST(Cleaving, BadInputIsReported) {
                std::length_error);
   EXPECT_THROW(CGAL::Cleaving_criteria_3<K>(CGAL::parameters::alpha_short(0.7)), std::invalid_argument);
   EXPECT_THROW(CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(-1)), std::invalid_argument);
+  EXPECT_THROW(CGAL::Cleaving_criteria_3<K>(CGAL::parameters::grading_rate(0)), std::invalid_argument);
   // No cell size and no natural step.
   CGAL::Implicit_functions_cleaving_domain_3<K> d(std::vector<Function>{[](const P& p) { return p.x(); }}, kBox);
   EXPECT_THROW(CGAL::make_cleaved_mesh_3(d, CGAL::Cleaving_criteria_3<K>()), std::invalid_argument);

@@ -37,6 +37,16 @@ struct Cleaving_parameters {
   double warp_guard_angle_ = 1.0;
   std::size_t max_lattice_vertices_ = std::size_t(1) << 31;
   unsigned threads_ = 0;  // 0: all hardware threads; the result never depends on it
+  // Grading (section 3.7): fine cells only near interfaces, octree cells
+  // growing away from them. max_cell_size_ caps the coarsest cell (0: no
+  // cap); grading_rate_ is the Lipschitz constant of the data-driven sizing
+  // field: a cell at distance d from the nearest interface cell may be as
+  // large as cell_size + grading_rate * d. sizing_field_ (physical units,
+  // optional) further caps the cell size at each point.
+  bool grading_ = true;
+  double max_cell_size_ = 0;
+  double grading_rate_ = 0.5;
+  std::function<double(double, double, double)> sizing_field_;
   Progress_callback progress_;
 
   Cleaving_parameters cell_size(double h) const { auto p = *this; p.cell_size_ = h; return p; }
@@ -46,6 +56,14 @@ struct Cleaving_parameters {
   Cleaving_parameters max_lattice_vertices(std::size_t n) const { auto p = *this; p.max_lattice_vertices_ = n; return p; }
   Cleaving_parameters progress(Progress_callback f) const { auto p = *this; p.progress_ = std::move(f); return p; }
   Cleaving_parameters threads(unsigned n) const { auto p = *this; p.threads_ = n; return p; }
+  Cleaving_parameters grading(bool on) const { auto p = *this; p.grading_ = on; return p; }
+  Cleaving_parameters max_cell_size(double s) const { auto p = *this; p.max_cell_size_ = s; return p; }
+  Cleaving_parameters grading_rate(double r) const { auto p = *this; p.grading_rate_ = r; return p; }
+  Cleaving_parameters sizing_field(std::function<double(double, double, double)> f) const {
+    auto p = *this;
+    p.sizing_field_ = std::move(f);
+    return p;
+  }
 };
 
 }  // namespace Lattice_cleaving_3
@@ -61,6 +79,10 @@ inline Lattice_cleaving_3::Cleaving_parameters warp_guard_angle(double d) { retu
 inline Lattice_cleaving_3::Cleaving_parameters max_lattice_vertices(std::size_t n) { return Lattice_cleaving_3::Cleaving_parameters().max_lattice_vertices(n); }
 inline Lattice_cleaving_3::Cleaving_parameters progress(Lattice_cleaving_3::Progress_callback f) { return Lattice_cleaving_3::Cleaving_parameters().progress(std::move(f)); }
 inline Lattice_cleaving_3::Cleaving_parameters threads(unsigned n) { return Lattice_cleaving_3::Cleaving_parameters().threads(n); }
+inline Lattice_cleaving_3::Cleaving_parameters grading(bool on) { return Lattice_cleaving_3::Cleaving_parameters().grading(on); }
+inline Lattice_cleaving_3::Cleaving_parameters max_cell_size(double s) { return Lattice_cleaving_3::Cleaving_parameters().max_cell_size(s); }
+inline Lattice_cleaving_3::Cleaving_parameters grading_rate(double r) { return Lattice_cleaving_3::Cleaving_parameters().grading_rate(r); }
+inline Lattice_cleaving_3::Cleaving_parameters sizing_field(std::function<double(double, double, double)> f) { return Lattice_cleaving_3::Cleaving_parameters().sizing_field(std::move(f)); }
 }  // namespace parameters
 
 /// Meshing criteria for `make_cleaved_mesh_3`: the lattice cell size (in the
@@ -80,6 +102,9 @@ class Cleaving_criteria_3 {
   std::size_t max_lattice_vertices() const { return p_.max_lattice_vertices_; }
   const Lattice_cleaving_3::Progress_callback& progress() const { return p_.progress_; }
   unsigned threads() const { return p_.threads_; }
+  bool grading() const { return p_.grading_; }
+  double max_cell_size() const { return p_.max_cell_size_; }
+  double grading_rate() const { return p_.grading_rate_; }
   const Lattice_cleaving_3::Cleaving_parameters& parameters() const { return p_; }
 
  private:
@@ -91,6 +116,8 @@ class Cleaving_criteria_3 {
     if (!(p_.alpha_short_ >= 0 && p_.alpha_short_ < 0.5)) fail("alpha_short must be in [0, 0.5)");
     if (!(p_.alpha_long_ >= 0 && p_.alpha_long_ < 0.5)) fail("alpha_long must be in [0, 0.5)");
     if (!(p_.warp_guard_angle_ >= 0 && p_.warp_guard_angle_ < 30)) fail("warp_guard_angle must be in [0, 30) degrees");
+    if (!std::isfinite(p_.max_cell_size_) || p_.max_cell_size_ < 0) fail("max_cell_size must be >= 0 (0: no cap)");
+    if (!(p_.grading_rate_ > 0) || !std::isfinite(p_.grading_rate_)) fail("grading_rate must be a positive number");
   }
   Lattice_cleaving_3::Cleaving_parameters p_;
 };

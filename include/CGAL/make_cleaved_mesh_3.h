@@ -23,6 +23,7 @@
 #include <CGAL/Lattice_cleaving_3/internal/BCC_lattice_3.h>
 #include <CGAL/Lattice_cleaving_3/internal/band_complex.h>
 #include <CGAL/Lattice_cleaving_3/internal/generalized_stencil.h>
+#include <CGAL/Lattice_cleaving_3/internal/graded_octree.h>
 #include <CGAL/Lattice_cleaving_3/internal/interface_points.h>
 #include <CGAL/Lattice_cleaving_3/internal/mesh_builder.h>
 #include <CGAL/Lattice_cleaving_3/internal/snap_and_warp.h>
@@ -32,6 +33,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -188,6 +190,19 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
   stats.seconds_snap_warp = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
+  std::unique_ptr<Graded_octree> octree;
+  if (criteria.grading()) {
+    if (progress) progress("grading the lattice", 0);
+    Grading_options go;
+    go.max_cell_size = criteria.max_cell_size();
+    go.rate = criteria.grading_rate();
+    go.sizing = params.sizing_field_;
+    octree = std::make_unique<Graded_octree>(lattice, band, go);
+    stats.octree_levels = unsigned(octree->max_level());
+  }
+  stats.seconds_grading = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
   Generalized_stencil stencil(band, stats);
   stencil.choose_face_points();
   stats.band_bytes = band.memory_bytes();
@@ -195,7 +210,7 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
   std::vector<typename Cleaved_mesh_3<K>::Material> material_of_index(static_cast<std::size_t>(nm));
   for (int m = 0; m < nm; ++m) material_of_index[std::size_t(m)] = domain.material_label(m);
   build_mesh<K>(
-      lattice, labels, band, stencil, [&](Label l) { return material_of_index[l]; }, mesh, stats,
+      lattice, labels, band, stencil, [&](Label l) { return material_of_index[l]; }, octree.get(), mesh, stats,
       [&](double f) {
         if (progress) progress("writing tetrahedra", f);
       });

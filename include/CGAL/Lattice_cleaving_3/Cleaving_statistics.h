@@ -30,8 +30,9 @@ struct Cleaving_statistics {
   std::uint64_t steiner_points = 0;  // tet-local points added when no existing one worked
   std::uint64_t unresolved_tetrahedra = 0;  // lattice tets output with a non-positive tet (should be 0)
   std::size_t band_bytes = 0;                // peak bytes of the explicit band
+  unsigned octree_levels = 0;                // coarsest octree level used (0: uniform)
   double seconds_labels = 0, seconds_band = 0, seconds_interfaces = 0, seconds_snap_warp = 0,
-         seconds_stencil = 0, seconds_total = 0;
+         seconds_grading = 0, seconds_stencil = 0, seconds_total = 0;
 
   friend std::ostream& operator<<(std::ostream& os, const Cleaving_statistics& s) {
     os << "lattice " << s.lattice_cells[0] << "x" << s.lattice_cells[1] << "x" << s.lattice_cells[2]

@@ -180,19 +180,30 @@ class BCC_lattice_3 {
     return (kind(a) == Kind::PRIMAL) == (kind(b) == Kind::PRIMAL);
   }
 
+  /// Square face and edge of lattice tetrahedron t: the face is normal to
+  /// axis a at plane ca, in cell (iu, iv) of the axes (a+1)%3, (a+2)%3.
+  struct Tet_address {
+    int a;
+    std::uint64_t ca, iu, iv;
+    int e;
+  };
+  Tet_address address(Tet_id t) const {
+    const std::uint64_t f = t / 4;
+    Tet_address r{0, 0, 0, 0, int(t % 4)};
+    while (r.a < 2 && f >= face_offset_[r.a + 1]) ++r.a;
+    const int u = (r.a + 1) % 3;
+    std::uint64_t x = f - face_offset_[r.a];
+    r.ca = x % (n_[r.a] + 1);
+    x /= (n_[r.a] + 1);
+    r.iu = x % n_[u];
+    r.iv = x / n_[u];
+    return r;
+  }
+
   /// The four vertices of lattice tetrahedron t, positively oriented.
   std::array<Vertex_id, 4> tetrahedron(Tet_id t) const {
-    const std::uint64_t f = t / 4;
-    const int e = int(t % 4);
-    int a = 0;
-    while (a < 2 && f >= face_offset_[a + 1]) ++a;
-    const int u = (a + 1) % 3;
-    std::uint64_t r = f - face_offset_[a];
-    const std::uint64_t ca = r % (n_[a] + 1);
-    r /= (n_[a] + 1);
-    const std::uint64_t iu = r % n_[u];
-    const std::uint64_t iv = r / n_[u];
-    return tetrahedron(a, ca, iu, iv, e);
+    const Tet_address r = address(t);
+    return tetrahedron(r.a, r.ca, r.iu, r.iv, r.e);
   }
 
   /// Tetrahedron for square face normal to axis a at plane index ca, cell

@@ -19,6 +19,7 @@
 #include <CGAL/Lattice_cleaving_3/internal/BCC_lattice_3.h>
 #include <CGAL/Lattice_cleaving_3/internal/band_complex.h>
 #include <CGAL/Lattice_cleaving_3/internal/generalized_stencil.h>
+#include <CGAL/Lattice_cleaving_3/internal/graded_octree.h>
 
 #include <functional>
 #include <vector>
@@ -29,8 +30,8 @@ namespace internal {
 
 template <class K, class Material_of>
 void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, Band_complex& band,
-                Generalized_stencil& stencil, const Material_of& material_of, Cleaved_mesh_3<K>& mesh,
-                Cleaving_statistics& stats, const std::function<void(double)>& progress) {
+                Generalized_stencil& stencil, const Material_of& material_of, const Graded_octree* octree,
+                Cleaved_mesh_3<K>& mesh, Cleaving_statistics& stats, const std::function<void(double)>& progress) {
   using Index = typename Cleaved_mesh_3<K>::Index;
   using Point_3 = typename K::Point_3;
   mesh.clear();
@@ -51,7 +52,7 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
     return Index(nv + std::uint64_t(o));
   };
 
-  mesh.tetrahedra.reserve(std::size_t(nt - stats.cut_tetrahedra + 12 * stats.cut_tetrahedra));
+  if (!octree) mesh.tetrahedra.reserve(std::size_t(nt - stats.cut_tetrahedra + 12 * stats.cut_tetrahedra));
   mesh.materials.reserve(mesh.tetrahedra.capacity());
 
   std::vector<Stencil_tet> cone;
@@ -99,7 +100,9 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
   const std::uint64_t report_every = std::max<std::uint64_t>(1, nt / 50);
   for (std::uint64_t t = 0; t < nt; ++t) {
     if (progress && t % report_every == 0) progress(double(t) / double(nt));
-    const auto lv = lattice.tetrahedron(t);
+    const auto address = lattice.address(t);
+    if (octree && !octree->is_fine(address)) continue;  // the octree's
+    const auto lv = lattice.tetrahedron(address.a, address.ca, address.iu, address.iv, address.e);
     int box_face = -1;  // local face of the lattice tet lying on the box
     if (lattice.kind(lv[0]) == BCC_lattice_3::Kind::BOUNDARY_CENTRE) box_face = 1;
     if (lattice.kind(lv[1]) == BCC_lattice_3::Kind::BOUNDARY_CENTRE) box_face = 0;
@@ -149,17 +152,33 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
           mesh.triangle_materials.push_back({m, Cleaved_mesh_3<K>::outside_material});
   }
 
-  mesh.points.resize(std::size_t(nv + extra.size()));
-  for (std::uint64_t v = 0; v < nv; ++v) {
-    const Vec3 p = lattice.position(v);
-    mesh.points[std::size_t(v)] = Point_3(p[0], p[1], p[2]);
+  // Position of a mesh index before compaction.
+  auto position = [&](Index v) -> Vec3 {
+    if (v >= nv) return extra[std::size_t(v - nv)];
+    const std::int64_t b = band.band_vertex(v);
+    return b >= 0 ? band.points[std::size_t(b)].pos : lattice.position(v);
+  };
+
+  if (octree) {
+    // Coarse and transition tetrahedra; their vertices never warped.
+    auto tet_out = [&](Vertex_id a, Vertex_id b, Vertex_id c, Vertex_id d) {
+      std::array<Index, 4> ids{Index(a), Index(b), Index(c), Index(d)};
+      if (orientation_3(lattice.position(a), lattice.position(b), lattice.position(c), lattice.position(d)) ==
+          CGAL::NEGATIVE)
+        std::swap(ids[2], ids[3]);
+      mesh.tetrahedra.push_back(ids);
+      mesh.materials.push_back(material_of(labels[a]));
+    };
+    auto box_out = [&](Vertex_id a, Vertex_id b, Vertex_id c, Vertex_id opposite) {
+      std::array<Index, 3> t{Index(a), Index(b), Index(c)};
+      if (orientation_3(lattice.position(a), lattice.position(b), lattice.position(c), lattice.position(opposite)) ==
+          CGAL::POSITIVE)
+        std::swap(t[1], t[2]);  // the normal points out of the box
+      mesh.triangles.push_back(t);
+      mesh.triangle_materials.push_back({material_of(labels[opposite]), Cleaved_mesh_3<K>::outside_material});
+    };
+    octree->tetrahedra(tet_out, box_out);
   }
-  for (const Band_vertex& bv : band.vertices) {
-    const Vec3& p = band.points[std::size_t(&bv - band.vertices.data())].pos;
-    mesh.points[std::size_t(bv.id)] = Point_3(p[0], p[1], p[2]);
-  }
-  for (std::size_t i = 0; i < extra.size(); ++i)
-    mesh.points[std::size_t(nv + i)] = Point_3(extra[i][0], extra[i][1], extra[i][2]);
 
   std::sort(halves.begin(), halves.end());
   // A lattice-face stencil face seen once lies on the box, or faces a
@@ -170,8 +189,8 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
                         tet[std::size_t(outward[x.face][2])]};
     for (int a = 0; a < 3; ++a)
       for (double c : {lattice.lo()[std::size_t(a)], lattice.hi()[std::size_t(a)]})
-        if (CGAL::to_double(mesh.points[f[0]][a]) == c && CGAL::to_double(mesh.points[f[1]][a]) == c &&
-            CGAL::to_double(mesh.points[f[2]][a]) == c)
+        if (position(f[0])[std::size_t(a)] == c && position(f[1])[std::size_t(a)] == c &&
+            position(f[2])[std::size_t(a)] == c)
           return true;
     return false;
   };
@@ -192,6 +211,47 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
       else
         emit_interface(x, x.neighbour_material, mx, true);
     }
+  }
+
+  // Points. A graded mesh does not use the fine lattice vertices inside
+  // coarse cells: renumber the used ones, in lattice order.
+  if (octree) {
+    std::vector<Index> remap(std::size_t(nv), Index(-1));
+    for (const auto& t : mesh.tetrahedra)
+      for (Index v : t)
+        if (v < nv) remap[v] = 0;
+    Index next = 0;
+    for (std::uint64_t v = 0; v < nv; ++v)
+      if (remap[std::size_t(v)] == 0) remap[std::size_t(v)] = next++;
+    auto apply = [&](Index v) { return v < nv ? remap[v] : Index(next + (v - nv)); };
+    for (auto& t : mesh.tetrahedra)
+      for (Index& v : t) v = apply(v);
+    for (auto& t : mesh.triangles)
+      for (Index& v : t) v = apply(v);
+    mesh.points.resize(std::size_t(next) + extra.size());
+    for (std::uint64_t v = 0; v < nv; ++v)
+      if (remap[std::size_t(v)] != Index(-1)) {
+        const Vec3 p = lattice.position(v);
+        mesh.points[remap[std::size_t(v)]] = Point_3(p[0], p[1], p[2]);
+      }
+    for (const Band_vertex& bv : band.vertices) {
+      const Vec3& p = band.points[std::size_t(&bv - band.vertices.data())].pos;
+      mesh.points[remap[std::size_t(bv.id)]] = Point_3(p[0], p[1], p[2]);
+    }
+    for (std::size_t i = 0; i < extra.size(); ++i)
+      mesh.points[std::size_t(next) + i] = Point_3(extra[i][0], extra[i][1], extra[i][2]);
+  } else {
+    mesh.points.resize(std::size_t(nv + extra.size()));
+    for (std::uint64_t v = 0; v < nv; ++v) {
+      const Vec3 p = lattice.position(v);
+      mesh.points[std::size_t(v)] = Point_3(p[0], p[1], p[2]);
+    }
+    for (const Band_vertex& bv : band.vertices) {
+      const Vec3& p = band.points[std::size_t(&bv - band.vertices.data())].pos;
+      mesh.points[std::size_t(bv.id)] = Point_3(p[0], p[1], p[2]);
+    }
+    for (std::size_t i = 0; i < extra.size(); ++i)
+      mesh.points[std::size_t(nv + i)] = Point_3(extra[i][0], extra[i][1], extra[i][2]);
   }
 }
 
