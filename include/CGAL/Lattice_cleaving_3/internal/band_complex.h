@@ -249,28 +249,39 @@ inline void build_band(const BCC_lattice_3& lattice, const std::vector<Label>& l
     }
   }
 
+  // Adjacency, only where interface points can be: cut edges, faces with
+  // three labels, tetrahedra with four (the snap phases walk these).
+  auto distinct = [&](const std::uint32_t* v, int n) {
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        if (band.vertices[v[i]].label == band.vertices[v[j]].label) return false;
+    return true;
+  };
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   const std::size_t nv = band.vertices.size();
-  pairs.clear();
   for (std::uint32_t e = 0; e < band.edges.size(); ++e)
-    for (int i = 0; i < 2; ++i) pairs.emplace_back(band.edges[e].v[i], e);
+    if (distinct(band.edges[e].v, 2))
+      for (int i = 0; i < 2; ++i) pairs.emplace_back(band.edges[e].v[i], e);
   band.vertex_edges.build(nv, pairs);
   pairs.clear();
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edge_pairs;
   for (std::uint32_t f = 0; f < band.faces.size(); ++f)
-    for (int i = 0; i < 3; ++i) pairs.emplace_back(band.faces[f].v[i], f);
+    if (distinct(band.faces[f].v, 3))
+      for (int i = 0; i < 3; ++i) {
+        pairs.emplace_back(band.faces[f].v[i], f);
+        edge_pairs.emplace_back(band.faces[f].e[i], f);
+      }
   band.vertex_faces.build(nv, pairs);
+  band.edge_faces.build(band.edges.size(), edge_pairs);
   pairs.clear();
+  edge_pairs.clear();
   for (std::uint32_t t = 0; t < band.tets.size(); ++t)
-    for (int i = 0; i < 4; ++i) pairs.emplace_back(band.tets[t].v[i], t);
+    if (distinct(band.tets[t].v, 4)) {
+      for (int i = 0; i < 4; ++i) pairs.emplace_back(band.tets[t].v[i], t);
+      for (int i = 0; i < 6; ++i) edge_pairs.emplace_back(band.tets[t].e[i], t);
+    }
   band.vertex_tets.build(nv, pairs);
-  pairs.clear();
-  for (std::uint32_t f = 0; f < band.faces.size(); ++f)
-    for (int i = 0; i < 3; ++i) pairs.emplace_back(band.faces[f].e[i], f);
-  band.edge_faces.build(band.edges.size(), pairs);
-  pairs.clear();
-  for (std::uint32_t t = 0; t < band.tets.size(); ++t)
-    for (int i = 0; i < 6; ++i) pairs.emplace_back(band.tets[t].e[i], t);
-  band.edge_tets.build(band.edges.size(), pairs);
+  band.edge_tets.build(band.edges.size(), edge_pairs);
 }
 
 }  // namespace internal
