@@ -16,6 +16,7 @@ project(LatticeCleaving3 VERSION ${lc3_version} LANGUAGES CXX)
 option(LC3_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LC3_BUILD_EXAMPLES "Build the examples" ON)
 option(LC3_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+option(LC3_BUILD_FUZZERS "Build the libFuzzer targets of the image readers (Clang only)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -59,6 +60,16 @@ endfunction()
 # The command-line program build/bin/cleave3.
 lc3_add_executable(cleave3 tools/cleave3.cpp)
 target_include_directories(cleave3 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+# `cleave3 --plot` runs tools/cleave3_plot_histogram.py (installed to
+# share/LatticeCleaving3/) with Debian's python3 (matplotlib); CLEAVE3_PYTHON
+# overrides the interpreter at run time.
+find_program(LC3_PYTHON_EXECUTABLE NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT LC3_PYTHON_EXECUTABLE)
+  set(LC3_PYTHON_EXECUTABLE /usr/bin/python3)
+endif()
+target_compile_definitions(cleave3 PRIVATE
+  LC3_PYTHON_EXECUTABLE="${LC3_PYTHON_EXECUTABLE}"
+  LC3_PLOT_SCRIPT_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/tools/cleave3_plot_histogram.py")
 
 if(LC3_BUILD_EXAMPLES)
   add_subdirectory(examples)
@@ -70,11 +81,15 @@ endif()
 if(LC3_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
+if(LC3_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 # Installation: headers, cleave3, and a CMake package so that downstream
 # projects can find_package(LatticeCleaving3).
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS cleave3 RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS tools/cleave3_plot_histogram.py DESTINATION ${CMAKE_INSTALL_DATADIR}/LatticeCleaving3)
 install(TARGETS LatticeCleaving3 EXPORT LatticeCleaving3Targets)
 set(LC3_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/LatticeCleaving3)
 install(EXPORT LatticeCleaving3Targets

@@ -39,3 +39,30 @@ add_test(NAME cleave3_cli
           -DDATA_DIR=${CMAKE_SOURCE_DIR}/test/data -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cleave3_cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cleave3_cli.cmake)
 set_tests_properties(cleave3_cli PROPERTIES TIMEOUT 60)
+
+# Input and output formats end to end (every reader gives the same mesh;
+# meshio reads .mesh .vtu .msh .node/.ele and the OFF surfaces back), and
+# Gmsh opens our .msh and .mesh (optional: skipped without gmsh).
+if(LC3_SYSTEM_PYTHON)
+  add_test(NAME cleave3_formats_meshio
+    COMMAND ${LC3_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_formats_meshio.py
+            $<TARGET_FILE:cleave3> ${CMAKE_CURRENT_BINARY_DIR}/formats_meshio)
+  set_tests_properties(cleave3_formats_meshio PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+  add_test(NAME cleave3_gmsh
+    COMMAND ${LC3_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_gmsh.py
+            $<TARGET_FILE:cleave3> ${CMAKE_SOURCE_DIR}/test/data/cleaver_mickey.nrrd ${CMAKE_CURRENT_BINARY_DIR}/gmsh)
+  set_tests_properties(cleave3_gmsh PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+  # Bad input: exit code 2, one "cleave3: " error line naming the file, no
+  # output or temporary file left. One CTest test per case.
+  foreach(case missing_file directory unknown_extension truncated_nrrd corrupt_gzip truncated_gzip
+      corrupt_metaimage_zlib dims_disagree_vtk dims_disagree_mhd too_large_for_memory too_many_voxels
+      float_labels unsupported_type nan_indicator inf_indicator mismatched_indicator_dims single_indicator
+      single_label empty_volume cell_size_zero cell_size_negative cell_size_too_small
+      unknown_output_extension output_directory_missing plot_without_python plot_without_matplotlib)
+    add_test(NAME cleave3_error_${case}
+      COMMAND ${LC3_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_errors.py
+              $<TARGET_FILE:cleave3> ${CMAKE_CURRENT_BINARY_DIR}/cli_errors ${case})
+    set_tests_properties(cleave3_error_${case} PROPERTIES TIMEOUT 60)
+  endforeach()
+endif()

@@ -45,3 +45,44 @@ expect(2 "option --report needs a value" ${good} -o ${WORK_DIR}/x.mesh --report)
 expect(2 "more than one input file" a.nrrd b.nrrd -o ${WORK_DIR}/x.mesh)
 expect(2 "cannot open input '.*nothere.nrrd'" ${WORK_DIR}/nothere.nrrd -o ${WORK_DIR}/x.mesh)
 expect(2 "--json only goes with --check" ${good} -o ${WORK_DIR}/x.mesh --json)
+
+# Comfort options (issue #5).
+set(mickey ${DATA_DIR}/cleaver_mickey.nrrd)
+expect(0 "Examples:.*cleave3 -I c1.nii.gz" --help)
+expect(0 "--strip LABELS.*--threads N.*--histogram FILE.*--plot FILE.*--quiet" --help)
+expect(0 "dims: 63 x 63 x 63 \\(250047 voxels\\).*spacing: 1 1 1.*voxel type: uint8.*labels: 5 \\(label: voxels\\).*1: 232028.*5: 27"
+       --info ${mickey})
+expect(2 "--info needs an input file" --info)
+expect(2 "--info takes input files only" --info ${mickey} -o ${WORK_DIR}/x.mesh)
+expect(2 "option --threads: '0' is not a number of threads" ${mickey} -o ${WORK_DIR}/x.mesh --threads 0)
+expect(2 "option --threads: 'two' is not a number of threads" ${mickey} -o ${WORK_DIR}/x.mesh --threads two)
+expect(2 "option --strip: '1,,2' is not a comma-separated list" ${mickey} -o ${WORK_DIR}/x.mesh --strip 1,,2)
+expect(2 "option -I needs one file per material" -I -o ${WORK_DIR}/x.mesh)
+expect(2 "give either a label volume INPUT or indicator volumes with -I" ${mickey} -I a.nrrd b.nrrd -o ${WORK_DIR}/x.mesh)
+expect(2 "output file '.*x.node' given twice" ${mickey} -o ${WORK_DIR}/x.node -o ${WORK_DIR}/x.ele)
+expect(2 "--open-boundary only goes with --check" ${mickey} -o ${WORK_DIR}/x.mesh --open-boundary)
+
+# --quiet: nothing on stdout or stderr; --threads and --strip work; the
+# stripped mesh passes --check --open-boundary (and fails plain --check: its
+# boundary is off the box).
+file(REMOVE ${WORK_DIR}/strip.mesh ${WORK_DIR}/strip.csv)
+execute_process(COMMAND ${CLEAVE3} ${mickey} -o ${WORK_DIR}/strip.mesh --cell-size 3 --threads 2 --strip 1
+                        --histogram ${WORK_DIR}/strip.csv --quiet
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out STREQUAL "" OR NOT err STREQUAL "")
+  message(SEND_ERROR "cleave3 --quiet: exit ${rc}, stdout '${out}', stderr '${err}' (expected 0 and nothing)")
+else()
+  message(STATUS "ok: --quiet --threads 2 --strip 1")
+endif()
+file(STRINGS ${WORK_DIR}/strip.csv csv)
+list(LENGTH csv csv_lines)
+list(GET csv 0 csv_header)
+if(NOT csv_lines EQUAL 181 OR NOT csv_header STREQUAL "bin_start_degrees,bin_end_degrees,count")
+  message(SEND_ERROR "--histogram: ${csv_lines} lines (expected 181), header '${csv_header}'")
+endif()
+file(READ ${WORK_DIR}/strip.mesh stripped)
+if(stripped MATCHES "\n[0-9]+ [0-9]+ [0-9]+ [0-9]+ 1\n")
+  message(SEND_ERROR "--strip 1: the mesh still has tetrahedra of material 1")
+endif()
+expect(0 "Validity: VALID" --check ${WORK_DIR}/strip.mesh --open-boundary)
+expect(1 "Validity: INVALID" --check ${WORK_DIR}/strip.mesh)

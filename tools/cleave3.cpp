@@ -3,13 +3,15 @@
 //
 // cleave3: command-line front end of Lattice Cleaving 3.
 //
-//   cleave3 INPUT -o OUTPUT.mesh [--cell-size H] [--alpha-short A]
-//           [--alpha-long B] [--report REPORT.json]
+//   cleave3 INPUT -o OUTPUT [options]            label volume
+//   cleave3 -I F1 F2 ... -o OUTPUT [options]     one indicator volume per material
+//   cleave3 --info INPUT... | --info -I F1 F2 ...
 //   cleave3 --check MESH.mesh [--json]
 //
-// Exit codes: 0 success / valid mesh, 1 invalid mesh (--check), 2 usage,
-// input or output error.
+// Exit codes: 0 success / valid mesh, 1 invalid mesh, 2 usage, input or
+// output error (one line on stderr, prefixed "cleave3: ").
 
+#include "cleave3_info.h"
 #include "cleave3_meshing.h"
 #include "cleave3_options.h"
 
@@ -27,6 +29,8 @@
 #include <locale>
 #include <optional>
 #include <string>
+#include <algorithm>
+#include <set>
 #include <vector>
 
 namespace {
@@ -37,28 +41,61 @@ constexpr int exit_usage = 2;
 
 const char* const usage_text =
     "Usage:\n"
-    "  cleave3 INPUT -o OUTPUT.mesh [--cell-size H] [--alpha-short A] [--alpha-long B]\n"
-    "          [--report REPORT.json]\n"
-    "  cleave3 --check MESH.mesh [--json]\n"
+    "  cleave3 INPUT -o OUTPUT [-o OUTPUT2 ...] [options]\n"
+    "  cleave3 -I F1 F2 [F3 ...] -o OUTPUT [options]\n"
+    "  cleave3 --info INPUT [INPUT2 ...]      cleave3 --info -I F1 F2 ...\n"
+    "  cleave3 --check MESH.mesh [--json] [--open-boundary]\n"
     "  cleave3 --help | --version\n"
     "\n"
-    "Meshing mode: INPUT is a label volume (NRRD .nrrd/.nhdr, raw or gzip). Writes a medit\n"
-    "mesh whose tetrahedron references are the input labels.\n"
-    "  -o, --output FILE   medit .mesh file to write (required)\n"
+    "Meshing mode: INPUT is a label volume (NRRD .nrrd/.nhdr, NIfTI-1 .nii/.nii.gz, INRIMAGE\n"
+    ".inr/.inr.gz, MetaImage .mha/.mhd, VTK legacy structured points .vtk; 8/16/32-bit integer\n"
+    "labels); every distinct label is a material. With -I, each file is the indicator function\n"
+    "of one material (same voxel grid; any voxel type); material i (1..n, in the order given)\n"
+    "is where volume i is largest (trilinear interpolation between voxel centres).\n"
+    "  -o, --output FILE   mesh file to write, format by extension (can be repeated):\n"
+    "                        .mesh medit (tetrahedron ref = material label)\n"
+    "                        .vtu  VTK XML, cell data \"material\"\n"
+    "                        .msh  Gmsh 4.1, a physical group per material and per interface\n"
+    "                        .node/.ele  TetGen (both files written; region attribute = material)\n"
+    "  -I F1 F2 ...        indicator volumes (instead of INPUT), at least two\n"
+    "  --surfaces DIR      write the interface surfaces into DIR, one OFF file per material pair:\n"
+    "                      surface_A_B.off (A < B), surface_A_outside.off on the domain boundary\n"
     "  --cell-size H       lattice cell size in the input's physical units (e.g. mm);\n"
     "                      default: the smallest voxel spacing\n"
     "  --alpha-short A     violation threshold on the short (diagonal) lattice edges, in (0, 0.5)\n"
     "  --alpha-long B      violation threshold on the long (axis) lattice edges, in (0, 0.5)\n"
+    "  --strip LABELS      remove these materials after meshing (comma list, e.g. 0 or 0,5);\n"
+    "                      their interfaces with the kept materials become boundary triangles\n"
+    "  --threads N         number of threads (default: all hardware threads, at most 8);\n"
+    "                      the mesh does not depend on it\n"
     "  --report FILE       write a JSON report (sizes, dihedral angles, time, memory, materials)\n"
+    "  --histogram FILE    write the dihedral-angle histogram (180 one-degree bins) as CSV\n"
+    "  --plot FILE         plot that histogram as PNG (needs python3 with matplotlib)\n"
+    "  -q, --quiet         no progress and no summary; errors only\n"
+    "\n"
+    "Info mode: prints dims, spacing, origin, voxel type, and the labels with their voxel\n"
+    "counts (label volumes) or the value range (scalar volumes; with -I also the argmax counts).\n"
     "\n"
     "Check mode: reads a medit mesh (ours or CGAL Mesh_3's) and checks it: orientation with\n"
     "exact predicates, conformity, cracks, volumes, dihedral angles, interface triangles.\n"
     "  --check FILE        the mesh to check\n"
     "  --json              print the report as JSON instead of text\n"
-    "  Exit code 0: valid; 1: invalid; 2: usage or read error.\n";
+    "  --open-boundary     accept a boundary off the box where boundary triangles close it\n"
+    "                      (meshes written with --strip)\n"
+    "\n"
+    "Exit codes: 0 success / valid mesh; 1 invalid mesh; 2 usage, input or output error.\n"
+    "\n"
+    "Examples:\n"
+    "  cleave3 labels.nii.gz -o labels.mesh\n"
+    "  cleave3 labels.nrrd -o head.vtu -o head.msh --cell-size 2 --report head.json\n"
+    "  cleave3 labels.nrrd -o organs.mesh --strip 0 --surfaces organs_surfaces/\n"
+    "  cleave3 -I c1.nii.gz c2.nii.gz c3.nii.gz -o tissues.node --threads 2 --quiet\n"
+    "  cleave3 labels.mha -o labels.mesh --histogram angles.csv --plot angles.png\n"
+    "  cleave3 --info labels.vtk\n"
+    "  cleave3 --check labels.mesh\n";
 
 int usage_error(const std::string& message) {
-  std::cerr << "cleave3: " << message << "\n\n" << usage_text;
+  std::cerr << "cleave3: " << message << " (see cleave3 --help)\n";
   return exit_usage;
 }
 
@@ -82,7 +119,7 @@ bool readable(const std::string& path, std::string* why) {
   return true;
 }
 
-int run_check(const std::string& path, bool json) {
+int run_check(const std::string& path, bool json, bool open_boundary) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -95,7 +132,9 @@ int run_check(const std::string& path, bool json) {
     std::cerr << "cleave3: cannot read '" << path << "': " << error << "\n";
     return exit_usage;
   }
-  const auto report = CGAL::Lattice_cleaving_3::check_mesh(mesh);
+  CGAL::Lattice_cleaving_3::Mesh_check_options check_options;
+  check_options.boundary_triangles_close_faces = open_boundary;
+  const auto report = CGAL::Lattice_cleaving_3::check_mesh(mesh, check_options);
   std::cout.imbue(std::locale::classic());
   if (json) {
     CGAL::Lattice_cleaving_3::write_report_json(std::cout, report);
@@ -109,15 +148,35 @@ int run_check(const std::string& path, bool json) {
   return ok ? exit_valid : exit_invalid;
 }
 
+// "0,5,17" -> {0, 5, 17}; false on anything else.
+bool parse_labels(const std::string& text, std::vector<std::int32_t>* out) {
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', pos), text.size());
+    const std::string item = text.substr(pos, comma - pos);
+    std::int32_t v = 0;
+    const char* b = item.data();
+    const char* e = item.data() + item.size();
+    const auto res = std::from_chars(b, e, v);
+    if (item.empty() || res.ec != std::errc() || res.ptr != e) return false;
+    out->push_back(v);
+    pos = comma + 1;
+  }
+  return !out->empty();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty()) return usage_error("no arguments");
+  if (args.empty()) {
+    std::cerr << "cleave3: no arguments\n\n" << usage_text;
+    return exit_usage;
+  }
 
   Cleave3_options options;
   std::optional<std::string> check_path;
-  bool json = false;
+  bool json = false, info = false, have_indicators = false, open_boundary = false;
   std::vector<std::string> positional;
   bool meshing_flags = false;
 
@@ -148,6 +207,15 @@ int main(int argc, char** argv) {
       meshing_flags = true;
       return true;
     };
+    auto path_option = [&](std::string* out) {
+      if (!out->empty()) {
+        usage_error(a + " given twice");
+        return false;
+      }
+      if (!value(out)) return false;
+      meshing_flags = true;
+      return true;
+    };
     if (a == "--help" || a == "-h") {
       std::cout << usage_text;
       return exit_valid;
@@ -161,13 +229,50 @@ int main(int argc, char** argv) {
       check_path = p;
     } else if (a == "--json") {
       json = true;
+    } else if (a == "--open-boundary") {
+      open_boundary = true;
+    } else if (a == "--info") {
+      info = true;
+    } else if (a == "-I" || a == "--indicators") {
+      if (have_indicators) return usage_error(a + " given twice");
+      have_indicators = true;
+      while (i + 1 < args.size() && !(args[i + 1].size() > 1 && args[i + 1][0] == '-'))
+        options.indicators.push_back(args[++i]);
+      if (options.indicators.empty()) return usage_error("option " + a + " needs one file per material");
     } else if (a == "-o" || a == "--output") {
-      if (!options.output.empty()) return usage_error(a + " given twice");
-      if (!value(&options.output)) return exit_usage;
+      std::string o;
+      if (!value(&o)) return exit_usage;
+      if (cleave3::output_format(o) == Cleave3_format::unknown)
+        return usage_error("unknown output format '" + o +
+                           "' (use .mesh, .vtu, .msh, .node or .ele; --surfaces DIR for OFF surfaces)");
+      options.outputs.push_back(o);
       meshing_flags = true;
+    } else if (a == "--surfaces") {
+      if (!path_option(&options.surfaces)) return exit_usage;
     } else if (a == "--report") {
-      if (!value(&options.report)) return exit_usage;
+      if (!path_option(&options.report)) return exit_usage;
+    } else if (a == "--histogram") {
+      if (!path_option(&options.histogram)) return exit_usage;
+    } else if (a == "--plot") {
+      if (!path_option(&options.plot)) return exit_usage;
+    } else if (a == "--strip") {
+      std::string text;
+      if (!value(&text)) return exit_usage;
+      if (!parse_labels(text, &options.strip) ||
+          std::find(options.strip.begin(), options.strip.end(), -1) != options.strip.end())
+        return usage_error("option --strip: '" + text + "' is not a comma-separated list of material labels");
       meshing_flags = true;
+    } else if (a == "--threads") {
+      std::string text;
+      if (!value(&text)) return exit_usage;
+      unsigned n = 0;
+      const auto res = std::from_chars(text.data(), text.data() + text.size(), n);
+      if (res.ec != std::errc() || res.ptr != text.data() + text.size() || n < 1 || n > 1024)
+        return usage_error("option --threads: '" + text + "' is not a number of threads in [1, 1024]");
+      options.threads = n;
+      meshing_flags = true;
+    } else if (a == "-q" || a == "--quiet") {
+      options.quiet = true;
     } else if (a == "--cell-size") {
       if (!number(&options.cell_size, false)) return exit_usage;
     } else if (a == "--alpha-short") {
@@ -182,19 +287,36 @@ int main(int argc, char** argv) {
   }
 
   if (check_path) {
-    if (meshing_flags || !positional.empty())
-      return usage_error("--check takes one mesh file and only --json");
-    return run_check(*check_path, json);
+    if (meshing_flags || info || have_indicators || !positional.empty())
+      return usage_error("--check takes one mesh file and only --json and --open-boundary");
+    return run_check(*check_path, json, open_boundary);
   }
   if (json) return usage_error("--json only goes with --check");
-  if (positional.empty()) return usage_error("no input file");
+  if (open_boundary) return usage_error("--open-boundary only goes with --check");
+  if (info) {
+    if (meshing_flags) return usage_error("--info takes input files only (INPUT... or -I F1 F2 ...)");
+    if (have_indicators && !positional.empty()) return usage_error("--info: give either INPUT files or -I, not both");
+    if (!have_indicators && positional.empty()) return usage_error("--info needs an input file");
+    return run_info(have_indicators ? options.indicators : positional, have_indicators);
+  }
+  if (have_indicators && !positional.empty())
+    return usage_error("give either a label volume INPUT or indicator volumes with -I, not both ('" +
+                       positional[0] + "')");
+  if (!have_indicators && positional.empty()) return usage_error("no input file");
   if (positional.size() > 1) return usage_error("more than one input file ('" + positional[1] + "')");
-  if (options.output.empty()) return usage_error("no output file (-o OUTPUT.mesh)");
-  options.input = positional[0];
-  std::string why;
-  if (!readable(options.input, &why)) {
-    std::cerr << "cleave3: cannot open input '" << options.input << "': " << why << "\n";
-    return exit_usage;
+  if (options.outputs.empty() && options.surfaces.empty())
+    return usage_error("no output file (-o OUTPUT.mesh|.vtu|.msh|.node, or --surfaces DIR)");
+  std::set<std::string> seen;
+  for (const auto& o : options.outputs)
+    for (const auto& f : cleave3::output_files(o))
+      if (!seen.insert(f).second) return usage_error("output file '" + f + "' given twice");
+  if (!positional.empty()) options.input = positional[0];
+  for (const std::string& in : have_indicators ? options.indicators : positional) {
+    std::string why;
+    if (!readable(in, &why)) {
+      std::cerr << "cleave3: cannot open input '" << in << "': " << why << "\n";
+      return exit_usage;
+    }
   }
   return run_meshing(options);
 }

@@ -1,22 +1,43 @@
 // Copyright (c) 2026 Lattice Cleaving 3 contributors.
 // SPDX-License-Identifier: MIT
 //
-// The validated command line of `cleave3 INPUT -o OUTPUT.mesh ...`, handed
-// to run_meshing() (tools/cleave3_meshing.h).
+// The validated command line of `cleave3 INPUT -o OUTPUT ...` (or
+// `cleave3 -I F1 F2 ... -o OUTPUT ...`), handed to run_meshing()
+// (tools/cleave3_meshing.h).
 
 #ifndef LC3_TOOLS_CLEAVE3_OPTIONS_H
 #define LC3_TOOLS_CLEAVE3_OPTIONS_H
 
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
+
+/// Mesh file formats chosen by the -o extension.
+enum class Cleave3_format { medit, vtu, gmsh, tetgen, unknown };
 
 struct Cleave3_options {
-  std::string input;                  ///< label volume (.nrrd, .nhdr, ...); exists and is readable
-  std::string output;                 ///< medit file to write
-  std::optional<double> cell_size;    ///< --cell-size, > 0; unset: smallest voxel spacing
-  std::optional<double> alpha_short;  ///< --alpha-short, in (0, 0.5); unset: library default
-  std::optional<double> alpha_long;   ///< --alpha-long, in (0, 0.5); unset: library default
-  std::string report;                 ///< --report JSON path, empty if not asked
+  std::string input;                    ///< label volume; empty when indicator volumes are given
+  std::vector<std::string> indicators;  ///< -I: one scalar volume per material (materials 1..n)
+  std::vector<std::string> outputs;     ///< -o files (.mesh, .vtu, .msh, .node/.ele)
+  std::string surfaces;                 ///< --surfaces directory, empty if not asked
+  std::optional<double> cell_size;      ///< --cell-size, > 0; unset: smallest voxel spacing
+  std::optional<double> alpha_short;    ///< --alpha-short, in (0, 0.5); unset: library default
+  std::optional<double> alpha_long;     ///< --alpha-long, in (0, 0.5); unset: library default
+  std::string report;                   ///< --report JSON path, empty if not asked
+  std::string histogram;                ///< --histogram CSV path, empty if not asked
+  std::string plot;                     ///< --plot PNG path, empty if not asked
+  std::vector<std::int32_t> strip;      ///< --strip labels
+  unsigned threads = 0;                 ///< --threads; 0: library default (all hardware threads, <= 8)
+  bool quiet = false;                   ///< --quiet: no progress and no summary, errors only
+
+  /// What the input is called in messages.
+  std::string input_name() const {
+    if (indicators.empty()) return input;
+    return indicators.size() == 1 ? indicators[0]
+                                  : indicators[0] + " ... " + indicators.back() + " (" +
+                                        std::to_string(indicators.size()) + " indicator volumes)";
+  }
 };
 
 #endif  // LC3_TOOLS_CLEAVE3_OPTIONS_H

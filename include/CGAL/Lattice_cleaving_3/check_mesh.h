@@ -52,6 +52,13 @@ struct Mesh_check_options {
   double box_tolerance = 0.0;
   /// Check the interface triangles against the tetrahedra.
   bool check_triangles = true;
+  /// A face seen by one tetrahedron that is not on the box is an open face
+  /// (a crack or hole: an error). With this option it counts as a boundary
+  /// face instead when the triangle list holds it with `outside_material`
+  /// on one side: for meshes whose boundary is no longer the box, such as
+  /// the result of `strip_materials()`. Such a face without a triangle stays
+  /// an open face, so cracks are still found. Needs `check_triangles`.
+  bool boundary_triangles_close_faces = false;
   /// Keep at most this many human-readable problem descriptions.
   std::size_t max_messages = 20;
 };
@@ -380,7 +387,14 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
           ++r.nonmanifold_faces;
           log("face (", face[0], ", ", face[1], ", ", face[2], ") is shared by ", tets, " tetrahedra");
         } else if (tets == 1) {
-          if (face_on_box(face)) {
+          bool closed_by_triangle = false;
+          if (options.boundary_triangles_close_faces && check_triangles &&
+              mesh.triangle_materials.size() == ntri)
+            for (std::size_t k = tets; k < n; ++k) {
+              const auto& ab = mesh.triangle_materials[g[k].index];
+              if (ab[0] == outside || ab[1] == outside) closed_by_triangle = true;
+            }
+          if (closed_by_triangle || face_on_box(face)) {
             ++r.boundary_faces;
             is_boundary = true;
           } else {

@@ -2,16 +2,18 @@
 // SPDX-License-Identifier: MIT
 //
 // Native readers for 3D label images (and scalar fields) in NRRD (.nrrd,
-// .nhdr), NIfTI-1 (.nii, .nii.gz) and INRIMAGE-4 (.inr, .inr.gz).
-// Header-only; needs zlib (-lz) for gzip-compressed data.
+// .nhdr), NIfTI-1 (.nii, .nii.gz), INRIMAGE-4 (.inr, .inr.gz), MetaImage
+// (.mha, .mhd + .raw/.zraw) and VTK legacy structured points (.vtk).
+// Header-only; needs zlib (-lz) for gzip/zlib-compressed data.
 //
 // Conventions (see doc/label_images.md):
 //  - `labels[i + dims[0] * (j + dims[1] * k)]` is voxel (i,j,k): x fastest,
 //    the file's own index order (no reordering, no flips).
 //  - voxel (i,j,k) is centred at origin + (i*spacing[0], j*spacing[1], k*spacing[2]).
 //  - spacing = length of the NRRD space directions (or "spacings"), NIfTI
-//    pixdim[1..3], INR VX/VY/VZ; origin = NRRD "space origin", NIfTI sform
-//    translation (or qform offset), INR 0 (or TX/TY/TZ when present).
+//    pixdim[1..3], INR VX/VY/VZ, MetaImage ElementSpacing, VTK SPACING;
+//    origin = NRRD "space origin", NIfTI sform translation (or qform
+//    offset), INR 0 (or TX/TY/TZ when present), MetaImage Offset, VTK ORIGIN.
 //  - rotations, axis flips and shears of the direction matrices are ignored;
 //    when a file has any, `warning` says so.
 
@@ -37,6 +39,8 @@
 #include <string>
 #include <system_error>
 #include <vector>
+
+#include <unistd.h>
 
 #include <CGAL/Lattice_cleaving_3/IO/Label_image.h>
 
@@ -210,7 +214,15 @@ inline std::vector<unsigned char> inflate_data(const unsigned char* src, std::si
   return out;
 }
 
-/// dims product with overflow and sanity checks; returns the byte count.
+/// Physical memory of the machine in bytes (sysconf), 0 if unknown.
+inline double physical_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES);
+  const long page = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? double(pages) * double(page) : 0.0;
+}
+
+/// dims product with overflow, sanity and physical-memory checks; returns
+/// the byte count.
 inline std::size_t checked_bytes(const std::string& path, const std::array<std::size_t, 3>& d, Voxel_kind t) {
   for (int a = 0; a < 3; ++a)
     if (d[std::size_t(a)] == 0) fail(path, "zero image dimension (dims must be positive)");
@@ -224,6 +236,18 @@ inline std::size_t checked_bytes(const std::string& path, const std::array<std::
     std::ostringstream s;
     s << "image too large for memory: " << d[0] << "x" << d[1] << "x" << d[2] << " = " << v
       << " voxels exceeds the limit of " << std::size_t(LC3_MAX_IMAGE_VOXELS) << " (LC3_MAX_IMAGE_VOXELS)";
+    fail(path, s.str());
+  }
+  // Refuse before allocating: the decoded voxels plus their 4-byte
+  // conversion (labels or floats) must fit in the machine's physical memory.
+  const double need = double(v) * double(voxel_bytes(t) + 4);
+  const double have = physical_memory_bytes();
+  if (have > 0 && need > have) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "image too large for memory: " << d[0] << "x" << d[1] << "x" << d[2] << " voxels of " << voxel_name(t)
+      << " need " << need / 1e9 << " GB (decoded data + labels), the machine has " << have / 1e9
+      << " GB of physical memory";
     fail(path, s.str());
   }
   return v * voxel_bytes(t);
@@ -342,6 +366,29 @@ inline std::vector<unsigned char> parse_ascii(const std::string& path, const uns
     const double v = std::strtod(c, &e);
     if (e == c) fail(path, "malformed ASCII voxel data");
     c = e;
+    // Out-of-range float-to-integer conversions are undefined behaviour.
+    if (t != Voxel_kind::F32 && t != Voxel_kind::F64) {
+      double lo = 0, hi = 0;
+      switch (t) {
+        case Voxel_kind::U8: hi = 255; break;
+        case Voxel_kind::I8: lo = -128; hi = 127; break;
+        case Voxel_kind::U16: hi = 65535; break;
+        case Voxel_kind::I16: lo = -32768; hi = 32767; break;
+        case Voxel_kind::U32: hi = 4294967295.0; break;
+        case Voxel_kind::I32: lo = -2147483648.0; hi = 2147483647.0; break;
+        case Voxel_kind::U64: hi = 18446744073709549568.0; break;
+        default: lo = -9223372036854775808.0; hi = 9223372036854774784.0; break;
+      }
+      if (!(v >= lo && v <= hi)) {
+        std::ostringstream s;
+        s << "ASCII voxel value " << v << " (value " << i << ") out of range for " << voxel_name(t);
+        fail(path, s.str());
+      }
+    } else if (t == Voxel_kind::F32 && std::isfinite(v) && std::abs(v) > double(std::numeric_limits<float>::max())) {
+      std::ostringstream s;
+      s << "ASCII voxel value " << v << " (value " << i << ") out of range for float";
+      fail(path, s.str());
+    }
     unsigned char* dst = out.data() + i * voxel_bytes(t);
     switch (t) {
       case Voxel_kind::U8: { std::uint8_t x = std::uint8_t(v); std::memcpy(dst, &x, 1); break; }
@@ -776,6 +823,338 @@ inline Raw_volume read_inr(const std::string& path, const std::vector<unsigned c
   return vol;
 }
 
+// ----------------------------------------------------------------- MetaImage
+inline bool metaimage_type(const std::string& t, Voxel_kind& k) {
+  if (t == "MET_UCHAR") k = Voxel_kind::U8;
+  else if (t == "MET_CHAR") k = Voxel_kind::I8;
+  else if (t == "MET_USHORT") k = Voxel_kind::U16;
+  else if (t == "MET_SHORT") k = Voxel_kind::I16;
+  else if (t == "MET_UINT") k = Voxel_kind::U32;
+  else if (t == "MET_INT") k = Voxel_kind::I32;
+  else if (t == "MET_ULONG_LONG") k = Voxel_kind::U64;
+  else if (t == "MET_LONG_LONG") k = Voxel_kind::I64;
+  else if (t == "MET_FLOAT") k = Voxel_kind::F32;
+  else if (t == "MET_DOUBLE") k = Voxel_kind::F64;
+  else return false;
+  return true;
+}
+
+inline bool metaimage_bool(const std::string& path, const std::string& key, const std::string& v) {
+  const std::string l = lower(v);
+  if (l == "true" || l == "1" || l == "yes") return true;
+  if (l == "false" || l == "0" || l == "no") return false;
+  fail(path, "malformed MetaImage field " + key + " = '" + v.substr(0, 40) + "' (expected True or False)");
+}
+
+/// MetaImage (ITK/VTK .mha with the data appended after the header, or .mhd
+/// pointing to a .raw/.zraw file): `Key = Value` lines up to ElementDataFile.
+inline Raw_volume read_metaimage(const std::string& path, const std::vector<unsigned char>& file) {
+  Raw_volume vol;
+  std::size_t pos = 0;
+  bool have_ndims = false, have_dims = false, have_type = false, binary = true, msb = false, compressed = false;
+  bool have_spacing = false;
+  long long header_size = 0;
+  std::size_t ndims = 0, channels = 1;
+  std::string data_file;
+  std::vector<double> spacing, element_size, offset;
+  int lines = 0;
+  while (pos < file.size()) {
+    std::size_t e = pos;
+    while (e < file.size() && file[e] != '\n') ++e;
+    std::string line(reinterpret_cast<const char*>(file.data()) + pos, e - pos);
+    pos = e < file.size() ? e + 1 : e;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    ++lines;
+    if (trim(line).empty()) continue;
+    const std::size_t eq = line.find('=');
+    if (eq == std::string::npos) {
+      if (lines == 1) fail(path, "not a MetaImage file (the first line is not 'Key = Value')");
+      fail(path, "malformed MetaImage header line '" + line.substr(0, 80) + "' (expected 'Key = Value')");
+    }
+    const std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
+    const std::string k = lower(key);
+    auto numbers = [&](std::vector<double>& out) {
+      out.clear();
+      for (const std::string& w : split_ws(value)) {
+        double x;
+        if (!parse_double(w, x) || !std::isfinite(x))
+          fail(path, "malformed MetaImage field " + key + " = '" + value.substr(0, 60) + "'");
+        out.push_back(x);
+      }
+    };
+    if (k == "objecttype") {
+      if (lower(value) != "image") fail(path, "MetaImage ObjectType is '" + value.substr(0, 40) + "', not Image");
+    } else if (k == "ndims") {
+      if (!parse_size(value, ndims)) fail(path, "malformed MetaImage field NDims = '" + value.substr(0, 40) + "'");
+      have_ndims = true;
+    } else if (k == "dimsize") {
+      std::vector<std::size_t> d;
+      for (const std::string& w : split_ws(value)) {
+        std::size_t x;
+        if (!parse_size(w, x)) fail(path, "malformed MetaImage field DimSize = '" + value.substr(0, 60) + "'");
+        d.push_back(x);
+      }
+      if (d.size() != 3)
+        fail(path, "bad dimension count: MetaImage DimSize lists " + std::to_string(d.size()) +
+                       " sizes, a 3D image needs 3");
+      for (int a = 0; a < 3; ++a) vol.dims[std::size_t(a)] = d[std::size_t(a)];
+      have_dims = true;
+    } else if (k == "elementtype") {
+      if (!metaimage_type(value, vol.type))
+        fail(path, "unsupported MetaImage ElementType '" + value.substr(0, 40) +
+                       "' (supported: MET_UCHAR, MET_CHAR, MET_USHORT, MET_SHORT, MET_UINT, MET_INT, "
+                       "MET_LONG_LONG, MET_ULONG_LONG, MET_FLOAT, MET_DOUBLE)");
+      have_type = true;
+    } else if (k == "elementnumberofchannels") {
+      if (!parse_size(value, channels)) fail(path, "malformed MetaImage ElementNumberOfChannels");
+    } else if (k == "elementspacing") {
+      numbers(spacing);
+      have_spacing = true;
+    } else if (k == "elementsize") {
+      numbers(element_size);
+    } else if (k == "offset" || k == "position" || k == "origin") {
+      numbers(offset);
+    } else if (k == "transformmatrix" || k == "rotation" || k == "orientation") {
+      std::vector<double> m;
+      numbers(m);
+      if (m.size() == 9) {
+        bool identity = true;
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c)
+            if (m[std::size_t(3 * r + c)] != (r == c ? 1.0 : 0.0)) identity = false;
+        if (!identity)
+          add_warning(vol.warning, "MetaImage TransformMatrix is not the identity: rotation/flips ignored, "
+                                   "voxel index order kept");
+      }
+    } else if (k == "binarydata") {
+      binary = metaimage_bool(path, key, value);
+    } else if (k == "binarydatabyteordermsb" || k == "elementbyteordermsb") {
+      msb = metaimage_bool(path, key, value);
+    } else if (k == "compresseddata") {
+      compressed = metaimage_bool(path, key, value);
+    } else if (k == "headersize") {
+      if (value == "-1") header_size = -1;
+      else {
+        std::size_t h;
+        if (!parse_size(value, h)) fail(path, "malformed MetaImage HeaderSize = '" + value.substr(0, 40) + "'");
+        header_size = (long long)std::min<std::size_t>(h, std::size_t(1) << 40);
+      }
+    } else if (k == "elementdatafile") {
+      data_file = value;
+      break;  // the data (LOCAL) starts on the next line
+    }
+    // Other fields (Comment, AnatomicalOrientation, CenterOfRotation, ...) are not needed.
+  }
+  if (data_file.empty()) fail(path, "MetaImage header has no ElementDataFile field (it must be the last field)");
+  if (!have_ndims) fail(path, "MetaImage header has no NDims field");
+  if (ndims != 3) fail(path, "bad dimension count: MetaImage NDims is " + std::to_string(ndims) + ", 3 required");
+  if (!have_dims) fail(path, "MetaImage header has no DimSize field");
+  if (!have_type) fail(path, "MetaImage header has no ElementType field");
+  if (channels != 1)
+    fail(path, "MetaImage ElementNumberOfChannels is " + std::to_string(channels) + " (vector images unsupported)");
+  const std::size_t nbytes = checked_bytes(path, vol.dims, vol.type);
+  const std::vector<double>& sp = have_spacing ? spacing : element_size;
+  if (!sp.empty()) {
+    if (sp.size() != 3) fail(path, "MetaImage ElementSpacing must list 3 values");
+    for (int a = 0; a < 3; ++a) {
+      const double x = sp[std::size_t(a)];
+      if (!(x != 0.0)) fail(path, "MetaImage voxel spacing is zero");
+      vol.spacing[std::size_t(a)] = std::abs(x);
+      if (x < 0) add_warning(vol.warning, "negative MetaImage ElementSpacing: absolute value used");
+    }
+  }
+  if (!offset.empty()) {
+    if (offset.size() != 3) fail(path, "MetaImage Offset must list 3 values");
+    for (int a = 0; a < 3; ++a) vol.origin[std::size_t(a)] = offset[std::size_t(a)];
+  }
+
+  std::vector<unsigned char> detached;
+  const unsigned char* p = file.data() + pos;
+  std::size_t avail = file.size() - pos;
+  std::string data_name = path;
+  if (lower(data_file) != "local") {
+    if (data_file.find('%') != std::string::npos || lower(data_file).compare(0, 4, "list") == 0 ||
+        split_ws(data_file).size() > 1)
+      fail(path, "MetaImage multi-file data (ElementDataFile LIST or a file pattern) is not supported");
+    data_name = (data_file[0] == '/') ? data_file : directory_of(path) + data_file;
+    detached = read_file(data_name);
+    p = detached.data();
+    avail = detached.size();
+    if (header_size == -1) {
+      if (compressed) fail(path, "MetaImage HeaderSize = -1 is not allowed with CompressedData");
+      if (avail < nbytes) {
+        std::ostringstream s;
+        s << "truncated data: expected " << nbytes << " bytes, got " << avail;
+        fail(data_name, s.str());
+      }
+      p += avail - nbytes;
+      avail = nbytes;
+    } else {
+      const std::size_t skip = std::min<std::size_t>(std::size_t(header_size), avail);
+      p += skip;
+      avail -= skip;
+    }
+  }
+  if (!binary) {
+    if (compressed) fail(path, "MetaImage CompressedData with BinaryData = False is not supported");
+    vol.bytes = parse_ascii(data_name, p, avail, nbytes / voxel_bytes(vol.type), vol.type);
+    return vol;
+  }
+  if (compressed) {
+    vol.bytes = inflate_data(p, avail, nbytes, data_name, true);
+  } else {
+    if (avail < nbytes) {
+      std::ostringstream s;
+      s << "truncated data: expected " << nbytes << " bytes, got " << avail;
+      fail(data_name, s.str());
+    }
+    vol.bytes.assign(p, p + nbytes);
+  }
+  if (msb == host_is_little_endian()) swap_bytes(vol.bytes, voxel_bytes(vol.type));
+  return vol;
+}
+
+// ----------------------------------------------------------------- VTK legacy
+inline bool vtk_type(const std::string& t0, Voxel_kind& k) {
+  const std::string t = lower(t0);
+  if (t == "unsigned_char" || t == "vtktypeuint8") k = Voxel_kind::U8;
+  else if (t == "char" || t == "signed_char" || t == "vtktypeint8") k = Voxel_kind::I8;
+  else if (t == "unsigned_short" || t == "vtktypeuint16") k = Voxel_kind::U16;
+  else if (t == "short" || t == "vtktypeint16") k = Voxel_kind::I16;
+  else if (t == "unsigned_int" || t == "vtktypeuint32") k = Voxel_kind::U32;
+  else if (t == "int" || t == "vtktypeint32") k = Voxel_kind::I32;
+  else if (t == "vtktypeuint64") k = Voxel_kind::U64;
+  else if (t == "vtktypeint64" || t == "vtkidtype") k = Voxel_kind::I64;
+  else if (t == "float" || t == "vtktypefloat32") k = Voxel_kind::F32;
+  else if (t == "double" || t == "vtktypefloat64") k = Voxel_kind::F64;
+  else return false;
+  return true;
+}
+
+/// VTK legacy file (.vtk) with DATASET STRUCTURED_POINTS and one scalar
+/// array of POINT_DATA, ASCII or BINARY (big-endian, as VTK writes it).
+inline Raw_volume read_vtk_legacy(const std::string& path, const std::vector<unsigned char>& file) {
+  Raw_volume vol;
+  std::size_t pos = 0;
+  auto next_line = [&](std::string& line) -> bool {
+    if (pos >= file.size()) return false;
+    std::size_t e = pos;
+    while (e < file.size() && file[e] != '\n') ++e;
+    line.assign(reinterpret_cast<const char*>(file.data()) + pos, e - pos);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    pos = e < file.size() ? e + 1 : e;
+    return true;
+  };
+  std::string line;
+  if (!next_line(line) || lower(line).compare(0, 14, "# vtk datafile") != 0)
+    fail(path, "not a VTK legacy file (missing '# vtk DataFile Version' line)");
+  if (!next_line(line)) fail(path, "truncated VTK header (no title line)");
+  if (!next_line(line)) fail(path, "truncated VTK header (no ASCII/BINARY line)");
+  const std::string mode = lower(trim(line));
+  if (mode != "ascii" && mode != "binary")
+    fail(path, "malformed VTK header: third line is '" + line.substr(0, 40) + "', expected ASCII or BINARY");
+  const bool binary = mode == "binary";
+  bool have_dataset = false, have_dims = false, have_scalars = false;
+  std::size_t point_data = 0;
+  bool have_point_data = false;
+  std::vector<std::size_t> dims;
+  while (next_line(line)) {
+    const std::vector<std::string> w = split_ws(line);
+    if (w.empty()) continue;
+    const std::string key = lower(w[0]);
+    auto three_numbers = [&](std::array<double, 3>& out) {
+      double x[3];
+      if (w.size() != 4 || !parse_double(w[1], x[0]) || !parse_double(w[2], x[1]) || !parse_double(w[3], x[2]) ||
+          !std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+        fail(path, "malformed VTK " + w[0] + " line '" + line.substr(0, 60) + "' (expected 3 numbers)");
+      for (int a = 0; a < 3; ++a) out[std::size_t(a)] = x[a];
+    };
+    if (key == "dataset") {
+      if (w.size() < 2 || lower(w[1]) != "structured_points")
+        fail(path, "unsupported VTK dataset '" + (w.size() > 1 ? w[1] : std::string()) +
+                       "' (only STRUCTURED_POINTS images are read)");
+      have_dataset = true;
+    } else if (key == "dimensions") {
+      dims.clear();
+      for (std::size_t i = 1; i < w.size(); ++i) {
+        std::size_t x;
+        if (!parse_size(w[i], x)) fail(path, "malformed VTK DIMENSIONS line '" + line.substr(0, 60) + "'");
+        dims.push_back(x);
+      }
+      if (dims.size() != 3) fail(path, "malformed VTK DIMENSIONS line (expected 3 sizes)");
+      have_dims = true;
+    } else if (key == "spacing" || key == "aspect_ratio") {
+      three_numbers(vol.spacing);
+    } else if (key == "origin") {
+      three_numbers(vol.origin);
+    } else if (key == "point_data") {
+      if (w.size() != 2 || !parse_size(w[1], point_data))
+        fail(path, "malformed VTK POINT_DATA line '" + line.substr(0, 60) + "'");
+      have_point_data = true;
+    } else if (key == "cell_data") {
+      if (!have_point_data)
+        fail(path, "VTK CELL_DATA is not supported (the image values must be POINT_DATA, one per voxel)");
+      break;  // cell data after the point data: not needed
+    } else if (key == "scalars") {
+      if (!have_point_data) fail(path, "VTK SCALARS before POINT_DATA");
+      if (w.size() < 3) fail(path, "malformed VTK SCALARS line '" + line.substr(0, 60) + "'");
+      if (!vtk_type(w[2], vol.type))
+        fail(path, "unsupported VTK scalar type '" + w[2].substr(0, 40) +
+                       "' (supported: unsigned_char, char, unsigned_short, short, unsigned_int, int, float, "
+                       "double, vtktype(u)int8/16/32/64)");
+      std::size_t comps = 1;
+      if (w.size() >= 4 && (!parse_size(w[3], comps) || comps != 1))
+        fail(path, "VTK SCALARS with " + w[3].substr(0, 20) + " components (only 1 is supported)");
+      have_scalars = true;
+      // Optional LOOKUP_TABLE line, then the data.
+      const std::size_t save = pos;
+      std::string next;
+      if (next_line(next)) {
+        const std::vector<std::string> nw = split_ws(next);
+        if (nw.empty() || lower(nw[0]) != "lookup_table") pos = save;
+      }
+      break;
+    } else if (key == "color_scalars" || key == "vectors" || key == "normals" || key == "tensors" ||
+               key == "field" || key == "texture_coordinates") {
+      fail(path, "unsupported VTK attribute '" + w[0] + "' (the image must be one SCALARS array)");
+    } else {
+      fail(path, "unknown VTK keyword '" + w[0].substr(0, 40) + "'");
+    }
+  }
+  if (!have_dataset) fail(path, "VTK file has no DATASET STRUCTURED_POINTS line");
+  if (!have_dims) fail(path, "VTK file has no DIMENSIONS line");
+  if (!have_scalars) fail(path, "VTK file has no SCALARS point data");
+  for (int a = 0; a < 3; ++a) vol.dims[std::size_t(a)] = dims[std::size_t(a)];
+  const std::size_t nbytes = checked_bytes(path, vol.dims, vol.type);
+  const std::size_t n = nbytes / voxel_bytes(vol.type);
+  if (point_data != n) {
+    std::ostringstream s;
+    s << "VTK POINT_DATA is " << point_data << " but DIMENSIONS " << dims[0] << " " << dims[1] << " " << dims[2]
+      << " need " << n << " values";
+    fail(path, s.str());
+  }
+  for (int a = 0; a < 3; ++a) {
+    const double x = vol.spacing[std::size_t(a)];
+    if (!(x != 0.0)) fail(path, "VTK voxel spacing is zero");
+    if (x < 0) add_warning(vol.warning, "negative VTK SPACING: absolute value used");
+    vol.spacing[std::size_t(a)] = std::abs(x);
+  }
+  const unsigned char* p = file.data() + pos;
+  const std::size_t avail = file.size() - pos;
+  if (!binary) {
+    vol.bytes = parse_ascii(path, p, avail, n, vol.type);
+    return vol;
+  }
+  if (avail < nbytes) {
+    std::ostringstream s;
+    s << "truncated data: expected " << nbytes << " bytes, got " << avail;
+    fail(path, s.str());
+  }
+  vol.bytes.assign(p, p + nbytes);
+  if (host_is_little_endian()) swap_bytes(vol.bytes, voxel_bytes(vol.type));
+  return vol;
+}
+
 // ----------------------------------------------------------------- dispatch
 inline Raw_volume read_raw_volume(const std::string& path) {
   const std::vector<unsigned char> file = read_file(path);
@@ -783,8 +1162,19 @@ inline Raw_volume read_raw_volume(const std::string& path) {
   if (ends_with(name, ".nrrd") || ends_with(name, ".nhdr")) return read_nrrd(path, file);
   if (ends_with(name, ".nii") || ends_with(name, ".nii.gz")) return read_nifti(path, file);
   if (ends_with(name, ".inr") || ends_with(name, ".inr.gz")) return read_inr(path, file);
+  if (ends_with(name, ".mha") || ends_with(name, ".mhd")) return read_metaimage(path, file);
+  if (ends_with(name, ".vtk")) return read_vtk_legacy(path, file);
   // Unknown extension: sniff the content.
   if (file.size() >= 4 && std::memcmp(file.data(), "NRRD", 4) == 0) return read_nrrd(path, file);
+  if (file.size() >= 14 && lower(std::string(reinterpret_cast<const char*>(file.data()), 14)) == "# vtk datafile")
+    return read_vtk_legacy(path, file);
+  {
+    const std::string start(reinterpret_cast<const char*>(file.data()), std::min<std::size_t>(file.size(), 64));
+    const std::string first = lower(trim(start.substr(0, start.find('='))));
+    if (start.find('=') != std::string::npos &&
+        (first == "objecttype" || first == "ndims" || first == "comment" || first == "objectsubtype"))
+      return read_metaimage(path, file);
+  }
   std::vector<unsigned char> head;
   const std::vector<unsigned char>* h = &file;
   if (is_gzip(file.data(), file.size())) {
@@ -798,7 +1188,8 @@ inline Raw_volume read_raw_volume(const std::string& path) {
   if (h->size() >= 12 && std::memcmp(h->data(), "#INRIMAGE-4#", 12) == 0) return read_inr(path, file);
   if (h->size() >= 348 && std::memcmp(h->data() + 344, "n+1", 3) == 0) return read_nifti(path, file);
   fail(path,
-       "unknown image format (supported: NRRD .nrrd/.nhdr, NIfTI-1 .nii/.nii.gz, INRIMAGE-4 .inr/.inr.gz; "
+       "unknown image format (supported: NRRD .nrrd/.nhdr, NIfTI-1 .nii/.nii.gz, INRIMAGE-4 .inr/.inr.gz, "
+       "MetaImage .mha/.mhd, VTK legacy structured points .vtk; "
        "other formats can be read with CGAL::Image_3 and converted with label_image_from_Image_3)");
 }
 
@@ -830,7 +1221,9 @@ inline double value_at(const Raw_volume& v, std::size_t i) {
 
 /// Reads a 3D label image. Formats: NRRD (.nrrd attached / .nhdr detached
 /// header; raw, gzip or ascii encoding; little or big endian), NIfTI-1
-/// (.nii, .nii.gz), INRIMAGE-4 (.inr, .inr.gz). Voxel types: 8/16/32-bit
+/// (.nii, .nii.gz), INRIMAGE-4 (.inr, .inr.gz), MetaImage (.mha, .mhd;
+/// raw or zlib, either byte order, binary or ASCII), VTK legacy
+/// STRUCTURED_POINTS (.vtk; ASCII or big-endian BINARY). Voxel types: 8/16/32-bit
 /// signed or unsigned integers (64-bit if the values fit in int32), and
 /// float/double only when every value is an integer. Throws
 /// std::runtime_error naming the file and the problem.

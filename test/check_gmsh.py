@@ -1,0 +1,80 @@
+#!/usr/bin/python3
+# Gmsh itself opens the .msh (4.1) and .mesh (medit) files that cleave3
+# writes: `gmsh -check FILE` passes without errors, and `gmsh FILE -0 -o
+# OUT.msh` re-exports a mesh with the same numbers of nodes, tetrahedra and
+# triangles (read back with meshio, or counted in the file).
+#
+# Optional: skipped (exit 77) when gmsh is not installed. The Debian package
+# `gmsh` pulls in OpenCASCADE (~40 MB download, ~150 MB installed), so
+# scripts/install_dependencies.sh installs it only with --with-gmsh.
+#
+# Usage: check_gmsh.py CLEAVE3 INPUT WORK_DIR
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+gmsh = shutil.which("gmsh")
+if gmsh is None:
+    print("SKIP: gmsh is not installed (optional; Debian package gmsh, "
+          "or scripts/install_dependencies.sh --with-gmsh)")
+    sys.exit(77)
+
+cleave3, source, work = sys.argv[1:4]
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+failures = []
+
+
+def counts_msh41(path):
+    """(nodes, tetrahedra, triangles) of an ASCII MSH 4.1 file, by its own headers."""
+    nodes = tets = tris = 0
+    with open(path) as f:
+        lines = iter(f)
+        for line in lines:
+            if line.startswith("$Nodes"):
+                nodes = int(next(lines).split()[1])
+            elif line.startswith("$Elements"):
+                blocks = int(next(lines).split()[0])
+                for _ in range(blocks):
+                    dim, tag, etype, n = (int(v) for v in next(lines).split())
+                    if etype == 4:
+                        tets += n
+                    elif etype == 2:
+                        tris += n
+                    for _ in range(n):
+                        next(lines)
+    return nodes, tets, tris
+
+
+base = os.path.join(work, "g")
+r = subprocess.run([cleave3, source, "-o", base + ".msh", "-o", base + ".mesh", "--cell-size", "2", "--quiet"],
+                   capture_output=True, text=True)
+if r.returncode != 0:
+    print("FAIL: cleave3:", r.stderr)
+    sys.exit(1)
+want = counts_msh41(base + ".msh")
+for ext in (".msh", ".mesh"):
+    src = base + ext
+    c = subprocess.run([gmsh, "-check", src], capture_output=True, text=True, timeout=120)
+    log = c.stdout + c.stderr
+    if c.returncode != 0 or re.search(r"^Error", log, re.M):
+        failures.append(f"gmsh -check {src}: exit {c.returncode}\n{log[-2000:]}")
+    m = re.search(r"(\d+) nodes", log)
+    if not m or int(m.group(1)) != want[0]:
+        failures.append(f"gmsh -check {src}: node count {m.group(1) if m else '?'} != {want[0]}")
+    out = os.path.join(work, "reexport" + ext.replace(".", "_") + ".msh")
+    e = subprocess.run([gmsh, src, "-0", "-o", out, "-format", "msh41"], capture_output=True, text=True, timeout=120)
+    log = e.stdout + e.stderr
+    if e.returncode != 0 or re.search(r"^Error", log, re.M) or not os.path.exists(out):
+        failures.append(f"gmsh {src} -0: exit {e.returncode}\n{log[-2000:]}")
+        continue
+    got = counts_msh41(out)
+    if got != want:
+        failures.append(f"gmsh re-export of {src}: (nodes, tets, triangles) = {got}, expected {want}")
+
+if failures:
+    print("FAIL:\n  " + "\n  ".join(failures))
+    sys.exit(1)
+print(f"gmsh ({gmsh}) opened {base}.msh and {base}.mesh: {want[0]} nodes, {want[1]} tetrahedra, {want[2]} triangles")

@@ -1,0 +1,760 @@
+// Copyright (c) 2026 Lattice Cleaving 3 contributors.
+// SPDX-License-Identifier: MIT
+//
+// MetaImage and VTK legacy readers, the physical-memory guard,
+// CGAL::Indicator_volumes_cleaving_domain_3, strip_materials() and the
+// VTU / Gmsh / TetGen / OFF-surface writers.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/write_VTU.h>
+#include <CGAL/IO/write_cleaved_mesh_3.h>
+#include <CGAL/IO/write_gmsh.h>
+#include <CGAL/IO/write_surfaces.h>
+#include <CGAL/IO/write_tetgen.h>
+#include <CGAL/Cleaving_criteria_3.h>
+#include <CGAL/Indicator_volumes_cleaving_domain_3.h>
+#include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
+#include <CGAL/Lattice_cleaving_3/check_mesh.h>
+#include <CGAL/Lattice_cleaving_3/reference_meshes.h>
+#include <CGAL/Lattice_cleaving_3/strip_materials.h>
+#include <CGAL/make_cleaved_mesh_3.h>
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <sys/stat.h>
+#include <type_traits>
+#include <unistd.h>
+#include <vector>
+
+#ifndef LC3_SHARED_DATA_DIR
+#define LC3_SHARED_DATA_DIR "../shared/data"
+#endif
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Mesh = CGAL::Cleaved_mesh_3<K>;
+using Indicator_domain = CGAL::Indicator_volumes_cleaving_domain_3<K>;
+namespace LC = CGAL::Lattice_cleaving_3;
+
+namespace {
+
+struct Temp_dir {
+  std::string path;
+  Temp_dir() {
+    char buf[] = "/tmp/lc3_test_io_XXXXXX";
+    const char* d = ::mkdtemp(buf);
+    path = d ? d : "/tmp";
+  }
+  ~Temp_dir() { std::system(("rm -rf '" + path + "'").c_str()); }
+  std::string file(const std::string& name) const { return path + "/" + name; }
+};
+Temp_dir& tmp() {
+  static Temp_dir t;
+  return t;
+}
+
+bool exists(const std::string& p) {
+  struct stat st;
+  return ::stat(p.c_str(), &st) == 0;
+}
+
+void spit(const std::string& p, const std::vector<unsigned char>& b) {
+  std::ofstream out(p, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
+}
+void append(std::vector<unsigned char>& b, const std::string& s) { b.insert(b.end(), s.begin(), s.end()); }
+std::vector<unsigned char> bytes_of(const std::string& s) { return std::vector<unsigned char>(s.begin(), s.end()); }
+
+std::vector<unsigned char> zlib_compress(const std::vector<unsigned char>& in) {
+  uLongf n = compressBound(uLong(in.size()));
+  std::vector<unsigned char> out(n);
+  compress2(out.data(), &n, in.data(), uLong(in.size()), 6);
+  out.resize(n);
+  return out;
+}
+
+template <class T>
+std::vector<unsigned char> to_bytes(const std::vector<T>& v, bool big_endian) {
+  std::vector<unsigned char> b(v.size() * sizeof(T));
+  std::memcpy(b.data(), v.data(), b.size());
+  if (big_endian)
+    for (std::size_t i = 0; i < b.size(); i += sizeof(T))
+      std::reverse(b.begin() + long(i), b.begin() + long(i + sizeof(T)));
+  return b;
+}
+
+const std::array<std::size_t, 3> dims{{5, 4, 3}};
+// Values that use the type's range: negative for signed types, > 2^15 for 32-bit.
+template <class T>
+std::vector<T> volume() {
+  std::vector<T> v;
+  for (std::size_t k = 0; k < dims[2]; ++k)
+    for (std::size_t j = 0; j < dims[1]; ++j)
+      for (std::size_t i = 0; i < dims[0]; ++i) {
+        long long x = (long long)((i * 7 + j * 3 + k * 11) % 13);
+        if (std::is_signed<T>::value) x -= 6;
+        if (sizeof(T) >= 4 && std::is_integral<T>::value) x *= 100003;
+        else if (sizeof(T) == 2) x *= 1001;
+        v.push_back(T(x));
+      }
+  return v;
+}
+
+std::string mha_header(const std::string& type, bool msb, bool compressed, const std::string& data_file,
+                       const std::string& extra = "") {
+  std::ostringstream s;
+  s << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = " << (msb ? "True" : "False")
+    << "\nCompressedData = " << (compressed ? "True" : "False")
+    << "\nTransformMatrix = 1 0 0 0 1 0 0 0 1\nOffset = 1.5 -2 3.25\nCenterOfRotation = 0 0 0\n"
+       "AnatomicalOrientation = RAI\nElementSpacing = 0.5 2 1.25\nDimSize = "
+    << dims[0] << " " << dims[1] << " " << dims[2] << "\n" << extra << "ElementType = " << type
+    << "\nElementDataFile = " << data_file << "\n";
+  return s.str();
+}
+
+template <class T>
+void expect_volume(const LC::Label_image& img, const std::string& what) {
+  const std::vector<T> v = volume<T>();
+  ASSERT_EQ(img.dims, dims) << what;
+  EXPECT_DOUBLE_EQ(img.spacing[0], 0.5) << what;
+  EXPECT_DOUBLE_EQ(img.spacing[1], 2.0) << what;
+  EXPECT_DOUBLE_EQ(img.spacing[2], 1.25) << what;
+  EXPECT_DOUBLE_EQ(img.origin[0], 1.5) << what;
+  EXPECT_DOUBLE_EQ(img.origin[1], -2.0) << what;
+  EXPECT_DOUBLE_EQ(img.origin[2], 3.25) << what;
+  ASSERT_EQ(img.labels.size(), v.size()) << what;
+  for (std::size_t i = 0; i < v.size(); ++i) ASSERT_EQ(img.labels[i], std::int32_t(v[i])) << what << " voxel " << i;
+}
+
+template <class T>
+void metaimage_roundtrip(const std::string& type) {
+  const std::vector<T> v = volume<T>();
+  for (int variant = 0; variant < 6; ++variant) {
+    const bool msb = variant % 2 == 1;
+    const bool compressed = variant >= 2 && variant < 4;
+    const bool detached = variant >= 4;
+    const std::vector<unsigned char> raw = to_bytes(v, msb);
+    const std::vector<unsigned char> data = compressed ? zlib_compress(raw) : raw;
+    const std::string name = tmp().file("mi_" + type + std::to_string(variant));
+    std::string path;
+    if (!detached) {
+      std::vector<unsigned char> file = bytes_of(mha_header(type, msb, compressed, "LOCAL"));
+      file.insert(file.end(), data.begin(), data.end());
+      path = name + ".mha";
+      spit(path, file);
+    } else {
+      // .mhd + .raw, and .mhd + .zraw with CompressedDataSize
+      const bool z = variant == 5;
+      const std::vector<unsigned char> payload = z ? zlib_compress(raw) : raw;
+      const std::string extra = z ? "CompressedDataSize = " + std::to_string(payload.size()) + "\n" : "";
+      spit(name + (z ? ".zraw" : ".raw"), payload);
+      const std::string base = name.substr(name.find_last_of('/') + 1);
+      spit(name + ".mhd", bytes_of(mha_header(type, msb, z, base + (z ? ".zraw" : ".raw"), extra)));
+      path = name + ".mhd";
+    }
+    expect_volume<T>(LC::read_label_image(path), type + " variant " + std::to_string(variant));
+  }
+}
+
+template <class T>
+void vtk_roundtrip(const std::string& type) {
+  const std::vector<T> v = volume<T>();
+  for (int binary = 0; binary < 2; ++binary) {
+    std::ostringstream h;
+    h << "# vtk DataFile Version 3.0\nwritten by test_io_formats\n" << (binary ? "BINARY" : "ASCII")
+      << "\nDATASET STRUCTURED_POINTS\nDIMENSIONS " << dims[0] << " " << dims[1] << " " << dims[2]
+      << "\nSPACING 0.5 2 1.25\nORIGIN 1.5 -2 3.25\nPOINT_DATA " << v.size() << "\nSCALARS labels " << type
+      << " 1\nLOOKUP_TABLE default\n";
+    std::vector<unsigned char> file = bytes_of(h.str());
+    if (binary) {
+      const auto b = to_bytes(v, true);
+      file.insert(file.end(), b.begin(), b.end());
+    } else {
+      std::ostringstream d;
+      for (std::size_t i = 0; i < v.size(); ++i) d << (long long)v[i] << (i % 9 == 8 ? "\n" : " ");
+      append(file, d.str());
+    }
+    const std::string path = tmp().file("vtk_" + type + std::to_string(binary) + ".vtk");
+    spit(path, file);
+    expect_volume<T>(LC::read_label_image(path), "vtk " + type + (binary ? " binary" : " ascii"));
+  }
+}
+
+std::string error_of(const std::string& path) {
+  try {
+    LC::read_label_image(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+// ------------------------------------------------------------------ readers
+
+TEST(ReadMetaImage, AllIntegerTypesByteOrdersCompressionAndDetachedData) {
+  metaimage_roundtrip<std::uint8_t>("MET_UCHAR");
+  metaimage_roundtrip<std::int8_t>("MET_CHAR");
+  metaimage_roundtrip<std::uint16_t>("MET_USHORT");
+  metaimage_roundtrip<std::int16_t>("MET_SHORT");
+  metaimage_roundtrip<std::uint32_t>("MET_UINT");
+  metaimage_roundtrip<std::int32_t>("MET_INT");
+  metaimage_roundtrip<float>("MET_FLOAT");
+  metaimage_roundtrip<double>("MET_DOUBLE");
+}
+
+TEST(ReadMetaImage, ScalarFieldsAndAsciiData) {
+  // Non-integer floats: a scalar image, not a label image.
+  std::vector<float> f;
+  for (std::size_t i = 0; i < dims[0] * dims[1] * dims[2]; ++i) f.push_back(0.25f * float(i) - 3.f);
+  std::vector<unsigned char> file = bytes_of(mha_header("MET_FLOAT", true, false, "LOCAL"));
+  const auto b = to_bytes(f, true);
+  file.insert(file.end(), b.begin(), b.end());
+  spit(tmp().file("field.mha"), file);
+  const LC::Scalar_image s = LC::read_scalar_image(tmp().file("field.mha"));
+  ASSERT_EQ(s.values.size(), f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) EXPECT_EQ(s.values[i], f[i]);
+  EXPECT_EQ(s.voxel_type, "float");
+  EXPECT_NE(error_of(tmp().file("field.mha")).find("non-integer"), std::string::npos);
+
+  // BinaryData = False: values as text after the header.
+  std::string text = mha_header("MET_SHORT", false, false, "LOCAL");
+  text.replace(text.find("BinaryData = True"), 17, "BinaryData = False");
+  for (short x : volume<short>()) text += std::to_string(x) + " ";
+  spit(tmp().file("ascii.mha"), bytes_of(text));
+  expect_volume<short>(LC::read_label_image(tmp().file("ascii.mha")), "ascii mha");
+
+  // HeaderSize = -1: the data are the last bytes of the .raw file.
+  std::vector<unsigned char> raw(17, 0xAB);
+  const auto vb = to_bytes(volume<std::uint8_t>(), false);
+  raw.insert(raw.end(), vb.begin(), vb.end());
+  spit(tmp().file("skip.raw"), raw);
+  spit(tmp().file("skip.mhd"), bytes_of(mha_header("MET_UCHAR", false, false, "skip.raw", "HeaderSize = -1\n")));
+  expect_volume<std::uint8_t>(LC::read_label_image(tmp().file("skip.mhd")), "HeaderSize -1");
+}
+
+TEST(ReadMetaImage, TransformMatrixWarning) {
+  std::string h = mha_header("MET_UCHAR", false, false, "LOCAL");
+  h.replace(h.find("TransformMatrix = 1 0 0 0 1 0 0 0 1"), 35, "TransformMatrix = 0 1 0 1 0 0 0 0 1");
+  std::vector<unsigned char> file = bytes_of(h);
+  const auto b = to_bytes(volume<std::uint8_t>(), false);
+  file.insert(file.end(), b.begin(), b.end());
+  spit(tmp().file("rot.mha"), file);
+  const auto img = LC::read_label_image(tmp().file("rot.mha"));
+  EXPECT_NE(img.warning.find("TransformMatrix"), std::string::npos) << img.warning;
+}
+
+TEST(ReadMetaImage, Errors) {
+  const auto good = to_bytes(volume<std::uint16_t>(), false);
+  auto mha = [&](const std::string& header, const std::vector<unsigned char>& data) {
+    static int n = 0;
+    const std::string p = tmp().file("bad" + std::to_string(n++) + ".mha");
+    std::vector<unsigned char> f = bytes_of(header);
+    f.insert(f.end(), data.begin(), data.end());
+    spit(p, f);
+    return error_of(p);
+  };
+  const std::string h = mha_header("MET_USHORT", false, false, "LOCAL");
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string s = h;
+    const std::size_t at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    s.replace(at, from.size(), to);
+    return s;
+  };
+  EXPECT_NE(mha(h, {good.begin(), good.begin() + 7}).find("truncated data: expected 120 bytes, got 7"), std::string::npos);
+  EXPECT_NE(mha(with("MET_USHORT", "MET_LONG"), good).find("unsupported MetaImage ElementType 'MET_LONG'"), std::string::npos);
+  EXPECT_NE(mha(with("NDims = 3", "NDims = 2"), good).find("bad dimension count"), std::string::npos);
+  EXPECT_NE(mha(with("DimSize = 5 4 3", "DimSize = 5 4"), good).find("bad dimension count"), std::string::npos);
+  EXPECT_NE(mha(with("DimSize = 5 4 3", "DimSize = 5 0 3"), good).find("zero image dimension"), std::string::npos);
+  EXPECT_NE(mha(with("DimSize = 5 4 3", "DimSize = 5 x 3"), good).find("malformed MetaImage field DimSize"), std::string::npos);
+  EXPECT_NE(mha(with("ElementSpacing = 0.5 2 1.25", "ElementSpacing = 0.5 0 1.25"), good).find("spacing is zero"), std::string::npos);
+  EXPECT_NE(mha(with("ObjectType = Image", "ObjectType = Mesh"), good).find("ObjectType"), std::string::npos);
+  EXPECT_NE(mha(with("ElementDataFile = LOCAL", "ElementDataFile = LIST"), good).find("multi-file"), std::string::npos);
+  EXPECT_NE(mha(with("ElementDataFile = LOCAL", "ElementDataFile = nothere.raw"), good).find("no such file"), std::string::npos);
+  EXPECT_NE(mha(with("ElementDataFile = LOCAL\n", ""), {}).find("no ElementDataFile"), std::string::npos);
+  EXPECT_NE(mha(with("ElementDataFile = LOCAL\n", ""), good).find("malformed MetaImage header line"), std::string::npos);
+  EXPECT_NE(mha(with("BinaryDataByteOrderMSB = False", "BinaryDataByteOrderMSB = maybe"), good).find("expected True or False"),
+            std::string::npos);
+  EXPECT_NE(mha(with("DimSize = 5 4 3", "DimSize = 4000 4000 4000"), good).find("too large for memory"), std::string::npos);
+  EXPECT_NE(mha(with("ElementType = MET_USHORT", "ElementNumberOfChannels = 3\nElementType = MET_USHORT"), good)
+                .find("vector images"),
+            std::string::npos);
+  // Corrupt and truncated zlib data.
+  const std::string hz = with("CompressedData = False", "CompressedData = True");
+  auto z = zlib_compress(good);
+  auto corrupt = z;
+  for (std::size_t i = 2; i < corrupt.size() && i < 12; ++i) corrupt[i] ^= 0x5a;
+  EXPECT_NE(mha(hz, corrupt).find("corrupt gzip data"), std::string::npos) << mha(hz, corrupt);
+  EXPECT_NE(mha(hz, {z.begin(), z.begin() + long(z.size() / 2)}).find("truncated"), std::string::npos);
+  // ASCII values out of the type's range.
+  std::string ascii = with("BinaryData = True", "BinaryData = False");
+  std::string values;
+  for (int i = 0; i < 60; ++i) values += (i == 59 ? "70000 " : "1 ");
+  EXPECT_NE(mha(ascii, bytes_of(values)).find("out of range for uint16"), std::string::npos);
+}
+
+TEST(ReadVTK, AllTypesAsciiAndBinary) {
+  vtk_roundtrip<std::uint8_t>("unsigned_char");
+  vtk_roundtrip<std::int8_t>("char");
+  vtk_roundtrip<std::uint16_t>("unsigned_short");
+  vtk_roundtrip<std::int16_t>("short");
+  vtk_roundtrip<std::uint32_t>("unsigned_int");
+  vtk_roundtrip<std::int32_t>("int");
+  vtk_roundtrip<std::int32_t>("vtktypeint32");
+  vtk_roundtrip<float>("float");
+  vtk_roundtrip<double>("double");
+}
+
+TEST(ReadVTK, Errors) {
+  auto vtk = [&](const std::string& text, const std::vector<unsigned char>& data = {}) {
+    static int n = 0;
+    const std::string p = tmp().file("bad" + std::to_string(n++) + ".vtk");
+    std::vector<unsigned char> f = bytes_of(text);
+    f.insert(f.end(), data.begin(), data.end());
+    spit(p, f);
+    return error_of(p);
+  };
+  const std::string head = "# vtk DataFile Version 3.0\nt\nBINARY\nDATASET STRUCTURED_POINTS\n";
+  const std::string body = "DIMENSIONS 5 4 3\nSPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA 60\nSCALARS s unsigned_char 1\nLOOKUP_TABLE default\n";
+  const auto data = to_bytes(volume<std::uint8_t>(), true);
+  EXPECT_EQ(vtk(head + body, data), "(no error)");
+  EXPECT_NE(vtk(head + body, {data.begin(), data.begin() + 10}).find("truncated data: expected 60 bytes, got 10"),
+            std::string::npos);
+  EXPECT_NE(vtk("# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n").find("only STRUCTURED_POINTS"),
+            std::string::npos);
+  EXPECT_NE(vtk("hello\n").find("not a VTK legacy file"), std::string::npos);
+  EXPECT_NE(vtk("# vtk DataFile Version 3.0\nt\nXML\n").find("expected ASCII or BINARY"), std::string::npos);
+  std::string b2 = body;
+  b2.replace(b2.find("POINT_DATA 60"), 13, "POINT_DATA 61");
+  EXPECT_NE(vtk(head + b2, data).find("POINT_DATA is 61 but DIMENSIONS 5 4 3 need 60"), std::string::npos);
+  b2 = body;
+  b2.replace(b2.find("unsigned_char 1"), 15, "unsigned_char 3");
+  EXPECT_NE(vtk(head + b2, data).find("components"), std::string::npos);
+  b2 = body;
+  b2.replace(b2.find("unsigned_char"), 13, "bit");
+  EXPECT_NE(vtk(head + b2, data).find("unsupported VTK scalar type 'bit'"), std::string::npos);
+  EXPECT_NE(vtk(head + "DIMENSIONS 5 4 3\nCELL_DATA 24\n").find("CELL_DATA is not supported"), std::string::npos);
+  EXPECT_NE(vtk(head + "DIMENSIONS 5 4\n").find("DIMENSIONS"), std::string::npos);
+  EXPECT_NE(vtk(head + "DIMENSIONS 5 4 3\nSPACING 1 0 1\nPOINT_DATA 60\nSCALARS s char\n", data).find("spacing is zero"),
+            std::string::npos);
+  EXPECT_NE(vtk(head + "DIMENSIONS 5 4 3\nPOINT_DATA 60\nCOLOR_SCALARS c 3\n").find("unsupported VTK attribute"),
+            std::string::npos);
+  EXPECT_NE(vtk(head + "DIMENSIONS 5 4 3\nPOINT_DATA 60\n").find("no SCALARS"), std::string::npos);
+  EXPECT_NE(vtk(head + "DIMENSIONS 5 4 3\nFROBNICATE 2\n").find("unknown VTK keyword 'FROBNICATE'"), std::string::npos);
+}
+
+TEST(ReadImage, FormatSniffedWithoutExtension) {
+  // MetaImage and VTK content under a neutral name.
+  std::vector<unsigned char> mha = bytes_of(mha_header("MET_UCHAR", false, false, "LOCAL"));
+  const auto b = to_bytes(volume<std::uint8_t>(), false);
+  mha.insert(mha.end(), b.begin(), b.end());
+  spit(tmp().file("noext_mha.img3d"), mha);
+  expect_volume<std::uint8_t>(LC::read_label_image(tmp().file("noext_mha.img3d")), "sniffed mha");
+  std::vector<unsigned char> vtk = bytes_of(
+      "# vtk DataFile Version 2.0\nx\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 5 4 3\nSPACING 0.5 2 1.25\n"
+      "ORIGIN 1.5 -2 3.25\nPOINT_DATA 60\nSCALARS s unsigned_char\nLOOKUP_TABLE default\n");
+  vtk.insert(vtk.end(), b.begin(), b.end());
+  spit(tmp().file("noext_vtk.img3d"), vtk);
+  expect_volume<std::uint8_t>(LC::read_label_image(tmp().file("noext_vtk.img3d")), "sniffed vtk");
+}
+
+TEST(ReadImage, RefusesImagesLargerThanPhysicalMemory) {
+  const double mem = LC::internal::image_io::physical_memory_bytes();
+  ASSERT_GT(mem, 0.0);
+  // The largest cube below LC3_MAX_IMAGE_VOXELS, of doubles: ~25.8 GB of
+  // decoded data + labels. Nothing is allocated either way (the file is tiny).
+  const std::size_t n = 1290;
+  const double need = double(n) * n * n * 12;
+  std::string h = "NRRD0004\ntype: double\ndimension: 3\nsizes: 1290 1290 1290\nendian: little\nencoding: raw\n\n";
+  spit(tmp().file("huge.nrrd"), bytes_of(h + std::string(64, '\0')));
+  const std::string e = error_of(tmp().file("huge.nrrd"));
+  if (need > mem)
+    EXPECT_NE(e.find("too large for memory: 1290x1290x1290 voxels of double need"), std::string::npos) << e;
+  else
+    EXPECT_NE(e.find("truncated"), std::string::npos) << e;
+  // Decoded size close to the machine's memory: refused before allocating.
+  const std::size_t side = std::size_t(std::cbrt(mem / 5.0)) + 2;  // uint8 + int32 per voxel
+  if (double(side) * side * side <= double(std::size_t(LC3_MAX_IMAGE_VOXELS))) {
+    const std::string s = std::to_string(side);
+    spit(tmp().file("huge8.nrrd"),
+         bytes_of("NRRD0004\ntype: uchar\ndimension: 3\nsizes: " + s + " " + s + " " + s + "\nencoding: raw\n\n"));
+    EXPECT_NE(error_of(tmp().file("huge8.nrrd")).find("too large for memory"), std::string::npos);
+  }
+}
+
+// ------------------------------------------------------- indicator volumes
+
+namespace {
+
+LC::Scalar_image field(std::array<std::size_t, 3> d, std::array<double, 3> sp, std::array<double, 3> org,
+                       float (*f)(std::size_t, std::size_t, std::size_t)) {
+  LC::Scalar_image s;
+  s.dims = d;
+  s.spacing = sp;
+  s.origin = org;
+  for (std::size_t k = 0; k < d[2]; ++k)
+    for (std::size_t j = 0; j < d[1]; ++j)
+      for (std::size_t i = 0; i < d[0]; ++i) s.values.push_back(f(i, j, k));
+  return s;
+}
+
+float linear_a(std::size_t i, std::size_t j, std::size_t k) { return float(i) + 2.f * float(j) - 0.5f * float(k); }
+float linear_b(std::size_t i, std::size_t j, std::size_t k) { return 3.f - float(i) + float(j * k % 3); }
+float constant(std::size_t, std::size_t, std::size_t) { return 0.25f; }
+
+}  // namespace
+
+TEST(IndicatorVolumesDomain, TrilinearInterpolationGeometryAndLabels) {
+  const std::array<std::size_t, 3> d{{6, 5, 4}};
+  const std::array<double, 3> sp{{0.5, 2.0, 1.0}}, org{{-1.0, 3.0, 10.0}};
+  std::vector<LC::Scalar_image> v = {field(d, sp, org, linear_a), field(d, sp, org, linear_b)};
+  Indicator_domain dom(v, {"a.nrrd", "b.nrrd"});
+  ASSERT_EQ(dom.number_of_materials(), 2);
+  EXPECT_EQ(dom.material_label(0), 1);  // materials 1..n in the order given
+  EXPECT_EQ(dom.material_label(1), 2);
+  EXPECT_DOUBLE_EQ(dom.sampling_step(), 0.5);
+  // Box = physical extent of the voxels.
+  EXPECT_DOUBLE_EQ(dom.bbox().xmin(), -1.25);
+  EXPECT_DOUBLE_EQ(dom.bbox().xmax(), -1.0 + 5.5 * 0.5);
+  EXPECT_DOUBLE_EQ(dom.bbox().ymin(), 2.0);
+  EXPECT_DOUBLE_EQ(dom.bbox().zmax(), 13.5);
+  // linear_a is linear: trilinear interpolation reproduces it exactly inside.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ux(0, 5), uy(0, 4), uz(0, 3);
+  for (int n = 0; n < 200; ++n) {
+    const double i = ux(rng), j = uy(rng), k = uz(rng);
+    const Point p(org[0] + i * sp[0], org[1] + j * sp[1], org[2] + k * sp[2]);
+    EXPECT_NEAR(dom.indicator(0, p), i + 2 * j - 0.5 * k, 1e-12);
+  }
+  // Voxel centres give the voxel values; outside the centres the values clamp.
+  EXPECT_DOUBLE_EQ(dom.indicator(1, dom.voxel_center(2, 3, 1)), double(linear_b(2, 3, 1)));
+  EXPECT_DOUBLE_EQ(dom.indicator(0, Point(-100, 3.0 + 2 * 2, 10.0)), double(linear_a(0, 2, 0)));
+  EXPECT_DOUBLE_EQ(dom.indicator(0, Point(100, 100, 100)), double(linear_a(5, 4, 3)));
+  EXPECT_TRUE(std::isfinite(dom.indicator(0, Point(std::nan(""), 0, 0))));
+  // A half-way point between two voxel centres along x.
+  const Point mid(org[0] + 1.5 * sp[0], org[1] + 2 * sp[1], org[2] + 1 * sp[2]);
+  EXPECT_DOUBLE_EQ(dom.indicator(1, mid), 0.5 * (double(linear_b(1, 2, 1)) + double(linear_b(2, 2, 1))));
+  EXPECT_EQ(dom.value_range(0).first, linear_a(0, 0, 3));
+  EXPECT_EQ(dom.value_range(0).second, linear_a(5, 4, 0));
+  // Given labels.
+  Indicator_domain labelled(v, {}, {10, 4});
+  EXPECT_EQ(labelled.material_label(0), 10);
+  EXPECT_EQ(labelled.material_label(1), 4);
+}
+
+TEST(IndicatorVolumesDomain, MaterialAtIsTheExactArgmaxWithTiesToTheSmallestIndex) {
+  const std::array<std::size_t, 3> d{{7, 6, 5}};
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> q(0, 4);
+  // Quantised random values: many exact ties.
+  std::vector<LC::Scalar_image> v;
+  for (int m = 0; m < 4; ++m) {
+    LC::Scalar_image s;
+    s.dims = d;
+    s.spacing = {{1.0, 0.75, 1.5}};
+    s.origin = {{0.0, 0.0, 0.0}};
+    for (std::size_t i = 0; i < d[0] * d[1] * d[2]; ++i) s.values.push_back(0.25f * float(q(rng)));
+    v.push_back(s);
+  }
+  Indicator_domain dom(v);
+  std::uniform_real_distribution<double> u(-1.0, 8.0);
+  std::uniform_int_distribution<int> grid(-2, 14);
+  int ties = 0;
+  const int mats[4] = {3, 1, 0, 2};
+  for (int n = 0; n < 4000; ++n) {
+    // Half random points, half on a half-voxel grid (exact ties).
+    const Point p = n % 2 ? Point(u(rng), u(rng), u(rng))
+                          : Point(0.5 * grid(rng), 0.375 * grid(rng), 0.75 * grid(rng));
+    double f[4];
+    for (int m = 0; m < 4; ++m) f[m] = dom.indicator(m, p);
+    int best = 0;
+    for (int m = 1; m < 4; ++m)
+      if (f[m] > f[best]) best = m;
+    for (int m = 0; m < 4; ++m)
+      if (m != best && f[m] == f[best]) ++ties;
+    ASSERT_EQ(dom.material_at(p), best) << n;
+    double out[4];
+    dom.indicators(p, mats, 4, out);
+    for (int i = 0; i < 4; ++i) ASSERT_EQ(out[i], f[mats[i]]);  // bit-identical
+  }
+  EXPECT_GT(ties, 100);  // the tie rule was exercised
+}
+
+TEST(IndicatorVolumesDomain, RejectsBadVolumesNamingTheFile) {
+  const std::array<std::size_t, 3> d{{4, 3, 2}};
+  const std::array<double, 3> sp{{1, 1, 1}}, org{{0, 0, 0}};
+  auto error = [](const std::vector<LC::Scalar_image>& v, std::vector<std::string> names) {
+    try {
+      Indicator_domain dom(v, names);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  LC::Scalar_image a = field(d, sp, org, constant), b = field(d, sp, org, linear_a);
+  EXPECT_EQ(error({a, b}, {"a", "b"}), "(no error)");
+  LC::Scalar_image nan = b;
+  nan.values[1 + 4 * (2 + 3 * 1)] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(error({a, nan}, {"a.nrrd", "b.nrrd"}),
+            "b.nrrd: voxel (1, 2, 1) has the value NaN: indicator volumes must be finite everywhere");
+  LC::Scalar_image inf = b;
+  inf.values[0] = -std::numeric_limits<float>::infinity();
+  EXPECT_NE(error({inf, a}, {"x.nii", "y.nii"}).find("x.nii: voxel (0, 0, 0) has the value -Inf"), std::string::npos);
+  LC::Scalar_image other = field({{4, 3, 3}}, sp, org, constant);
+  EXPECT_EQ(error({a, other}, {"one.nrrd", "two.nrrd"}),
+            "indicator volumes 'one.nrrd' (4x3x2 voxels) and 'two.nrrd' (4x3x3 voxels) differ in size: all volumes "
+            "must have the same dims");
+  LC::Scalar_image shifted = field(d, sp, {{0.5, 0, 0}}, constant);
+  EXPECT_NE(error({a, shifted}, {"one.nrrd", "two.nrrd"}).find("different voxel grids"), std::string::npos);
+  EXPECT_NE(error({}, {}).find("no indicator volume"), std::string::npos);
+  // From files: the reader's errors name the file.
+  try {
+    Indicator_domain dom(std::vector<std::string>{tmp().file("missing1.nrrd"), tmp().file("missing2.nrrd")});
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("missing1.nrrd"), std::string::npos);
+  }
+}
+
+TEST(IndicatorVolumesDomain, CleaverSpheresFromSharedData) {
+  const std::string dir = LC3_SHARED_DATA_DIR;
+  std::vector<std::string> files;
+  for (int i = 1; i <= 4; ++i) files.push_back(dir + "/cleaver_spheres_ind" + std::to_string(i) + ".nrrd");
+  if (!exists(files[0])) GTEST_SKIP() << "shared data not found at " << dir;
+  Indicator_domain dom(files);
+  ASSERT_EQ(dom.number_of_materials(), 4);
+  // Argmax voxel counts of the manifest: 7463, 2924, 5714, 5851.
+  std::vector<std::size_t> counts(4, 0);
+  for (std::size_t k = 0; k < 28; ++k)
+    for (std::size_t j = 0; j < 28; ++j)
+      for (std::size_t i = 0; i < 28; ++i) ++counts[std::size_t(dom.material_at(dom.voxel_center(i, j, k)))];
+  EXPECT_EQ(counts, (std::vector<std::size_t>{7463, 2924, 5714, 5851}));
+  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size(1.5));
+  const Mesh mesh = CGAL::make_cleaved_mesh_3(dom, criteria);
+  const auto report = LC::check_mesh(mesh);
+  EXPECT_TRUE(report.valid());
+  EXPECT_TRUE(report.triangles_valid());
+  std::set<int> mats(mesh.materials.begin(), mesh.materials.end());
+  EXPECT_EQ(mats, (std::set<int>{1, 2, 3, 4}));
+}
+
+// ---------------------------------------------------------------- strip
+
+namespace {
+
+// A real cleaved mesh of three nested materials from indicator volumes.
+const Mesh& nested_mesh() {
+  static const Mesh mesh = [] {
+    const std::array<std::size_t, 3> d{{12, 12, 12}};
+    std::vector<LC::Scalar_image> v(3);
+    for (int m = 0; m < 3; ++m) {
+      v[std::size_t(m)].dims = d;
+      for (std::size_t k = 0; k < 12; ++k)
+        for (std::size_t j = 0; j < 12; ++j)
+          for (std::size_t i = 0; i < 12; ++i) {
+            const double r = std::sqrt((i - 5.5) * (i - 5.5) + (j - 5.5) * (j - 5.5) + (k - 6.0) * (k - 6.0));
+            const double f = m == 0 ? r - 4.5 : m == 1 ? std::min(4.5 - r, r - 2.5) : 2.5 - r;
+            v[std::size_t(m)].values.push_back(float(f));
+          }
+    }
+    Indicator_domain dom(v);
+    return CGAL::make_cleaved_mesh_3(dom, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(1.0)));
+  }();
+  return mesh;
+}
+
+double signed_volume(const Point& a, const Point& b, const Point& c, const Point& d) {
+  return CGAL::to_double(CGAL::volume(a, b, c, d));
+}
+
+}  // namespace
+
+TEST(StripMaterials, DropsTetsAndVerticesAndTurnsInterfacesIntoBoundary) {
+  const Mesh& mesh = nested_mesh();
+  const auto full = LC::check_mesh(mesh);
+  ASSERT_TRUE(full.valid());
+  ASSERT_TRUE(full.triangles_valid());
+  ASSERT_EQ(full.materials.size(), 3u);
+
+  // Strip the outer material 1: a ball (materials 2, 3) whose boundary is off the box.
+  const Mesh ball = LC::strip_materials(mesh, {1});
+  std::set<int> mats(ball.materials.begin(), ball.materials.end());
+  EXPECT_EQ(mats, (std::set<int>{2, 3}));
+  EXPECT_EQ(ball.tetrahedra.size(), full.materials.at(2).tetrahedra + full.materials.at(3).tetrahedra);
+  // No unreferenced vertex, fewer vertices, indices in range.
+  std::vector<char> used(ball.points.size(), 0);
+  for (const auto& t : ball.tetrahedra)
+    for (auto v : t) {
+      ASSERT_LT(v, ball.points.size());
+      used[v] = 1;
+    }
+  EXPECT_EQ(std::count(used.begin(), used.end(), 0), 0);
+  EXPECT_LT(ball.points.size(), mesh.points.size());
+
+  // The plain checker sees open faces (off the box) ...
+  const auto plain = LC::check_mesh(ball);
+  EXPECT_GT(plain.open_faces, 0u);
+  EXPECT_FALSE(plain.valid());
+  // ... which the boundary triangles close: valid, with exact triangles.
+  LC::Mesh_check_options o;
+  o.boundary_triangles_close_faces = true;
+  const auto r = LC::check_mesh(ball, o);
+  EXPECT_TRUE(r.valid()) << (r.messages.empty() ? "" : r.messages[0]);
+  EXPECT_TRUE(r.triangles_valid()) << (r.messages.empty() ? "" : r.messages[0]);
+  EXPECT_EQ(r.open_faces, 0u);
+  EXPECT_EQ(r.boundary_faces, plain.open_faces);
+  EXPECT_NEAR(r.materials.at(2).volume, full.materials.at(2).volume, 1e-9);
+  // The former interface 1|2 triangles are now boundary triangles {2, -1}.
+  std::size_t former = 0, boundary = 0;
+  for (const auto& ab : mesh.triangle_materials)
+    if ((ab[0] == 1 && ab[1] == 2) || (ab[0] == 2 && ab[1] == 1)) ++former;
+  for (const auto& ab : ball.triangle_materials) {
+    EXPECT_NE(ab[0], 1);
+    EXPECT_NE(ab[1], 1);
+    if (ab[0] == 2 && ab[1] == -1) ++boundary;
+    EXPECT_NE(ab[0], -1);  // boundary triangles face outward: {material, -1}
+  }
+  EXPECT_EQ(boundary, former);
+
+  // Without a triangle, an open face is still an error (cracks are found).
+  Mesh cracked = ball;
+  cracked.triangles.pop_back();
+  cracked.triangle_materials.pop_back();
+  const auto rc = LC::check_mesh(cracked, o);
+  EXPECT_EQ(rc.open_faces, 1u);
+  EXPECT_FALSE(rc.valid());
+
+  // Stripping the inner material leaves a shell; all: empty; unknown labels ignored.
+  const Mesh shell = LC::strip_materials(mesh, {3, 99});
+  const auto rs = LC::check_mesh(shell, o);
+  EXPECT_TRUE(rs.valid());
+  EXPECT_TRUE(rs.triangles_valid());
+  EXPECT_TRUE(LC::strip_materials(mesh, {1, 2, 3}).empty());
+  EXPECT_EQ(LC::strip_materials(mesh, {}).tetrahedra, mesh.tetrahedra);
+}
+
+// ---------------------------------------------------------------- writers
+
+TEST(Writers, VtuGmshTetgenContent) {
+  Mesh mesh = LC::make_kuhn_box_mesh<K>(2, CGAL::Bbox_3(0, 0, 0, 1, 1, 1), 4, 9);
+  std::ostringstream vtu, msh, node, ele;
+  ASSERT_TRUE(CGAL::IO::write_VTU(vtu, mesh));
+  ASSERT_TRUE(CGAL::IO::write_GMSH(msh, mesh));
+  ASSERT_TRUE(CGAL::IO::write_TETGEN(node, ele, mesh));
+  const std::size_t nv = mesh.points.size(), nt = mesh.tetrahedra.size(), ntri = mesh.triangles.size();
+  EXPECT_NE(vtu.str().find("NumberOfPoints=\"" + std::to_string(nv) + "\" NumberOfCells=\"" + std::to_string(nt)),
+            std::string::npos);
+  EXPECT_NE(vtu.str().find("<DataArray type=\"Int32\" Name=\"material\" format=\"ascii\">"), std::string::npos);
+
+  // Gmsh: sections, physical names, entity and element counts.
+  std::istringstream in(msh.str());
+  std::string line;
+  std::map<std::string, std::string> after;  // first line after each $Section
+  std::vector<std::string> names;
+  std::string section;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] == '$') {
+      section = line;
+      after[section] = "";
+      continue;
+    }
+    if (after[section].empty()) after[section] = line;
+    else if (section == "$PhysicalNames") names.push_back(line);
+  }
+  EXPECT_EQ(after["$MeshFormat"], "4.1 0 8");
+  EXPECT_EQ(after["$PhysicalNames"], "5");  // 2 materials + {-1,4} {-1,9} {4,9}
+  EXPECT_EQ(names, (std::vector<std::string>{"3 1 \"material_4\"", "3 2 \"material_9\"", "2 3 \"boundary_4\"",
+                                             "2 4 \"boundary_9\"", "2 5 \"interface_4_9\""}));
+  EXPECT_EQ(after["$Entities"], "0 0 3 2");
+  EXPECT_EQ(after["$Nodes"], "1 " + std::to_string(nv) + " 1 " + std::to_string(nv));
+  EXPECT_EQ(after["$Elements"], "5 " + std::to_string(nt + ntri) + " 1 " + std::to_string(nt + ntri));
+
+  // TetGen.
+  std::istringstream nn(node.str()), ee(ele.str());
+  std::getline(nn, line);
+  EXPECT_EQ(line, std::to_string(nv) + " 3 0 0");
+  std::getline(ee, line);
+  EXPECT_EQ(line, std::to_string(nt) + " 4 1");
+  std::size_t idx;
+  std::uint32_t v[4];
+  int region;
+  for (std::size_t t = 0; t < nt; ++t) {
+    ASSERT_TRUE(ee >> idx >> v[0] >> v[1] >> v[2] >> v[3] >> region);
+    EXPECT_EQ(idx, t);
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(v[c], mesh.tetrahedra[t][std::size_t(c)]);
+    EXPECT_EQ(region, mesh.materials[t]);
+  }
+  // Inconsistent arrays: nothing written, false.
+  Mesh bad = mesh;
+  bad.materials.pop_back();
+  std::ostringstream none;
+  EXPECT_FALSE(CGAL::IO::write_VTU(none, bad));
+  EXPECT_FALSE(CGAL::IO::write_GMSH(none, bad));
+  EXPECT_FALSE(CGAL::IO::write_TETGEN_ele(none, bad));
+  EXPECT_TRUE(none.str().empty());
+}
+
+TEST(Writers, InterfaceSurfacesAreOrientedAndEncloseTheMaterialVolumes) {
+  const Mesh mesh = LC::strip_materials(nested_mesh(), {});
+  const std::string dir = tmp().file("surfaces/sub");
+  const auto files = CGAL::IO::write_interface_surfaces(dir, mesh);
+  const auto pairs = CGAL::IO::interface_material_pairs(mesh);
+  ASSERT_EQ(files.size(), pairs.size());
+  EXPECT_EQ(CGAL::IO::interface_surface_file_name(3, 2), "surface_2_3.off");
+  EXPECT_EQ(CGAL::IO::interface_surface_file_name(-1, 5), "surface_5_outside.off");
+  // Enclosed volume by the divergence theorem: each material's surfaces,
+  // with the stated orientation (normal from the smaller label into the
+  // larger; out of the material on the boundary), give its volume.
+  const auto report = LC::check_mesh(mesh);
+  std::map<int, double> volume;
+  std::size_t total = 0;
+  for (std::size_t s = 0; s < pairs.size(); ++s) {
+    std::ifstream in(files[s]);
+    std::string off;
+    std::size_t nv, nf, ne;
+    ASSERT_TRUE(in >> off >> nv >> nf >> ne);
+    EXPECT_EQ(off, "OFF");
+    std::vector<Point> P;
+    for (std::size_t i = 0; i < nv; ++i) {
+      double x, y, z;
+      in >> x >> y >> z;
+      P.emplace_back(x, y, z);
+    }
+    double vol = 0;
+    for (std::size_t f = 0; f < nf; ++f) {
+      int three;
+      std::size_t a, b, c;
+      ASSERT_TRUE(in >> three >> a >> b >> c);
+      ASSERT_LT(std::max({a, b, c}), nv);
+      vol += signed_volume(Point(0, 0, 0), P[a], P[b], P[c]);
+    }
+    total += nf;
+    const int lo = pairs[s][0], hi = pairs[s][1];
+    if (lo == -1) {
+      volume[hi] += vol;
+    } else {
+      volume[lo] += vol;
+      volume[hi] -= vol;
+    }
+  }
+  EXPECT_EQ(total, mesh.triangles.size());
+  for (const auto& m : report.materials)
+    EXPECT_NEAR(volume[m.first], m.second.volume, 1e-9 * report.box_volume) << "material " << m.first;
+  // A file in the way of the directory: clear error.
+  std::ofstream(tmp().file("plainfile")) << "x";
+  EXPECT_THROW(CGAL::IO::write_interface_surfaces(tmp().file("plainfile"), mesh), std::runtime_error);
+}
