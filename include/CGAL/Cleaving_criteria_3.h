@@ -45,7 +45,7 @@ struct Cleaving_parameters {
   // optional) further caps the cell size at each point.
   bool grading_ = true;
   double max_cell_size_ = 0;
-  double grading_rate_ = 0.5;
+  double grading_rate_ = 1.0;
   std::function<double(double, double, double)> sizing_field_;
   Progress_callback progress_;
 

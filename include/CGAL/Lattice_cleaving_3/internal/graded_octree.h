@@ -13,11 +13,13 @@
 // >= 1 are fine primal points), so vertex sharing stays free: lattice
 // vertex v is mesh vertex v.
 //
-// Which cells are fine: a cell is "mixed" when a cut lattice tetrahedron
-// touches it; every cell within Chebyshev distance 2 of a mixed cell is
-// fine. Then every lattice tetrahedron incident to a vertex of the band is
-// a regular fine BCC tetrahedron: warps never move a vertex of a coarse or
-// transition tetrahedron, and the band logic sees the uniform lattice.
+// Which cells are fine: the cells on either side of every cut lattice
+// tetrahedron, and of every lattice tetrahedron incident to a warped
+// vertex. So warps never move a vertex of a coarse or transition
+// tetrahedron, and every tetrahedron the warp guard checked stays as it
+// was. A fine cell next to a coarser one is cut into six pyramids from its
+// centre over its faces; the lateral faces (centre, fine edge) are faces of
+// the uniform lattice too, so band tetrahedra fit next to transition ones.
 //
 // Leaf levels are a function L on the fine cells: L[c] = level of the leaf
 // holding c. The octree is strongly balanced (leaves sharing a face, an
@@ -57,8 +59,8 @@ namespace internal {
 
 struct Grading_options {
   double max_cell_size = 0;   // physical units, 0: no cap
-  double rate = 0.5;          // allowed size <= h + rate * distance to the interface cells
-  int fine_margin = 2;        // cells within this Chebyshev distance of a mixed cell stay fine
+  double rate = 1.0;          // allowed size <= h + rate * distance to the interface cells
+  int fine_margin = 0;        // cells within this Chebyshev distance of a fine cell stay fine too
   std::function<double(double, double, double)> sizing;  // optional cap, physical units
 };
 
@@ -68,10 +70,12 @@ class Graded_octree {
       : lattice_(lattice), n_(lattice.cells()) {
     const std::size_t N = std::size_t(n_[0] * n_[1] * n_[2]);
     level_.assign(N, 0);
-    // Mixed cells: both cells on either side of every cut lattice tet.
+    // Fine cells: both cells on either side of every cut lattice tet, and
+    // of every lattice tet incident to a warped vertex (the warp guard
+    // checked exactly those tets, so they must stay in the mesh as they are).
     std::vector<std::uint8_t> dist(N, 255);
-    for (const Band_tet& t : band.tets) {
-      const auto r = lattice.address(t.id);
+    auto mark = [&](Tet_id id) {
+      const auto r = lattice.address(id);
       const int u = (r.a + 1) % 3, w = (r.a + 2) % 3;
       for (std::int64_t side : {std::int64_t(r.ca) - 1, std::int64_t(r.ca)}) {
         if (side < 0 || side >= std::int64_t(n_[std::size_t(r.a)])) continue;
@@ -81,7 +85,15 @@ class Graded_octree {
         idx[w] = r.iv;
         dist[cell(idx[0], idx[1], idx[2])] = 0;
       }
-    }
+    };
+    for (const Band_tet& t : band.tets) mark(t.id);
+    std::vector<Tet_id> incident;
+    for (const Band_vertex& v : band.vertices)
+      if (v.warped) {
+        incident.clear();
+        lattice.incident_tetrahedra(v.id, incident);
+        for (Tet_id t : incident) mark(t);
+      }
     chamfer(dist);
 
     // Per-level admissibility, bottom-up.
