@@ -202,11 +202,11 @@ class Generalized_stencil {
         best_quality = quality;
         best_index = c;
       }
-      if (best_quality >= good_enough_angle) break;
+      if (best_quality >= good_enough_sin2_) break;
     }
     Vec3 steiner{0, 0, 0};
     bool use_steiner = false;
-    if (best_quality < good_enough_angle) {
+    if (best_quality < good_enough_sin2_) {
       // Tet-local Steiner points: the centroid of the distinct boundary
       // points, then of the tetrahedron. Taken only when clearly better.
       for (int attempt = 0; attempt < 2; ++attempt) {
@@ -228,7 +228,7 @@ class Generalized_stencil {
         const std::int32_t fresh = std::int32_t(band_.points.size());
         if (!cone_is_valid(V, C, T, fresh, x)) continue;
         const double quality = cone_quality(V, C, T, fresh, x);
-        if (quality > best_quality + steiner_margin_angle || best == no_point) {
+        if (best == no_point || degrees_of_sin2(quality) > degrees_of_sin2(best_quality) + steiner_margin_angle) {
           steiner = x;
           use_steiner = true;
           best_quality = quality;
@@ -247,11 +247,11 @@ class Generalized_stencil {
       ++stats_.quad_fallbacks;
     }
 #ifdef LC3_DEBUG_STENCIL
-    if (best_quality < 3) {
+    if (degrees_of_sin2(best_quality) < 3) {
       const auto lq = min_max_dihedral_angles(band_.position(V[0]), band_.position(V[1]), band_.position(V[2]),
                                               band_.position(V[3]));
       std::fprintf(stderr, "bad tet %u quality %.2f steiner %d lattice tet %.2f %.2f labels %d %d %d %d real quad %d\n", t,
-                   best_quality, int(use_steiner), lq.min, lq.max, band_.label(V[0]), band_.label(V[1]),
+                   degrees_of_sin2(best_quality), int(use_steiner), lq.min, lq.max, band_.label(V[0]), band_.label(V[1]),
                    band_.label(V[2]), band_.label(V[3]), int(bt.quad != no_point));
       debug_dump(t, V, C, T);
     }
@@ -368,16 +368,23 @@ class Generalized_stencil {
     return true;
   }
 
-  /// Worst stencil tetrahedron of the cone from q: the smaller of its
-  /// minimum dihedral angle and 180 minus its maximum, in degrees.
+  static double sin2_of_degrees(double deg) {
+    const double s = std::sin(deg * 3.14159265358979323846 / 180);
+    return s * s;
+  }
+  static double degrees_of_sin2(double s2) {
+    return std::asin(std::sqrt(std::min(1.0, std::max(0.0, s2)))) * 180 / 3.14159265358979323846;
+  }
+
+  /// Worst stencil tetrahedron of the cone from q, as min sin^2 of its
+  /// dihedral angles.
   double cone_quality(const std::int32_t V[4], const std::int32_t C[6], const std::int32_t T[4], std::int32_t Q,
                       const Vec3& q) const {
-    double worst = 180;
+    double worst = 1;
     for (const Flag& fl : flags()) {
       const std::int32_t a = V[fl.i], b = C[local_edge(fl.i, fl.j)], c = T[fl.l];
       if (a == b || a == c || b == c || a == Q || b == Q || c == Q) continue;
-      const auto r = min_max_dihedral_angles(band_.position(a), band_.position(b), band_.position(c), q);
-      worst = std::min(worst, std::min(r.min, 180 - r.max));
+      worst = std::min(worst, min_sin2_dihedral(band_.position(a), band_.position(b), band_.position(c), q));
     }
     return worst;
   }
@@ -451,6 +458,7 @@ class Generalized_stencil {
 
   Band_complex& band_;
   Cleaving_statistics& stats_;
+  const double good_enough_sin2_ = sin2_of_degrees(good_enough_angle);
   std::vector<std::int32_t> face_point_, tet_point_, cand_;
 };
 

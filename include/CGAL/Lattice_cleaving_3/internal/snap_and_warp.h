@@ -34,6 +34,8 @@
 #include <CGAL/Lattice_cleaving_3/internal/violations.h>
 #include <CGAL/Lattice_cleaving_3/quality.h>
 
+#include <algorithm>
+#include <cmath>
 #include <deque>
 #include <vector>
 
@@ -47,6 +49,23 @@ inline Exact_kernel::Point_3 exact_point(const Vec3& p) { return Exact_kernel::P
 
 inline CGAL::Orientation orientation_3(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   return CGAL::orientation(exact_point(a), exact_point(b), exact_point(c), exact_point(d));
+}
+
+/// Smallest sin^2 of the six dihedral angles of a tetrahedron:
+/// min(theta, 180 - theta) is monotone in |sin theta|, so this ranks
+/// tetrahedra by their worst dihedral angle without atan2 or sqrt.
+inline double min_sin2_dihedral(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3) {
+  const Vec3* p[4] = {&p0, &p1, &p2, &p3};
+  static const int edges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+  double worst = 1;
+  for (const auto& e : edges) {
+    const Vec3 d = *p[e[1]] - *p[e[0]];
+    const Vec3 nk = vcross(d, *p[e[2]] - *p[e[0]]), nl = vcross(d, *p[e[3]] - *p[e[0]]);
+    const double den = squared_length(nk) * squared_length(nl);
+    const double s2 = den > 0 ? squared_length(vcross(nk, nl)) / den : 0.0;
+    worst = std::min(worst, s2);
+  }
+  return worst;
 }
 
 template <class Domain>
@@ -356,9 +375,7 @@ class Snap_and_warp {
       std::array<Vec3, 4> p;
       for (int i = 0; i < 4; ++i) p[std::size_t(i)] = tv[std::size_t(i)] == uid ? x : current_position(tv[std::size_t(i)]);
       if (orientation_3(p[0], p[1], p[2], p[3]) != CGAL::POSITIVE) return false;
-      if (params_.warp_guard_angle_ > 0 &&
-          min_max_dihedral_angles(p[0], p[1], p[2], p[3]).min < params_.warp_guard_angle_)
-        return false;
+      if (guard_sin2_ > 0 && min_sin2_dihedral(p[0], p[1], p[2], p[3]) < guard_sin2_) return false;
     }
     return true;
   }
@@ -371,6 +388,9 @@ class Snap_and_warp {
   std::deque<std::uint32_t> queue_;
   std::vector<std::int32_t> violators_, moved_;
   std::vector<Tet_id> incident_;
+  // sin^2 of the guard angle: min(theta, 180 - theta) >= guard for all six
+  // dihedral angles iff min sin^2 >= this (no atan2 on the hot path).
+  const double guard_sin2_ = std::pow(std::sin(params_.warp_guard_angle_ * 3.14159265358979323846 / 180), 2);
 };
 
 }  // namespace internal
