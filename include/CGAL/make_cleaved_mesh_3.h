@@ -138,13 +138,16 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
       throw std::length_error(s.str());
     }
   }
-  // Size check before allocating anything: a uniform lattice of V vertices
-  // needs about 2 bytes (labels) + 6 tets x 20 bytes + 24 bytes per vertex.
+  // Size check before allocating anything. A uniform mesh of a lattice of V
+  // vertices needs about 2 bytes (labels) + 6 tets x 20 bytes + 24 bytes per
+  // vertex. A graded one keeps per fine vertex the label and a renumbering
+  // entry (6 bytes) and per cell two bytes of octree maps; its output and
+  // band follow the interfaces and cannot be known in advance.
   {
     double cells = 1;
     for (int a = 0; a < 3; ++a) cells *= std::ceil((hi[std::size_t(a)] - lo[std::size_t(a)]) / h * (1 - 1e-12)) + 1;
     const double vertices = 2.2 * cells;
-    const double bytes = vertices * (2 + 6 * 20 + 24);
+    const double bytes = criteria.grading() ? vertices * 7 : vertices * (2 + 6 * 20 + 24);
     const double ram = double(physical_memory_bytes());
     if (vertices > double(criteria.max_lattice_vertices()) || (ram > 0 && bytes > 0.8 * ram)) {
       std::ostringstream s;
