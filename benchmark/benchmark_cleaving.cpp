@@ -7,12 +7,26 @@
 //
 //   benchmark_cleaving --data DIR --out-csv FILE --out-md FILE [--repeat N]
 //                      [--only NAME[,NAME...]] [--histograms DIR]
+//                      [--modes uniform,graded] [--threads N]
 //                      [--max-tets N] [--repeat-large N --large-tets N]
 //                      [--note TEXT]   (a line for the generated markdown)
 //
-// Cell size: the voxel size (smallest spacing) when the estimated output
-// (12 tetrahedra per lattice cell) is at most --max-tets (default 60M), else
-// 2x, else 3x the voxel size.
+// Two modes per volume (issue #4):
+// - uniform (`.grading(false)`): cell size = the voxel size (smallest
+//   spacing) when the estimated output (12 tetrahedra per lattice cell) is
+//   at most --max-tets (default 60M), else 2x, else 3x the voxel size. When
+//   that is 3x, a uniform reference at 2x is run as well (its tet count x 8
+//   estimates the uniform mesh at voxel size).
+// - graded (default criteria, grading on): finest cells = the voxel size,
+//   for every volume.
+// Each graded row reports its tet count against the uniform mesh at the
+// same finest cell size: measured where the uniform row is at 1x, else
+// estimated as 8 x the uniform count at 2x (marked "est."), and, where the
+// uniform 1x mesh exists, the largest per-material volume difference.
+// --threads (default 1) is passed as CGAL::parameters::threads: only the
+// labelling stage is multi-threaded, so 1 gives the single-threaded figure.
+// A case whose first run gives more than --large-tets (default 30M) output
+// tets is run --repeat-large (default 1) times instead of --repeat.
 //
 // Every case runs in its own process (fork + exec of this program with the
 // internal --child option), so its peak RSS is its own and not polluted by
@@ -77,13 +91,15 @@ constexpr std::size_t min_voxels_for_volume_error = 1000;
 struct Options {
   std::string data, out_csv, out_md, histograms, note;
   std::set<std::string> only;
+  std::set<std::string> modes = {"uniform", "graded"};
   int repeat = 3;
+  unsigned threads = 1;
   double max_tets = 60e6;
-  int repeat_large = 0;  // 0: same as repeat
-  double large_tets = 20e6;
+  int repeat_large = 1;
+  double large_tets = 30e6;
   // Internal (child mode).
   bool child = false;
-  std::string child_input, child_result;
+  std::string child_input, child_result, child_mode = "uniform";
   double child_cell_size = 0;
   int child_repeat = 3;
 };
@@ -92,7 +108,7 @@ struct Options {
   std::cerr << "benchmark_cleaving: " << error << "\n"
             << "usage: benchmark_cleaving --data DIR --out-csv FILE --out-md FILE [--repeat N] [--only NAME[,NAME]]\n"
             << "                          [--histograms DIR] [--max-tets N] [--repeat-large N] [--large-tets N]\n"
-            << "                          [--note TEXT]\n";
+            << "                          [--modes uniform,graded] [--threads N] [--note TEXT]\n";
   std::exit(2);
 }
 
@@ -113,6 +129,17 @@ Options parse(int argc, char** argv) {
     else if (a == "--repeat-large") o.repeat_large = std::atoi(value().c_str());
     else if (a == "--large-tets") o.large_tets = std::atof(value().c_str());
     else if (a == "--max-tets") o.max_tets = std::atof(value().c_str());
+    else if (a == "--threads") o.threads = unsigned(std::atoi(value().c_str()));
+    else if (a == "--modes") {
+      std::stringstream s(value());
+      std::string m;
+      o.modes.clear();
+      while (std::getline(s, m, ',')) {
+        if (m != "uniform" && m != "graded") usage("--modes takes uniform and/or graded");
+        o.modes.insert(m);
+      }
+      if (o.modes.empty()) usage("--modes needs at least one mode");
+    }
     else if (a == "--only") {
       std::stringstream s(value());
       std::string name;
@@ -125,6 +152,10 @@ Options parse(int argc, char** argv) {
     else if (a == "--child-result") o.child_result = value();
     else if (a == "--child-cell-size") o.child_cell_size = std::atof(value().c_str());
     else if (a == "--child-repeat") o.child_repeat = std::atoi(value().c_str());
+    else if (a == "--child-mode") o.child_mode = value();
+    else if (a == "--child-threads") o.threads = unsigned(std::atoi(value().c_str()));
+    else if (a == "--child-large-tets") o.large_tets = std::atof(value().c_str());
+    else if (a == "--child-repeat-large") o.repeat_large = std::atoi(value().c_str());
     else if (a == "-h" || a == "--help") usage("help");
     else usage("unknown argument " + a);
   }
@@ -135,7 +166,7 @@ Options parse(int argc, char** argv) {
   }
   if (o.data.empty() || o.out_csv.empty() || o.out_md.empty()) usage("--data, --out-csv and --out-md are required");
   if (o.repeat < 1) usage("--repeat must be >= 1");
-  if (o.repeat_large < 0) usage("--repeat-large must be >= 0");
+  if (o.repeat_large < 1) usage("--repeat-large must be >= 1");
   return o;
 }
 
@@ -172,18 +203,6 @@ double median(std::vector<double> v) {
 
 // ------------------------------------------------------------------ child
 
-// The benchmark measures the uniform lattice (cell size = voxel size or a
-// multiple): where the library has grading (octree cells away from the
-// interfaces, on by default since 88b935c), it is turned off.
-template <class P>
-auto uniform_lattice(const P& p, int) -> decltype(p.grading(false)) {
-  return p.grading(false);
-}
-template <class P>
-P uniform_lattice(const P& p, long) {
-  return p;
-}
-
 /// Meshes one volume `repeat` times and writes "key value" lines to the
 /// result file (the histogram as "histogram c0 c1 ... c179").
 int run_child(const Options& o) {
@@ -195,14 +214,17 @@ int run_child(const Options& o) {
     const Domain domain(image);
     const std::size_t rss_input = vm_hwm_bytes();
 
-    LC::Cleaving_parameters p;
-    p = uniform_lattice(p.cell_size(o.child_cell_size), 0);
+    // Uniform: .grading(false); graded: the default criteria (grading on).
+    LC::Cleaving_parameters p = LC::Cleaving_parameters().cell_size(o.child_cell_size).threads(o.threads);
+    if (o.child_mode == "uniform") p = p.grading(false);
+    else if (o.child_mode != "graded") throw std::invalid_argument("unknown mode " + o.child_mode);
     const CGAL::Cleaving_criteria_3<K> criteria(p);
 
-    std::vector<double> seconds, s_labels, s_band, s_interfaces, s_snap, s_stencil;
+    std::vector<double> seconds, s_labels, s_band, s_interfaces, s_snap, s_grading, s_stencil;
     LC::Cleaving_statistics stats;
     std::optional<Mesh> mesh;
-    for (int run = 0; run < o.child_repeat; ++run) {
+    int repeats = o.child_repeat;
+    for (int run = 0; run < repeats; ++run) {
       mesh.reset();  // free the previous mesh first: it must not add to the peak
       const auto t0 = std::chrono::steady_clock::now();
       mesh.emplace(CGAL::make_cleaved_mesh_3(domain, criteria, &stats));
@@ -212,8 +234,10 @@ int run_child(const Options& o) {
       s_band.push_back(stats.seconds_band);
       s_interfaces.push_back(stats.seconds_interfaces);
       s_snap.push_back(stats.seconds_snap_warp);
+      s_grading.push_back(stats.seconds_grading);
       s_stencil.push_back(stats.seconds_stencil);
-      std::cerr << "benchmark_cleaving:   run " << (run + 1) << "/" << o.child_repeat << ": " << fmt(t, 3) << " s, "
+      if (run == 0 && double(mesh->tetrahedra.size()) > o.large_tets) repeats = std::min(repeats, o.repeat_large);
+      std::cerr << "benchmark_cleaving:   run " << (run + 1) << "/" << repeats << ": " << fmt(t, 3) << " s, "
                 << mesh->tetrahedra.size() << " tets\n";
     }
     const std::size_t rss_mesh = vm_hwm_bytes();
@@ -230,10 +254,12 @@ int run_child(const Options& o) {
     double max_err = 0;
     std::int32_t max_err_label = 0;
     std::size_t lost = 0, checked_labels = 0;
-    std::string lost_list;
+    std::string lost_list, volumes;
     for (const auto& [label, count] : voxels) {
       const auto it = report.materials.find(label);
       const double v = it == report.materials.end() ? 0.0 : it->second.volume;
+      volumes += (volumes.empty() ? "" : " ") + std::to_string(label) + ":" + std::to_string(count) + ":" +
+                 fmt_g(v, 12);
       if (it == report.materials.end() || it->second.tetrahedra == 0) {
         ++lost;
         lost_list += (lost_list.empty() ? "" : ";") + std::to_string(label) + "(" + std::to_string(count) + "vx)";
@@ -264,7 +290,12 @@ int run_child(const Options& o) {
     r["cut_lattice_tets"] = std::to_string(stats.cut_tetrahedra);
     r["output_vertices"] = std::to_string(report.vertices);
     r["output_tets"] = std::to_string(report.tetrahedra);
-    r["repeats"] = std::to_string(o.child_repeat);
+    r["repeats"] = std::to_string(repeats);
+    r["mode"] = o.child_mode;
+    r["threads"] = std::to_string(o.threads);
+    r["octree_levels"] = std::to_string(stats.octree_levels);
+    r["s_grading"] = fmt(median(s_grading), 3);
+    r["label_volumes"] = volumes;
     r["seconds_median"] = fmt(med, 3);
     r["seconds_min"] = fmt(*std::min_element(seconds.begin(), seconds.end()), 3);
     r["seconds_max"] = fmt(*std::max_element(seconds.begin(), seconds.end()), 3);
@@ -321,11 +352,13 @@ int run_child(const Options& o) {
 // ----------------------------------------------------------------- parent
 
 struct Case {
-  std::string name, path;
+  std::string name, path, mode = "uniform";
   double cell_size = 0;
   int factor = 1;
-  double estimated_tets = 0;
+  double estimated_tets = 0;  // uniform lattice tets at this cell size
   int repeats = 0;
+  /// Row id, used for the histogram file: <input>_<mode>_x<factor>.
+  std::string id() const { return name + "_" + mode + "_x" + std::to_string(factor); }
 };
 
 std::map<std::string, std::string> read_result(const std::string& path) {
@@ -340,10 +373,13 @@ std::map<std::string, std::string> read_result(const std::string& path) {
   return r;
 }
 
-std::map<std::string, std::string> run_case(const char* self, const Case& c, const std::string& tmp_result) {
+std::map<std::string, std::string> run_case(const char* self, const Case& c, const Options& o,
+                                            const std::string& tmp_result) {
   std::vector<std::string> args = {self, "--child", "--child-input", c.path, "--child-result", tmp_result,
                                    "--child-cell-size", fmt_g(c.cell_size, 17), "--child-repeat",
-                                   std::to_string(c.repeats)};
+                                   std::to_string(c.repeats), "--child-mode", c.mode, "--child-threads",
+                                   std::to_string(o.threads), "--child-large-tets", fmt_g(o.large_tets, 17),
+                                   "--child-repeat-large", std::to_string(o.repeat_large)};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -380,11 +416,15 @@ const std::vector<std::pair<std::string, std::string>>& csv_columns() {
   // (key, CSV header)
   static const std::vector<std::pair<std::string, std::string>> c = {
       {"input", "input"},
+      {"id", "id"},
+      {"mode", "mode"},
+      {"threads", "threads"},
       {"dims", "dims"},
       {"spacing", "spacing"},
       {"labels", "labels"},
       {"cell_size", "cell_size"},
       {"cell_factor", "cell_size_over_voxel"},
+      {"octree_levels", "octree_levels"},
       {"lattice_cells", "lattice_cells"},
       {"lattice_cells_total", "lattice_cells_total"},
       {"lattice_vertices", "lattice_vertices"},
@@ -400,6 +440,7 @@ const std::vector<std::pair<std::string, std::string>>& csv_columns() {
       {"s_band", "seconds_band"},
       {"s_interfaces", "seconds_interfaces"},
       {"s_snap_warp", "seconds_snap_warp"},
+      {"s_grading", "seconds_grading"},
       {"s_stencil", "seconds_stencil"},
       {"peak_rss_bytes", "peak_rss_bytes"},
       {"peak_rss_with_checker_bytes", "peak_rss_with_checker_bytes"},
@@ -425,6 +466,11 @@ const std::vector<std::pair<std::string, std::string>>& csv_columns() {
       {"max_error_label", "max_volume_error_label"},
       {"labels_lost", "labels_without_tets"},
       {"labels_lost_list", "labels_without_tets_list"},
+      {"uniform_ref_tets", "uniform_tets_same_finest_cell"},
+      {"uniform_ref_kind", "uniform_tets_kind"},
+      {"tet_ratio", "uniform_over_graded_tets"},
+      {"volume_diff_vs_uniform", "max_rel_volume_diff_vs_uniform"},
+      {"volume_diff_label", "max_volume_diff_label"},
       {"check_seconds", "check_seconds"},
       {"status", "status"},
   };
@@ -488,46 +534,71 @@ std::string generated_markdown(const std::vector<std::map<std::string, std::stri
   md << "- CPU: " << read_first("/proc/cpuinfo", "model name") << ", " << sysconf(_SC_NPROCESSORS_ONLN)
      << " logical cores online; RAM " << fmt(double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE)) / 1e9, 1)
      << " GB\n";
-  md << "- repeats per case: " << o.repeat;
-  if (o.repeat_large > 0 && o.repeat_large != o.repeat)
-    md << " (" << o.repeat_large << " for cases estimated above " << fmt(o.large_tets / 1e6, 0) << "M tets)";
-  md << "; uniform lattice (no grading); cell size = voxel size (smallest spacing) x factor, factor 2 or 3 when "
-        "12 x lattice cells > "
-     << fmt(o.max_tets / 1e6, 0) << "M\n\n";
+  md << "- `CGAL::parameters::threads(" << o.threads << ")`"
+     << (o.threads == 1 ? " (single-threaded: only the labelling stage has threads)" : "") << "\n";
+  md << "- repeats per case: " << o.repeat << " (median reported), " << o.repeat_large
+     << " for cases whose first run gives more than " << fmt(o.large_tets / 1e6, 0) << "M tets (marked [1 run])\n";
+  md << "- uniform rows (`.grading(false)`): cell size = voxel size (smallest spacing) x factor, factor 2 or 3 "
+        "when 12 x lattice cells > "
+     << fmt(o.max_tets / 1e6, 0)
+     << "M (plus a 2x reference where that factor is 3); graded rows (default criteria, grading on): finest "
+        "cell = voxel size\n\n";
 
+  auto label = [](const std::map<std::string, std::string>& r) {
+    return get(r, "input") + " | " + get(r, "mode");
+  };
   md << "### Time and memory\n\n";
-  md << "| input | dims | labels | cell (x voxel) | lattice cells | lattice verts | cut lattice tets | out verts | "
-        "out tets | median s (min-max) | labels / band / interfaces / snap-warp / stencil s | peak RSS MB "
-        "(w/ checker) | us / tet | bytes / tet |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| input | mode | dims | labels | cell (x voxel) | octree levels | lattice cells | lattice verts | "
+        "cut lattice tets | out verts | out tets | median s (min-max) | labels / band / interfaces / snap-warp / "
+        "grading / stencil s | peak RSS MB (w/ checker) | us / tet | bytes / tet |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     if (get(r, "status") != "ok") {
-      md << "| " << get(r, "input") << " | " << get(r, "dims") << " | | " << get(r, "cell_size") << " (x"
-         << get(r, "cell_factor") << ") | | | | | | **" << get(r, "status") << "** | | | | |\n";
+      md << "| " << label(r) << " | " << get(r, "dims") << " | | " << get(r, "cell_size") << " (x"
+         << get(r, "cell_factor") << ") | | | | | | | **" << get(r, "status") << "** | | | | |\n";
       continue;
     }
-    md << "| " << get(r, "input") << " | " << get(r, "dims") << " | " << get(r, "labels") << " | "
-       << get(r, "cell_size") << " (x" << get(r, "cell_factor") << ") | " << get(r, "lattice_cells") << " | "
-       << millions(get(r, "lattice_vertices")) << " | " << millions(get(r, "cut_lattice_tets")) << " | "
+    md << "| " << label(r) << " | " << get(r, "dims") << " | " << get(r, "labels") << " | " << get(r, "cell_size")
+       << " (x" << get(r, "cell_factor") << ") | " << get(r, "octree_levels") << " | " << get(r, "lattice_cells")
+       << " | " << millions(get(r, "lattice_vertices")) << " | " << millions(get(r, "cut_lattice_tets")) << " | "
        << millions(get(r, "output_vertices")) << " | " << millions(get(r, "output_tets")) << " | "
        << get(r, "seconds_median") << " (" << get(r, "seconds_min") << "-" << get(r, "seconds_max") << ")"
        << (get(r, "repeats") == "1" ? " [1 run]" : "") << " | " << get(r, "s_labels") << " / " << get(r, "s_band")
-       << " / " << get(r, "s_interfaces") << " / " << get(r, "s_snap_warp") << " / " << get(r, "s_stencil") << " | "
-       << mb(get(r, "peak_rss_bytes")) << " (" << mb(get(r, "peak_rss_with_checker_bytes")) << ") | "
-       << fmt(std::atof(get(r, "us_per_tet").c_str()), 2) << " | " << fmt(std::atof(get(r, "bytes_per_tet").c_str()), 0)
-       << " |\n";
+       << " / " << get(r, "s_interfaces") << " / " << get(r, "s_snap_warp") << " / " << get(r, "s_grading") << " / "
+       << get(r, "s_stencil") << " | " << mb(get(r, "peak_rss_bytes")) << " ("
+       << mb(get(r, "peak_rss_with_checker_bytes")) << ") | " << fmt(std::atof(get(r, "us_per_tet").c_str()), 2)
+       << " | " << fmt(std::atof(get(r, "bytes_per_tet").c_str()), 0) << " |\n";
+  }
+  md << "\n### Graded against uniform at the same finest cell size\n\n";
+  md << "| input | finest cell | octree levels | graded tets | uniform tets (same cell) | uniform / graded | "
+        "max material volume diff graded vs uniform (label) | graded us / tet | graded bytes / tet |\n";
+  md << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    if (get(r, "status") != "ok" || get(r, "mode") != "graded") continue;
+    const std::string kind = get(r, "uniform_ref_kind");
+    md << "| " << get(r, "input") << " | " << get(r, "cell_size") << " | " << get(r, "octree_levels") << " | "
+       << millions(get(r, "output_tets")) << " | "
+       << (get(r, "uniform_ref_tets").empty() ? "-" : millions(get(r, "uniform_ref_tets")))
+       << (kind == "estimated" ? " (est. 8 x 2x)" : kind == "measured" ? " (measured)" : "") << " | "
+       << (get(r, "tet_ratio").empty() ? "-" : fmt(std::atof(get(r, "tet_ratio").c_str()), 2) + "x") << " | ";
+    if (get(r, "volume_diff_vs_uniform").empty()) md << "- (no uniform mesh at this cell size)";
+    else
+      md << fmt(100 * std::atof(get(r, "volume_diff_vs_uniform").c_str()), 3) << "% ("
+         << get(r, "volume_diff_label") << ")";
+    md << " | " << fmt(std::atof(get(r, "us_per_tet").c_str()), 2) << " | "
+       << fmt(std::atof(get(r, "bytes_per_tet").c_str()), 0) << " |\n";
   }
   md << "\n### Quality and validity\n\n";
-  md << "| input | out tets | dihedral min | dihedral max | % tets min dihedral < 10 | valid | triangles valid | "
-        "unresolved | steiner | fallbacks face / quad | max rel. volume error (label) | labels >= 1000 vx | "
-        "labels without tets |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| input | mode | cell (x voxel) | out tets | dihedral min | dihedral max | % tets min dihedral < 10 | valid | "
+        "triangles valid | unresolved | steiner | fallbacks face / quad | max rel. volume error vs voxels (label) | "
+        "labels >= 1000 vx | labels without tets |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     if (get(r, "status") != "ok") continue;
     const double err = std::atof(get(r, "max_rel_volume_error").c_str());
-    md << "| " << get(r, "input") << " | " << millions(get(r, "output_tets")) << " | " << get(r, "dihedral_min")
-       << " | " << get(r, "dihedral_max") << " | " << get(r, "pct_min_dihedral_lt10") << " | "
-       << (get(r, "valid") == "yes" ? "yes" : "**NO**") << " | "
+    md << "| " << label(r) << " | x" << get(r, "cell_factor") << " | " << millions(get(r, "output_tets")) << " | "
+       << get(r, "dihedral_min") << " | " << get(r, "dihedral_max") << " | " << get(r, "pct_min_dihedral_lt10")
+       << " | " << (get(r, "valid") == "yes" ? "yes" : "**NO**") << " | "
        << (get(r, "triangles_valid") == "yes" ? "yes" : "**NO**") << " | " << get(r, "unresolved") << " | "
        << get(r, "steiner") << " | " << get(r, "face_fallbacks") << " / " << get(r, "quad_fallbacks") << " | "
        << fmt(100 * err, 2) << "% (" << get(r, "max_error_label") << ") | " << get(r, "volume_labels_checked")
@@ -537,6 +608,62 @@ std::string generated_markdown(const std::vector<std::map<std::string, std::stri
   }
   md << "\n";
   return md.str();
+}
+
+/// label -> (voxel count, mesh volume) from the child's "label_volumes".
+std::map<std::string, std::pair<double, double>> parse_volumes(const std::string& s) {
+  std::map<std::string, std::pair<double, double>> v;
+  std::stringstream in(s);
+  std::string item;
+  while (in >> item) {
+    const auto a = item.find(':'), b = item.rfind(':');
+    if (a == std::string::npos || a == b) continue;
+    v[item.substr(0, a)] = {std::atof(item.substr(a + 1, b - a - 1).c_str()), std::atof(item.substr(b + 1).c_str())};
+  }
+  return v;
+}
+
+/// Fills the graded rows' comparison with the uniform rows of the same input.
+void compare_graded_with_uniform(std::vector<std::map<std::string, std::string>>& rows) {
+  for (auto& g : rows) {
+    if (get(g, "mode") != "graded" || get(g, "status") != "ok") continue;
+    const std::map<std::string, std::string>* u1 = nullptr;
+    const std::map<std::string, std::string>* u2 = nullptr;
+    for (const auto& u : rows) {
+      if (get(u, "mode") != "uniform" || get(u, "status") != "ok" || get(u, "input") != get(g, "input")) continue;
+      if (get(u, "cell_factor") == "1") u1 = &u;
+      if (get(u, "cell_factor") == "2") u2 = &u;
+    }
+    const double gt = std::atof(get(g, "output_tets").c_str());
+    double ut = 0;
+    if (u1) {
+      ut = std::atof(get(*u1, "output_tets").c_str());
+      g["uniform_ref_kind"] = "measured";
+    } else if (u2) {
+      ut = 8 * std::atof(get(*u2, "output_tets").c_str());
+      g["uniform_ref_kind"] = "estimated";
+    }
+    if (ut > 0 && gt > 0) {
+      g["uniform_ref_tets"] = fmt(ut, 0);
+      g["tet_ratio"] = fmt(ut / gt, 4);
+    }
+    if (u1) {
+      const auto vg = parse_volumes(get(g, "label_volumes")), vu = parse_volumes(get(*u1, "label_volumes"));
+      double worst = 0;
+      std::string worst_label = "-";
+      for (const auto& [l, cv] : vu) {
+        if (cv.first < double(min_voxels_for_volume_error) || !(cv.second > 0)) continue;
+        const auto it = vg.find(l);
+        const double d = std::abs((it == vg.end() ? 0.0 : it->second.second) - cv.second) / cv.second;
+        if (d >= worst) {
+          worst = d;
+          worst_label = l;
+        }
+      }
+      g["volume_diff_vs_uniform"] = fmt_g(worst, 4);
+      g["volume_diff_label"] = worst_label;
+    }
+  }
 }
 
 void write_markdown(const std::string& path, const std::string& section) {
@@ -608,17 +735,29 @@ int run_parent(int argc, char** argv, const Options& o) {
       continue;
     }
     const double step = std::min(img.spacing[0], std::min(img.spacing[1], img.spacing[2]));
-    for (int factor = 1; factor <= 3; ++factor) {
+    auto sized = [&](int factor) {
+      Case k = c;
       const double h = factor * step;
       double cells = 1;
-      for (int a = 0; a < 3; ++a) cells *= std::ceil(double(img.dims[std::size_t(a)]) * img.spacing[std::size_t(a)] / h * (1 - 1e-12));
-      c.factor = factor;
-      c.cell_size = h;
-      c.estimated_tets = tets_per_cell * cells;
-      if (c.estimated_tets <= o.max_tets) break;
+      for (int a = 0; a < 3; ++a)
+        cells *= std::ceil(double(img.dims[std::size_t(a)]) * img.spacing[std::size_t(a)] / h * (1 - 1e-12));
+      k.factor = factor;
+      k.cell_size = h;
+      k.estimated_tets = tets_per_cell * cells;
+      k.repeats = o.repeat;
+      return k;
+    };
+    if (o.modes.count("uniform")) {
+      Case u = sized(1);
+      for (int factor = 2; factor <= 3 && u.estimated_tets > o.max_tets; ++factor) u = sized(factor);
+      if (u.factor == 3) cases.push_back(sized(2));  // the reference for the graded row's tet ratio
+      cases.push_back(u);
     }
-    c.repeats = (o.repeat_large > 0 && c.estimated_tets > o.large_tets) ? o.repeat_large : o.repeat;
-    cases.push_back(c);
+    if (o.modes.count("graded")) {
+      Case g = sized(1);
+      g.mode = "graded";
+      cases.push_back(g);
+    }
   }
   if (cases.empty()) {
     std::cerr << "benchmark_cleaving: no label volume to mesh in " << o.data << "\n";
@@ -631,22 +770,25 @@ int run_parent(int argc, char** argv, const Options& o) {
   std::vector<std::map<std::string, std::string>> rows;
   bool all_ok = true;
   for (const Case& c : cases) {
-    std::cerr << "benchmark_cleaving: " << c.name << ": cell size " << c.cell_size << " (x" << c.factor
-              << "), about " << fmt(c.estimated_tets / 1e6, 1) << "M lattice tets, " << c.repeats << " run(s)\n";
-    auto r = run_case(argv[0], c, tmp_result);
+    std::cerr << "benchmark_cleaving: " << c.name << " " << c.mode << ": cell size " << c.cell_size << " (x"
+              << c.factor << "), " << fmt(c.estimated_tets / 1e6, 1) << "M uniform lattice tets, " << c.repeats
+              << " run(s)\n";
+    auto r = run_case(argv[0], c, o, tmp_result);
     r["input"] = c.name;
+    r["mode"] = c.mode;
+    r["id"] = c.id();
     r["cell_factor"] = std::to_string(c.factor);
     if (r["cell_size"].empty()) r["cell_size"] = fmt_g(c.cell_size, 6);
     if (r["status"] != "ok") {
       all_ok = false;
       std::cerr << "benchmark_cleaving: " << c.name << ": " << r["status"] << "\n";
     } else {
-      std::cerr << "benchmark_cleaving: " << c.name << ": " << r["output_tets"] << " tets, median "
+      std::cerr << "benchmark_cleaving: " << c.id() << ": " << r["output_tets"] << " tets, median "
                 << r["seconds_median"] << " s, peak RSS " << mb(r["peak_rss_bytes"]) << " MB, dihedral "
                 << r["dihedral_min"] << " / " << r["dihedral_max"] << ", valid " << r["valid"] << "\n";
       if (r["valid"] != "yes") std::cerr << "benchmark_cleaving: " << c.name << ": checker: " << r["message"] << "\n";
       if (!o.histograms.empty()) {
-        std::ofstream h(fs::path(o.histograms) / (c.name + ".csv"));
+        std::ofstream h(fs::path(o.histograms) / (c.id() + ".csv"));
         h.imbue(std::locale::classic());
         h << "bin_lo_degrees,bin_hi_degrees,count\n";
         std::stringstream s(r["histogram"]);
@@ -660,6 +802,7 @@ int run_parent(int argc, char** argv, const Options& o) {
     rows.push_back(std::move(r));
   }
 
+  compare_graded_with_uniform(rows);
   {
     std::ofstream csv(o.out_csv);
     csv.imbue(std::locale::classic());

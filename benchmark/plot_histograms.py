@@ -4,10 +4,11 @@
     plot_histograms.py --csv benchmark/results/cleaving.csv \
         --histograms benchmark/results/histograms --out doc/fig
 
-Writes <out>/dihedral_<input>.png per case (counts per one-degree bin, log
-scale, the measured min/max marked, the paper's worst-case bounds
-2.76 / 175.43 degrees as reference lines) and <out>/dihedral_all.png (all
-cases, each normalised to the fraction of its angles, log scale).
+Writes <out>/dihedral_<input>.png per input (counts per one-degree bin, log
+scale, one curve per mode/cell size: uniform and graded; the paper's
+worst-case bounds 2.76 / 175.43 degrees as reference lines) and
+<out>/dihedral_all.png (all graded cases, each normalised to the fraction of
+its angles, log scale).
 Needs numpy and matplotlib (Debian: python3-numpy python3-matplotlib).
 """
 
@@ -58,39 +59,43 @@ def main():
     edges = np.arange(181)
     centres = edges[:-1] + 0.5
     combined = []
+    by_input = {}
     for r in rows:
-        name = r["input"]
-        path = os.path.join(a.histograms, name + ".csv")
+        rid = r.get("id") or r["input"]
+        path = os.path.join(a.histograms, rid + ".csv")
         if not os.path.exists(path):
-            print("plot_histograms.py: no histogram for", name, file=sys.stderr)
+            print("plot_histograms.py: no histogram for", rid, file=sys.stderr)
             continue
         counts = read_histogram(path)
         lo, hi = float(r["dihedral_min"]), float(r["dihedral_max"])
-        combined.append((name, counts, lo, hi))
+        label = "%s x%s" % (r.get("mode", "uniform"), r["cell_size_over_voxel"])
+        by_input.setdefault(r["input"], []).append((label, counts, lo, hi, int(r["output_tets"])))
+        combined.append(("%s %s" % (r["input"], label), counts, lo, hi))
 
-        fig, ax = plt.subplots(figsize=(7, 3.6))
-        ax.bar(edges[:-1], np.where(counts > 0, counts, np.nan), width=1.0, align="edge",
-               color="tab:blue", edgecolor="none")
+    styles = {"uniform": "tab:blue", "graded": "tab:orange"}
+    for name, curves in sorted(by_input.items()):
+        fig, ax = plt.subplots(figsize=(7, 3.8))
+        for i, (label, counts, lo, hi, ntets) in enumerate(curves):
+            colour = styles.get(label.split()[0], "tab:green")
+            if label.startswith("uniform") and i > 0 and curves[i - 1][0].startswith("uniform"):
+                colour = "tab:cyan"
+            ax.step(centres, np.where(counts > 0, counts, np.nan), where="mid", color=colour, linewidth=1.1,
+                    label="%s: %.2fM tets [%.2f, %.2f]" % (label, ntets / 1e6, lo, hi))
         ax.set_yscale("log")
         ax.set_xlim(0, 180)
         ax.set_xticks(range(0, 181, 15))
         reference_lines(ax)
-        for x, label in ((lo, "min %.2f" % lo), (hi, "max %.2f" % hi)):
-            ax.axvline(x, color="black", linewidth=1.2)
-            ax.text(x, 1.01, label, ha="center", va="bottom", fontsize=8,
-                    transform=ax.get_xaxis_transform())
         ax.set_xlabel("dihedral angle (degrees, 1-degree bins)")
         ax.set_ylabel("number of angles (6 per tet)")
-        ntets = int(r["output_tets"])
-        ax.set_title("%s: %.2fM tets, cell %s (x%s voxel)" %
-                     (name, ntets / 1e6, r["cell_size"], r["cell_size_over_voxel"]), fontsize=10, pad=14)
+        ax.set_title("%s: uniform and graded (legend: measured [min, max])" % name, fontsize=10)
+        ax.legend(fontsize=7, loc="lower center")
         fig.tight_layout()
         fig.savefig(os.path.join(a.out, "dihedral_%s.png" % name), dpi=110)
         plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(9, 5))
     cmap = plt.get_cmap("tab10")
-    for i, (name, counts, lo, hi) in enumerate(combined):
+    for i, (name, counts, lo, hi) in enumerate(c for c in combined if " graded " in c[0]):
         frac = counts / max(1, counts.sum())
         ax.step(centres, np.where(frac > 0, frac, np.nan), where="mid", color=cmap(i % 10), linewidth=1.1,
                 label="%s [%.2f, %.2f]" % (name, lo, hi))
@@ -100,12 +105,13 @@ def main():
     reference_lines(ax)
     ax.set_xlabel("dihedral angle (degrees, 1-degree bins)")
     ax.set_ylabel("fraction of all dihedral angles")
-    ax.set_title("Dihedral angles of the cleaved meshes (legend: measured [min, max])", fontsize=10)
+    ax.set_title("Dihedral angles of the graded meshes, finest cell = voxel (legend: measured [min, max])",
+                 fontsize=10)
     ax.legend(fontsize=7, loc="lower center", ncol=2)
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "dihedral_all.png"), dpi=110)
     plt.close(fig)
-    print("plot_histograms.py: wrote %d figures to %s" % (len(combined) + 1, a.out))
+    print("plot_histograms.py: wrote %d figures to %s" % (len(by_input) + 1, a.out))
 
 
 if __name__ == "__main__":

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds benchmark_cleaving (Release) and meshes every label volume of the
-# shared data folder with it (issue #3). Writes
-#   benchmark/results/cleaving.csv, benchmark/results/histograms/<input>.csv,
+# shared data folder with it (issues #3, #4): uniform rows (.grading(false))
+# and graded rows (default criteria, finest cell = voxel size). Writes
+#   benchmark/results/cleaving.csv, benchmark/results/histograms/<input>_<mode>_x<factor>.csv,
 #   doc/benchmarks.md (only the generated section between its markers is
 #   replaced; the prose around it is kept), doc/fig/dihedral_*.png.
 #
@@ -13,8 +14,10 @@
 #
 # Environment: LC3_BENCH_BUILD_DIR (default /tmp/lc3-bench-build),
 # LC3_DATA_DIR (default ../shared/data), LC3_JOBS (default 1),
-# LC3_REPEAT (default 3), LC3_BENCH_ARGS (extra arguments, e.g.
-# "--only mcx_colin27" or "--repeat-large 1 --large-tets 20e6"),
+# LC3_REPEAT (default 3), LC3_THREADS (default 1: the single-threaded
+# figure; passed as CGAL::parameters::threads), LC3_BENCH_ARGS (extra
+# arguments, e.g. "--only mcx_colin27", "--modes graded" or
+# "--repeat-large 1 --large-tets 30e6", the defaults),
 # PYTHON (default /usr/bin/python3, needs numpy and matplotlib).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,6 +26,7 @@ build_dir="${LC3_BENCH_BUILD_DIR:-/tmp/lc3-bench-build}"
 data_dir="${LC3_DATA_DIR:-$(cd .. && pwd)/shared/data}"
 jobs="${LC3_JOBS:-1}"
 repeat="${LC3_REPEAT:-3}"
+threads="${LC3_THREADS:-1}"
 python="${PYTHON:-/usr/bin/python3}"
 source_mode="${LC3_BENCH_SOURCE:-head}"
 
@@ -45,10 +49,11 @@ cmake -S "$src" -B "$build_dir/build" -DCMAKE_BUILD_TYPE=Release -DLC3_BUILD_BEN
   -DLC3_BUILD_EXAMPLES=OFF >/dev/null
 cmake --build "$build_dir/build" --target benchmark_cleaving -j "$jobs"
 
+rm -rf benchmark/results/histograms
 mkdir -p benchmark/results/histograms doc/fig
 status=0
 # shellcheck disable=SC2086
-"$build_dir/build/bin/benchmark_cleaving" --data "$data_dir" --repeat "$repeat" \
+"$build_dir/build/bin/benchmark_cleaving" --data "$data_dir" --repeat "$repeat" --threads "$threads" \
   --out-csv benchmark/results/cleaving.csv --out-md doc/benchmarks.md \
   --histograms benchmark/results/histograms --note "$note" ${LC3_BENCH_ARGS:-} || status=$?
 "$python" benchmark/plot_histograms.py --csv benchmark/results/cleaving.csv \
