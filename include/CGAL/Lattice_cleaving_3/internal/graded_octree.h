@@ -176,15 +176,18 @@ class Graded_octree {
 
   /// True when lattice tetrahedron (face a, ca, iu, iv) joins finest cells
   /// (or a finest cell and the box): it is output by the uniform machinery.
-  bool is_fine(const BCC_lattice_3::Tet_address& r) const {
-    const int u = (r.a + 1) % 3, w = (r.a + 2) % 3;
-    for (std::int64_t side : {std::int64_t(r.ca) - 1, std::int64_t(r.ca)}) {
-      std::int64_t idx[3];
-      idx[r.a] = side;
-      idx[u] = std::int64_t(r.iu);
-      idx[w] = std::int64_t(r.iv);
-      const int l = level(idx[0], idx[1], idx[2]);
-      if (l > 0) return false;
+  bool is_fine(int a, std::uint64_t ca, std::uint64_t iu, std::uint64_t iv) const {
+    const int u = (a + 1) % 3, w = (a + 2) % 3;
+    std::uint64_t idx[3];
+    idx[u] = iu;
+    idx[w] = iv;
+    if (ca > 0) {
+      idx[a] = ca - 1;
+      if (level_[cell(idx[0], idx[1], idx[2])] > 0) return false;
+    }
+    if (ca < n_[std::size_t(a)]) {
+      idx[a] = ca;
+      if (level_[cell(idx[0], idx[1], idx[2])] > 0) return false;
     }
     return true;
   }

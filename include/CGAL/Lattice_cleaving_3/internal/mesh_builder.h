@@ -97,12 +97,11 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
   };
 
   std::size_t next_band = 0;
-  const std::uint64_t report_every = std::max<std::uint64_t>(1, nt / 50);
-  for (std::uint64_t t = 0; t < nt; ++t) {
-    if (progress && t % report_every == 0) progress(double(t) / double(nt));
-    const auto address = lattice.address(t);
-    if (octree && !octree->is_fine(address)) continue;  // the octree's
-    const auto lv = lattice.tetrahedron(address.a, address.ca, address.iu, address.iv, address.e);
+  // Lattice order: axis, then cell rows, then the plane index, then the
+  // edge; tet ids increase along this walk (no division per tetrahedron).
+  auto visit = [&](std::uint64_t t, int a, std::uint64_t ca, std::uint64_t iu, std::uint64_t iv, int e) {
+    if (octree && !octree->is_fine(a, ca, iu, iv)) return;  // the octree's
+    const auto lv = lattice.tetrahedron(a, ca, iu, iv, e);
     int box_face = -1;  // local face of the lattice tet lying on the box
     if (lattice.kind(lv[0]) == BCC_lattice_3::Kind::BOUNDARY_CENTRE) box_face = 1;
     if (lattice.kind(lv[1]) == BCC_lattice_3::Kind::BOUNDARY_CENTRE) box_face = 0;
@@ -139,7 +138,7 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
           local.pop_back();
           break;
         }
-      continue;
+      return;
     }
 
     std::array<Index, 4> ids{Index(lv[0]), Index(lv[1]), Index(lv[2]), Index(lv[3])};
@@ -150,6 +149,16 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
       mesh.triangles.push_back({ids[std::size_t(outward[box_face][0])], ids[std::size_t(outward[box_face][1])],
                                 ids[std::size_t(outward[box_face][2])]}),
           mesh.triangle_materials.push_back({m, Cleaved_mesh_3<K>::outside_material});
+    };
+  const auto& n = lattice.cells();
+  for (int a = 0; a < 3; ++a) {
+    const int u = (a + 1) % 3, w = (a + 2) % 3;
+    for (std::uint64_t iv = 0; iv < n[std::size_t(w)]; ++iv) {
+      if (progress) progress(double(a * n[std::size_t(w)] + iv) / double(3 * n[std::size_t(w)]));
+      for (std::uint64_t iu = 0; iu < n[std::size_t(u)]; ++iu)
+        for (std::uint64_t ca = 0; ca <= n[std::size_t(a)]; ++ca)
+          for (int e = 0; e < 4; ++e) visit(lattice.tet_id(a, ca, iu, iv, e), a, ca, iu, iv, e);
+    }
   }
 
   // Position of a mesh index before compaction.
