@@ -1,7 +1,18 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package Lattice Cleaving 3 needs to build, test, benchmark and plot.
 # A no-op (no apt-get call at all) when everything is already present.
+# Optional extras: --with-gmsh (the Gmsh compatibility test; gmsh pulls in
+# OpenCASCADE, ~40 MB download / ~150 MB installed, so it is not default),
+# --with-clang (the reader fuzzers of scripts/fuzz.sh).
 set -euo pipefail
+extra=()
+for arg in "$@"; do
+  case "$arg" in
+    --with-gmsh) extra+=(gmsh) ;;
+    --with-clang) extra+=(clang-14 libclang-rt-14-dev) ;;
+    *) echo "install_dependencies: unknown option $arg (--with-gmsh, --with-clang)" >&2; exit 2 ;;
+  esac
+done
 packages=(
   build-essential cmake pkg-config
   libcgal-dev libboost-dev libgmp-dev libmpfr-dev libeigen3-dev libtbb-dev zlib1g-dev
@@ -10,6 +21,7 @@ packages=(
   python3 python3-numpy python3-matplotlib python3-meshio
   clang-format
 )
+packages+=("${extra[@]}")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

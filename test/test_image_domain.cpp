@@ -306,9 +306,12 @@ TEST(ReadLabelImage, NiftiOriginIsSformTranslation) {
   const std::string p = shared_dir + "/totalseg_abdomen_small.nii.gz";
   if (!exists(p)) GTEST_SKIP() << "shared data folder absent";
   const Label_image im = read_label_image(p);
-  EXPECT_NEAR(im.origin[0], -177.95632934570312, 1e-9);
-  EXPECT_NEAR(im.origin[1], 11.319000244140625, 1e-9);
-  EXPECT_NEAR(im.origin[2], 94.3017578125, 1e-9);
+  // The float32 sform translation (-177.95632934570312f, ...) read as its
+  // shortest decimal, like every NIfTI geometry field.
+  EXPECT_EQ(im.origin[0], -177.95633);
+  EXPECT_EQ(im.origin[1], 11.319);
+  EXPECT_EQ(im.origin[2], 94.30176);
+  EXPECT_EQ(float(im.origin[0]), -177.95632934570312f);
 }
 
 TEST(ReadScalarImage, CleaverSpheresIndicatorFields) {

@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstddef>
@@ -256,6 +257,17 @@ inline std::size_t checked_bytes(const std::string& path, const std::array<std::
 inline void swap_bytes(std::vector<unsigned char>& b, std::size_t w) {
   if (w <= 1) return;
   for (std::size_t i = 0; i + w <= b.size(); i += w) std::reverse(b.begin() + std::ptrdiff_t(i), b.begin() + std::ptrdiff_t(i + w));
+}
+
+/// The double nearest to the shortest decimal representation of `v`
+/// (which rounds back to `v`); non-finite values unchanged.
+inline double float_as_decimal(float v) {
+  if (!std::isfinite(v)) return double(v);
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+  double d = double(v);
+  std::from_chars(buf, r.ptr, d);
+  return d;
 }
 
 inline bool parse_double(const std::string& s, double& out) {
@@ -628,6 +640,11 @@ inline Raw_volume read_nifti(const std::string& path, const std::vector<unsigned
   };
   auto i16 = [&](std::size_t off) { std::int16_t v; rd(off, 2, &v); return v; };
   auto f32 = [&](std::size_t off) { float v; rd(off, 4, &v); return double(v); };
+  // Geometry fields are float32 in NIfTI-1: read them as the shortest
+  // decimal that rounds to the stored float (0.2f -> 0.2, not
+  // 0.20000000298), i.e. the value the writer most likely meant, so that a
+  // NIfTI file and a NRRD copy (decimal text) give the same geometry.
+  auto f32_decimal = [&](std::size_t off) { float v; rd(off, 4, &v); return float_as_decimal(v); };
   const std::string magic(reinterpret_cast<const char*>(h.data()) + 344, 3);
   if (magic == "ni1") fail(path, "NIfTI-1 header/image pairs (.hdr/.img) are not supported; use a single .nii file");
   if (magic != "n+1") fail(path, "not a single-file NIfTI-1 image (magic is not 'n+1')");
@@ -665,7 +682,7 @@ inline Raw_volume read_nifti(const std::string& path, const std::vector<unsigned
   }
   const std::size_t nbytes = checked_bytes(path, vol.dims, vol.type);
   for (int a = 0; a < 3; ++a) {
-    const double s = f32(80 + 4 * std::size_t(a));
+    const double s = f32_decimal(80 + 4 * std::size_t(a));
     if (std::isfinite(s) && s != 0.0) {
       vol.spacing[std::size_t(a)] = std::abs(s);
       if (s < 0) add_warning(vol.warning, "negative NIfTI pixdim: absolute value used");
@@ -686,7 +703,7 @@ inline Raw_volume read_nifti(const std::string& path, const std::vector<unsigned
   if (sform_code > 0) {
     double m[3][4];
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 4; ++c) m[r][c] = f32(280 + 16 * std::size_t(r) + 4 * std::size_t(c));
+      for (int c = 0; c < 4; ++c) m[r][c] = f32_decimal(280 + 16 * std::size_t(r) + 4 * std::size_t(c));
     for (int a = 0; a < 3; ++a) vol.origin[std::size_t(a)] = m[a][3];
     bool rot = false;
     for (int r = 0; r < 3; ++r)
@@ -697,7 +714,7 @@ inline Raw_volume read_nifti(const std::string& path, const std::vector<unsigned
                   "NIfTI sform has a rotation or axis flip: ignored (voxel index order kept, spacing = pixdim, "
                   "origin = sform translation)");
   } else if (qform_code > 0) {
-    for (int a = 0; a < 3; ++a) vol.origin[std::size_t(a)] = f32(268 + 4 * std::size_t(a));
+    for (int a = 0; a < 3; ++a) vol.origin[std::size_t(a)] = f32_decimal(268 + 4 * std::size_t(a));
     const double b = f32(256), c = f32(260), d = f32(264), qfac = f32(76);
     if (b != 0.0 || c != 0.0 || d != 0.0 || qfac < 0.0)
       add_warning(vol.warning,
