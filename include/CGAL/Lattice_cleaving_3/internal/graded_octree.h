@@ -162,6 +162,17 @@ class Graded_octree {
     lmax_ = lmax;
     balance();
     used_levels_ = level_.empty() ? 0 : int(*std::max_element(level_.begin(), level_.end()));
+    for (std::uint8_t l : level_) {
+      if (l == 0)
+        ++fine_cells_;
+      else
+        coarse_leaves_ += 1.0 / double(std::uint64_t(1) << (3 * l));  // a leaf of level l has 8^l cells
+    }
+  }
+
+  /// Upper estimate of the number of output tetrahedra (to reserve memory).
+  std::uint64_t estimated_tetrahedra(std::uint64_t cut_tetrahedra) const {
+    return 12 * fine_cells_ + 12 * cut_tetrahedra + std::uint64_t(48 * coarse_leaves_);
   }
 
   /// The coarsest level of a leaf (0: the mesh is uniform).
@@ -407,6 +418,8 @@ class Graded_octree {
   std::array<std::uint64_t, 3> n_;
   std::vector<std::uint8_t> level_;
   int lmax_ = 0, used_levels_ = 0;
+  std::uint64_t fine_cells_ = 0;
+  double coarse_leaves_ = 0;
 };
 
 }  // namespace internal

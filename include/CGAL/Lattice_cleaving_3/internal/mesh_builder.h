@@ -52,7 +52,10 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
     return Index(nv + std::uint64_t(o));
   };
 
-  if (!octree) mesh.tetrahedra.reserve(std::size_t(nt - stats.cut_tetrahedra + 12 * stats.cut_tetrahedra));
+  // Reserve once: growing these arrays by doubling costs copies and, on
+  // virtual machines, many page faults.
+  mesh.tetrahedra.reserve(std::size_t(octree ? octree->estimated_tetrahedra(stats.cut_tetrahedra)
+                                             : nt - stats.cut_tetrahedra + 12 * stats.cut_tetrahedra));
   mesh.materials.reserve(mesh.tetrahedra.capacity());
 
   std::vector<Stencil_tet> cone;
