@@ -28,14 +28,16 @@ int main(int argc, char** argv) {
   const double h = argc > 1 ? std::atof(argv[1]) : 0.04;
   auto ball = [](double x, double y, double z, double r) {
     return [=](const Point& p) {
-      const double dx = CGAL::to_double(p.x()) - x, dy = CGAL::to_double(p.y()) - y, dz = CGAL::to_double(p.z()) - z;
+      const double dx = CGAL::to_double(p.x()) - x, dy = CGAL::to_double(p.y()) - y,
+                   dz = CGAL::to_double(p.z()) - z;
       return r - std::sqrt(dx * dx + dy * dy + dz * dz);  // > 0 inside
     };
   };
   const auto a = ball(-0.2, 0, 0, 0.45), b = ball(0.25, 0.05, 0, 0.35);
   // Material i is where f[i] is largest: background, ball a, ball b.
   std::vector<std::function<double(const Point&)>> f = {
-      [=](const Point& p) { return -std::max(a(p), b(p)); }, [=](const Point& p) { return a(p) - std::max(0.0, b(p)); },
+      [=](const Point& p) { return -std::max(a(p), b(p)); },
+      [=](const Point& p) { return a(p) - std::max(0.0, b(p)); },
       [=](const Point& p) { return b(p) - std::max(0.0, a(p)); }};
   CGAL::Implicit_functions_cleaving_domain_3<K> domain(f, K::Iso_cuboid_3(-1, -1, -1, 1, 1, 1), {0, 10, 20});
 

@@ -126,7 +126,8 @@ TEST(Cleaving, BallInBox) {
   const double R = 0.5, h = R / 10;
   const P c(0.013, -0.021, 0.007);  // off the lattice: no symmetry helps
   auto dist = [c](const P& p) { return norm(P(p.x() - c.x(), p.y() - c.y(), p.z() - c.z())); };
-  Result r = mesh_functions({[=](const P& p) { return dist(p) - R; }, [=](const P& p) { return R - dist(p); }}, h);
+  Result r =
+      mesh_functions({[=](const P& p) { return dist(p) - R; }, [=](const P& p) { return R - dist(p); }}, h);
   expect_valid(r);
   const double ball = 4.0 / 3.0 * M_PI * R * R * R;
   EXPECT_NEAR(material_volume(r, 1), ball, 0.01 * ball);
@@ -150,7 +151,8 @@ TEST(Cleaving, BallInBox) {
 TEST(Cleaving, BallCentredOnLatticeVertex) {
   // Centre on a primal vertex, radius through lattice vertices: many ties.
   const double R = 0.5, h = 0.1;
-  Result r = mesh_functions({[=](const P& p) { return norm(p) - R; }, [=](const P& p) { return R - norm(p); }}, h);
+  Result r =
+      mesh_functions({[=](const P& p) { return norm(p) - R; }, [=](const P& p) { return R - norm(p); }}, h);
   expect_valid(r);
   const Surface_topology t = interface_topology(r.mesh, 0, 1);
   EXPECT_TRUE(t.closed_manifold);
@@ -175,10 +177,10 @@ TEST(Cleaving, ThreeMaterialsAlongLine) {
   // Material 0: x < x0; 1: x > x0, y < y0; 2: x > x0, y > y0. They meet
   // along the line (x0, y0, z).
   const double x0 = 0.137, y0 = -0.081;
-  Result r = mesh_functions({[=](const P& p) { return x0 - p.x(); },
-                             [=](const P& p) { return std::min(p.x() - x0, y0 - p.y()); },
-                             [=](const P& p) { return std::min(p.x() - x0, p.y() - y0); }},
-                            0.1);
+  Result r = mesh_functions(
+      {[=](const P& p) { return x0 - p.x(); }, [=](const P& p) { return std::min(p.x() - x0, y0 - p.y()); },
+       [=](const P& p) { return std::min(p.x() - x0, p.y() - y0); }},
+      0.1);
   expect_valid(r);
   const double v0 = (x0 + 1) * 4, v1 = (1 - x0) * (y0 + 1) * 2, v2 = (1 - x0) * (1 - y0) * 2;
   EXPECT_NEAR(material_volume(r, 0), v0, 0.01 * v0);
@@ -192,15 +194,18 @@ TEST(Cleaving, ThreeMaterialsAlongLine) {
 
 TEST(Cleaving, FourMaterialsMeetAtPoint) {
   const P c(0.131, -0.067, 0.043);  // away from lattice vertices
-  Result r = mesh_functions(
-      {[=](const P& p) { return c.x() - p.x(); },
-       [=](const P& p) { return std::min(p.x() - c.x(), c.y() - p.y()); },
-       [=](const P& p) { return std::min({p.x() - c.x(), p.y() - c.y(), c.z() - p.z()}); },
-       [=](const P& p) { return std::min({p.x() - c.x(), p.y() - c.y(), p.z() - c.z()}); }},
-      0.1);
+  Result r = mesh_functions({[=](const P& p) { return c.x() - p.x(); },
+                             [=](const P& p) { return std::min(p.x() - c.x(), c.y() - p.y()); },
+                             [=](const P& p) {
+                               return std::min({p.x() - c.x(), p.y() - c.y(), c.z() - p.z()});
+                             },
+                             [=](const P& p) {
+                               return std::min({p.x() - c.x(), p.y() - c.y(), p.z() - c.z()});
+                             }},
+                            0.1);
   expect_valid(r);
-  const double v[4] = {(c.x() + 1) * 4, (1 - c.x()) * (c.y() + 1) * 2, (1 - c.x()) * (1 - c.y()) * (c.z() + 1),
-                       (1 - c.x()) * (1 - c.y()) * (1 - c.z())};
+  const double v[4] = {(c.x() + 1) * 4, (1 - c.x()) * (c.y() + 1) * 2,
+                       (1 - c.x()) * (1 - c.y()) * (c.z() + 1), (1 - c.x()) * (1 - c.y()) * (1 - c.z())};
   for (int m = 0; m < 4; ++m) EXPECT_NEAR(material_volume(r, m), v[m], 0.01 * v[m]) << "material " << m;
   // A vertex touched by all four materials exists and sits near c.
   std::vector<unsigned> touched(r.mesh.points.size(), 0);
@@ -341,7 +346,8 @@ TEST(Cleaving, GradedMatchesUniform) {
   const double R = 0.5, h = 0.04;
   const P c(0.013, -0.021, 0.007);
   auto dist = [c](const P& p) { return norm(P(p.x() - c.x(), p.y() - c.y(), p.z() - c.z())); };
-  const std::vector<Function> f = {[=](const P& p) { return dist(p) - R; }, [=](const P& p) { return R - dist(p); }};
+  const std::vector<Function> f = {[=](const P& p) { return dist(p) - R; },
+                                   [=](const P& p) { return R - dist(p); }};
   Result graded = mesh_functions(f, h, kBox, true);
   Result uniform = mesh_functions(f, h, kBox, false);
   expect_valid(graded);
@@ -375,9 +381,11 @@ TEST(Cleaving, GradedManyMaterialsAndSizingField) {
   EXPECT_GE(b.mesh.tetrahedra.size(), a.mesh.tetrahedra.size());
   // Max cell size caps the octree depth too.
   Result c = mesh_functions({[](const P&) { return 1.0; }}, 2.0 / 32);
-  CGAL::Implicit_functions_cleaving_domain_3<K> one(std::vector<Function>{[](const P&) { return 1.0; }}, kBox);
+  CGAL::Implicit_functions_cleaving_domain_3<K> one(std::vector<Function>{[](const P&) { return 1.0; }},
+                                                    kBox);
   LC::Cleaving_statistics s;
-  CGAL::make_cleaved_mesh_3(one, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(2.0 / 32).max_cell_size(0.25)), &s);
+  CGAL::make_cleaved_mesh_3(
+      one, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(2.0 / 32).max_cell_size(0.25)), &s);
   EXPECT_EQ(s.octree_levels, 2u);
 }
 
@@ -385,7 +393,8 @@ TEST(Cleaving, GradedRealVolume) {
   const LC::Label_image image = LC::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/cleaver_mickey.nrrd");
   CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
   Result g, u;
-  g.mesh = CGAL::make_cleaved_mesh_3(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(1.0)), &g.stats);
+  g.mesh = CGAL::make_cleaved_mesh_3(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(1.0)),
+                                     &g.stats);
   g.report = LC::check_mesh(g.mesh);
   u.mesh = CGAL::make_cleaved_mesh_3(
       domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(1.0).grading(false)), &u.stats);
@@ -406,7 +415,8 @@ TEST(Cleaving, BadInputIsReported) {
   EXPECT_THROW(CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(-1)), std::invalid_argument);
   EXPECT_THROW(CGAL::Cleaving_criteria_3<K>(CGAL::parameters::grading_rate(0)), std::invalid_argument);
   // No cell size and no natural step.
-  CGAL::Implicit_functions_cleaving_domain_3<K> d(std::vector<Function>{[](const P& p) { return p.x(); }}, kBox);
+  CGAL::Implicit_functions_cleaving_domain_3<K> d(std::vector<Function>{[](const P& p) { return p.x(); }},
+                                                  kBox);
   EXPECT_THROW(CGAL::make_cleaved_mesh_3(d, CGAL::Cleaving_criteria_3<K>()), std::invalid_argument);
 }
 

@@ -67,10 +67,8 @@ class Cleaved_mesh_3 {
   /// Bytes held by the arrays (capacity, not size): the figure behind
   /// "bytes per output tetrahedron" in the benchmarks.
   std::size_t memory_bytes() const {
-    return points.capacity() * sizeof(Point_3) +
-           tetrahedra.capacity() * sizeof(Tetrahedron) +
-           materials.capacity() * sizeof(Material) +
-           triangles.capacity() * sizeof(Triangle) +
+    return points.capacity() * sizeof(Point_3) + tetrahedra.capacity() * sizeof(Tetrahedron) +
+           materials.capacity() * sizeof(Material) + triangles.capacity() * sizeof(Triangle) +
            triangle_materials.capacity() * sizeof(Material_pair);
   }
 };

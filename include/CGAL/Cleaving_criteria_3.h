@@ -49,16 +49,56 @@ struct Cleaving_parameters {
   std::function<double(double, double, double)> sizing_field_;
   Progress_callback progress_;
 
-  Cleaving_parameters cell_size(double h) const { auto p = *this; p.cell_size_ = h; return p; }
-  Cleaving_parameters alpha_short(double a) const { auto p = *this; p.alpha_short_ = a; return p; }
-  Cleaving_parameters alpha_long(double a) const { auto p = *this; p.alpha_long_ = a; return p; }
-  Cleaving_parameters warp_guard_angle(double deg) const { auto p = *this; p.warp_guard_angle_ = deg; return p; }
-  Cleaving_parameters max_lattice_vertices(std::size_t n) const { auto p = *this; p.max_lattice_vertices_ = n; return p; }
-  Cleaving_parameters progress(Progress_callback f) const { auto p = *this; p.progress_ = std::move(f); return p; }
-  Cleaving_parameters threads(unsigned n) const { auto p = *this; p.threads_ = n; return p; }
-  Cleaving_parameters grading(bool on) const { auto p = *this; p.grading_ = on; return p; }
-  Cleaving_parameters max_cell_size(double s) const { auto p = *this; p.max_cell_size_ = s; return p; }
-  Cleaving_parameters grading_rate(double r) const { auto p = *this; p.grading_rate_ = r; return p; }
+  Cleaving_parameters cell_size(double h) const {
+    auto p = *this;
+    p.cell_size_ = h;
+    return p;
+  }
+  Cleaving_parameters alpha_short(double a) const {
+    auto p = *this;
+    p.alpha_short_ = a;
+    return p;
+  }
+  Cleaving_parameters alpha_long(double a) const {
+    auto p = *this;
+    p.alpha_long_ = a;
+    return p;
+  }
+  Cleaving_parameters warp_guard_angle(double deg) const {
+    auto p = *this;
+    p.warp_guard_angle_ = deg;
+    return p;
+  }
+  Cleaving_parameters max_lattice_vertices(std::size_t n) const {
+    auto p = *this;
+    p.max_lattice_vertices_ = n;
+    return p;
+  }
+  Cleaving_parameters progress(Progress_callback f) const {
+    auto p = *this;
+    p.progress_ = std::move(f);
+    return p;
+  }
+  Cleaving_parameters threads(unsigned n) const {
+    auto p = *this;
+    p.threads_ = n;
+    return p;
+  }
+  Cleaving_parameters grading(bool on) const {
+    auto p = *this;
+    p.grading_ = on;
+    return p;
+  }
+  Cleaving_parameters max_cell_size(double s) const {
+    auto p = *this;
+    p.max_cell_size_ = s;
+    return p;
+  }
+  Cleaving_parameters grading_rate(double r) const {
+    auto p = *this;
+    p.grading_rate_ = r;
+    return p;
+  }
   Cleaving_parameters sizing_field(std::function<double(double, double, double)> f) const {
     auto p = *this;
     p.sizing_field_ = std::move(f);
@@ -72,17 +112,39 @@ namespace parameters {
 // Note: CGAL's <CGAL/Mesh_criteria_3.h> declares a Boost.Parameter keyword
 // `CGAL::parameters::cell_size`; do not include both headers in one
 // translation unit (the benchmarks keep Mesh_3 in its own file).
-inline Lattice_cleaving_3::Cleaving_parameters cell_size(double h) { return Lattice_cleaving_3::Cleaving_parameters().cell_size(h); }
-inline Lattice_cleaving_3::Cleaving_parameters alpha_short(double a) { return Lattice_cleaving_3::Cleaving_parameters().alpha_short(a); }
-inline Lattice_cleaving_3::Cleaving_parameters alpha_long(double a) { return Lattice_cleaving_3::Cleaving_parameters().alpha_long(a); }
-inline Lattice_cleaving_3::Cleaving_parameters warp_guard_angle(double d) { return Lattice_cleaving_3::Cleaving_parameters().warp_guard_angle(d); }
-inline Lattice_cleaving_3::Cleaving_parameters max_lattice_vertices(std::size_t n) { return Lattice_cleaving_3::Cleaving_parameters().max_lattice_vertices(n); }
-inline Lattice_cleaving_3::Cleaving_parameters progress(Lattice_cleaving_3::Progress_callback f) { return Lattice_cleaving_3::Cleaving_parameters().progress(std::move(f)); }
-inline Lattice_cleaving_3::Cleaving_parameters threads(unsigned n) { return Lattice_cleaving_3::Cleaving_parameters().threads(n); }
-inline Lattice_cleaving_3::Cleaving_parameters grading(bool on) { return Lattice_cleaving_3::Cleaving_parameters().grading(on); }
-inline Lattice_cleaving_3::Cleaving_parameters max_cell_size(double s) { return Lattice_cleaving_3::Cleaving_parameters().max_cell_size(s); }
-inline Lattice_cleaving_3::Cleaving_parameters grading_rate(double r) { return Lattice_cleaving_3::Cleaving_parameters().grading_rate(r); }
-inline Lattice_cleaving_3::Cleaving_parameters sizing_field(std::function<double(double, double, double)> f) { return Lattice_cleaving_3::Cleaving_parameters().sizing_field(std::move(f)); }
+inline Lattice_cleaving_3::Cleaving_parameters cell_size(double h) {
+  return Lattice_cleaving_3::Cleaving_parameters().cell_size(h);
+}
+inline Lattice_cleaving_3::Cleaving_parameters alpha_short(double a) {
+  return Lattice_cleaving_3::Cleaving_parameters().alpha_short(a);
+}
+inline Lattice_cleaving_3::Cleaving_parameters alpha_long(double a) {
+  return Lattice_cleaving_3::Cleaving_parameters().alpha_long(a);
+}
+inline Lattice_cleaving_3::Cleaving_parameters warp_guard_angle(double d) {
+  return Lattice_cleaving_3::Cleaving_parameters().warp_guard_angle(d);
+}
+inline Lattice_cleaving_3::Cleaving_parameters max_lattice_vertices(std::size_t n) {
+  return Lattice_cleaving_3::Cleaving_parameters().max_lattice_vertices(n);
+}
+inline Lattice_cleaving_3::Cleaving_parameters progress(Lattice_cleaving_3::Progress_callback f) {
+  return Lattice_cleaving_3::Cleaving_parameters().progress(std::move(f));
+}
+inline Lattice_cleaving_3::Cleaving_parameters threads(unsigned n) {
+  return Lattice_cleaving_3::Cleaving_parameters().threads(n);
+}
+inline Lattice_cleaving_3::Cleaving_parameters grading(bool on) {
+  return Lattice_cleaving_3::Cleaving_parameters().grading(on);
+}
+inline Lattice_cleaving_3::Cleaving_parameters max_cell_size(double s) {
+  return Lattice_cleaving_3::Cleaving_parameters().max_cell_size(s);
+}
+inline Lattice_cleaving_3::Cleaving_parameters grading_rate(double r) {
+  return Lattice_cleaving_3::Cleaving_parameters().grading_rate(r);
+}
+inline Lattice_cleaving_3::Cleaving_parameters sizing_field(std::function<double(double, double, double)> f) {
+  return Lattice_cleaving_3::Cleaving_parameters().sizing_field(std::move(f));
+}
 }  // namespace parameters
 
 /// Meshing criteria for `make_cleaved_mesh_3`: the lattice cell size (in the
@@ -110,14 +172,18 @@ class Cleaving_criteria_3 {
  private:
   void validate() const {
     auto fail = [](const std::string& what) { throw std::invalid_argument("Cleaving_criteria_3: " + what); };
-    if (!std::isfinite(p_.cell_size_) || p_.cell_size_ < 0) fail("cell_size must be a positive finite number");
+    if (!std::isfinite(p_.cell_size_) || p_.cell_size_ < 0)
+      fail("cell_size must be a positive finite number");
     // alpha >= 0.5 would let the violation regions of both ends of an edge
     // overlap: every cut would violate some vertex.
     if (!(p_.alpha_short_ >= 0 && p_.alpha_short_ < 0.5)) fail("alpha_short must be in [0, 0.5)");
     if (!(p_.alpha_long_ >= 0 && p_.alpha_long_ < 0.5)) fail("alpha_long must be in [0, 0.5)");
-    if (!(p_.warp_guard_angle_ >= 0 && p_.warp_guard_angle_ < 30)) fail("warp_guard_angle must be in [0, 30) degrees");
-    if (!std::isfinite(p_.max_cell_size_) || p_.max_cell_size_ < 0) fail("max_cell_size must be >= 0 (0: no cap)");
-    if (!(p_.grading_rate_ > 0) || !std::isfinite(p_.grading_rate_)) fail("grading_rate must be a positive number");
+    if (!(p_.warp_guard_angle_ >= 0 && p_.warp_guard_angle_ < 30))
+      fail("warp_guard_angle must be in [0, 30) degrees");
+    if (!std::isfinite(p_.max_cell_size_) || p_.max_cell_size_ < 0)
+      fail("max_cell_size must be >= 0 (0: no cap)");
+    if (!(p_.grading_rate_ > 0) || !std::isfinite(p_.grading_rate_))
+      fail("grading_rate must be a positive number");
   }
   Lattice_cleaving_3::Cleaving_parameters p_;
 };

@@ -45,7 +45,8 @@ class Implicit_functions_cleaving_domain_3 {
           "Implicit_functions_cleaving_domain_3: the label vector and the function vector differ in size");
     for (int a = 0; a < 3; ++a)
       if (!(box_.max_coord(a) > box_.min_coord(a)))
-        throw std::invalid_argument("Implicit_functions_cleaving_domain_3: the bounding box is empty or flat");
+        throw std::invalid_argument(
+            "Implicit_functions_cleaving_domain_3: the bounding box is empty or flat");
   }
 
   int number_of_materials() const { return int(functions_.size()); }

@@ -63,8 +63,9 @@ void label_lattice(const Domain& domain, const BCC_lattice_3& lattice, std::vect
   using Point_3 = typename Domain::Point_3;
   const std::uint64_t n = lattice.number_of_vertices();
   labels.resize(std::size_t(n));
-  const unsigned threads =
-      requested_threads > 0 ? requested_threads : std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  const unsigned threads = requested_threads > 0
+                               ? requested_threads
+                               : std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
   const std::uint64_t chunk = 1 << 16;
   std::atomic<std::uint64_t> next{0};
   std::exception_ptr error;
@@ -145,7 +146,8 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
   // band follow the interfaces and cannot be known in advance.
   {
     double cells = 1;
-    for (int a = 0; a < 3; ++a) cells *= std::ceil((hi[std::size_t(a)] - lo[std::size_t(a)]) / h * (1 - 1e-12)) + 1;
+    for (int a = 0; a < 3; ++a)
+      cells *= std::ceil((hi[std::size_t(a)] - lo[std::size_t(a)]) / h * (1 - 1e-12)) + 1;
     const double vertices = 2.2 * cells;
     const double bytes = criteria.grading() ? vertices * 7 : vertices * (2 + 6 * 20 + 24);
     const double ram = double(physical_memory_bytes());
@@ -213,7 +215,8 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
   std::vector<typename Cleaved_mesh_3<K>::Material> material_of_index(static_cast<std::size_t>(nm));
   for (int m = 0; m < nm; ++m) material_of_index[std::size_t(m)] = domain.material_label(m);
   build_mesh<K>(
-      lattice, labels, band, stencil, [&](Label l) { return material_of_index[l]; }, octree.get(), mesh, stats,
+      lattice, labels, band, stencil, [&](Label l) { return material_of_index[l]; }, octree.get(), mesh,
+      stats,
       [&](double f) {
         if (progress) progress("writing tetrahedra", f);
       });

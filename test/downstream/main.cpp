@@ -22,10 +22,13 @@
 
 int main(int argc, char** argv) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  auto radius = [](const K::Point_3& p) { return std::sqrt(CGAL::to_double((p - CGAL::ORIGIN).squared_length())); };
+  auto radius = [](const K::Point_3& p) {
+    return std::sqrt(CGAL::to_double((p - CGAL::ORIGIN).squared_length()));
+  };
   auto outside = [&](const K::Point_3& p) { return radius(p) - 0.6; };
   auto inside = [&](const K::Point_3& p) { return 0.6 - radius(p); };
-  std::vector<std::function<double(const K::Point_3&)>> f = {outside, inside};  // material i wins where f[i] is largest
+  std::vector<std::function<double(const K::Point_3&)>> f = {
+      outside, inside};  // material i wins where f[i] is largest
   CGAL::Implicit_functions_cleaving_domain_3<K> domain(f, K::Iso_cuboid_3(-1, -1, -1, 1, 1, 1));
   CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size(0.1));
   CGAL::Cleaved_mesh_3<K> mesh = CGAL::make_cleaved_mesh_3(domain, criteria);

@@ -25,12 +25,12 @@ struct Cleaving_statistics {
   std::uint64_t shortened_warps = 0;  // warps the guard shortened
   std::uint64_t refused_warps = 0;    // warps the guard refused (snap without moving)
   std::uint64_t vertex_snaps = 0, edge_snaps = 0, face_snaps = 0;
-  std::uint64_t face_fallbacks = 0;  // faces whose preferred triple gave a bad fan
-  std::uint64_t quad_fallbacks = 0;  // tets whose preferred quadruple gave a bad cone
-  std::uint64_t steiner_points = 0;  // tet-local points added when no existing one worked
+  std::uint64_t face_fallbacks = 0;         // faces whose preferred triple gave a bad fan
+  std::uint64_t quad_fallbacks = 0;         // tets whose preferred quadruple gave a bad cone
+  std::uint64_t steiner_points = 0;         // tet-local points added when no existing one worked
   std::uint64_t unresolved_tetrahedra = 0;  // lattice tets output with a non-positive tet (should be 0)
-  std::size_t band_bytes = 0;                // peak bytes of the explicit band
-  unsigned octree_levels = 0;                // coarsest octree level used (0: uniform)
+  std::size_t band_bytes = 0;               // peak bytes of the explicit band
+  unsigned octree_levels = 0;               // coarsest octree level used (0: uniform)
   double seconds_labels = 0, seconds_band = 0, seconds_interfaces = 0, seconds_snap_warp = 0,
          seconds_grading = 0, seconds_stencil = 0, seconds_total = 0;
 
@@ -38,9 +38,10 @@ struct Cleaving_statistics {
     os << "lattice " << s.lattice_cells[0] << "x" << s.lattice_cells[1] << "x" << s.lattice_cells[2]
        << " cells, " << s.lattice_vertices << " vertices, " << s.cut_tetrahedra << " cut tets; " << s.cuts
        << " cuts, " << s.triples << " triples, " << s.quadruples << " quadruples; " << s.warps << " warps ("
-       << s.shortened_warps << " shortened, " << s.refused_warps << " refused); snaps v/e/f " << s.vertex_snaps
-       << "/" << s.edge_snaps << "/" << s.face_snaps << "; fallbacks face/quad/steiner " << s.face_fallbacks
-       << "/" << s.quad_fallbacks << "/" << s.steiner_points << "; unresolved " << s.unresolved_tetrahedra;
+       << s.shortened_warps << " shortened, " << s.refused_warps << " refused); snaps v/e/f "
+       << s.vertex_snaps << "/" << s.edge_snaps << "/" << s.face_snaps << "; fallbacks face/quad/steiner "
+       << s.face_fallbacks << "/" << s.quad_fallbacks << "/" << s.steiner_points << "; unresolved "
+       << s.unresolved_tetrahedra;
     return os;
   }
 };

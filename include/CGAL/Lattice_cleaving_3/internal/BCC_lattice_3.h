@@ -208,11 +208,13 @@ class BCC_lattice_3 {
 
   /// Tetrahedron for square face normal to axis a at plane index ca, cell
   /// (iu, iv) in the two other axes, edge e of the square.
-  std::array<Vertex_id, 4> tetrahedron(int a, std::uint64_t ca, std::uint64_t iu, std::uint64_t iv, int e) const {
+  std::array<Vertex_id, 4> tetrahedron(int a, std::uint64_t ca, std::uint64_t iu, std::uint64_t iv,
+                                       int e) const {
     const Vertex_id dm = ca == 0 ? boundary_centre(a, 0, iu, iv) : dual_at(a, ca - 1, iu, iv);
     const Vertex_id dp = ca == n_[a] ? boundary_centre(a, 1, iu, iv) : dual_at(a, ca, iu, iv);
     const Vertex_id pa = primal_at(a, ca, iu + std::uint64_t(corner_u(e)), iv + std::uint64_t(corner_v(e)));
-    const Vertex_id pb = primal_at(a, ca, iu + std::uint64_t(corner_u(e + 1)), iv + std::uint64_t(corner_v(e + 1)));
+    const Vertex_id pb =
+        primal_at(a, ca, iu + std::uint64_t(corner_u(e + 1)), iv + std::uint64_t(corner_v(e + 1)));
     if (flip_[a][e]) return {dm, dp, pb, pa};
     return {dm, dp, pa, pb};
   }
@@ -241,7 +243,8 @@ class BCC_lattice_3 {
         if (c[b] % 2 == 0) a = b;
       const int u = (a + 1) % 3, w = (a + 2) % 3;
       for (int e = 0; e < 4; ++e)
-        out.push_back(tet_id(a, std::uint64_t(c[a] / 2), std::uint64_t(c[u] / 2), std::uint64_t(c[w] / 2), e));
+        out.push_back(
+            tet_id(a, std::uint64_t(c[a] / 2), std::uint64_t(c[u] / 2), std::uint64_t(c[w] / 2), e));
     } else {
       // Each square face containing v, and the (one or two) edges of that
       // face through v.

@@ -52,14 +52,14 @@ struct Band_vertex {
 };
 
 struct Band_edge {
-  std::uint32_t v[2];          // band vertices, v[0] has the smaller lattice id
+  std::uint32_t v[2];           // band vertices, v[0] has the smaller lattice id
   std::int32_t cut = no_point;  // real cut point, or no_point when both ends agree
   float alpha = 0;              // violation threshold of this edge type
 };
 
 struct Band_face {
-  std::uint32_t v[3];             // band vertices in increasing lattice id
-  std::uint32_t e[3];             // e[i] is the edge opposite v[i]
+  std::uint32_t v[3];              // band vertices in increasing lattice id
+  std::uint32_t e[3];              // e[i] is the edge opposite v[i]
   std::int32_t triple = no_point;  // real triple point (three labels), else no_point
 };
 
@@ -111,19 +111,23 @@ struct Band_complex {
   const Vec3& position(std::int32_t p) const { return points[std::size_t(find(p))].pos; }
   bool is_root(std::int32_t p) const { return points[std::size_t(p)].parent == no_point; }
   Label label(std::uint32_t band_vertex) const { return vertices[band_vertex].label; }
-  /// Band vertex of a lattice vertex, or -1 (vertices are sorted by id).
+  /// Band vertex of a lattice vertex, or -1: a bitmap over the lattice
+  /// vertices with a rank per 64-bit word (0.19 bytes per lattice vertex,
+  /// O(1) per query; band vertices are numbered in lattice order).
   std::int64_t band_vertex(Vertex_id v) const {
-    auto it = std::lower_bound(vertices.begin(), vertices.end(), v,
-                               [](const Band_vertex& a, Vertex_id b) { return a.id < b; });
-    return it != vertices.end() && it->id == v ? std::int64_t(it - vertices.begin()) : -1;
+    const std::uint64_t word = bits[std::size_t(v >> 6)], bit = std::uint64_t(1) << (v & 63);
+    if (!(word & bit)) return -1;
+    return std::int64_t(rank[std::size_t(v >> 6)]) + __builtin_popcountll(word & (bit - 1));
   }
+  std::vector<std::uint64_t> bits;
+  std::vector<std::uint32_t> rank;
   Vertex_id lattice_id(std::uint32_t band_vertex) const { return vertices[band_vertex].id; }
 
   std::size_t memory_bytes() const {
     auto csr = [](const Csr& c) { return (c.start.capacity() + c.data.capacity()) * sizeof(std::uint32_t); };
-    return vertices.capacity() * sizeof(Band_vertex) + edges.capacity() * sizeof(Band_edge) +
-           faces.capacity() * sizeof(Band_face) + tets.capacity() * sizeof(Band_tet) +
-           points.capacity() * sizeof(Band_point) + csr(vertex_edges) +
+    return bits.capacity() * 8 + rank.capacity() * 4 + vertices.capacity() * sizeof(Band_vertex) +
+           edges.capacity() * sizeof(Band_edge) + faces.capacity() * sizeof(Band_face) +
+           tets.capacity() * sizeof(Band_tet) + points.capacity() * sizeof(Band_point) + csr(vertex_edges) +
            csr(vertex_faces) + csr(vertex_tets) + csr(edge_faces) + csr(edge_tets);
   }
 };
@@ -153,12 +157,16 @@ inline void build_band(const BCC_lattice_3& lattice, const std::vector<Label>& l
   std::sort(cut_tets.begin(), cut_tets.end());
 
   // Band vertices, sorted by lattice id.
-  std::vector<Vertex_id> vids;
-  vids.reserve(cut_tets.size() * 4);
+  band.bits.assign(std::size_t((lattice.number_of_vertices() + 63) / 64), 0);
   for (Tet_id t : cut_tets)
-    for (Vertex_id v : lattice.tetrahedron(t)) vids.push_back(v);
-  std::sort(vids.begin(), vids.end());
-  vids.erase(std::unique(vids.begin(), vids.end()), vids.end());
+    for (Vertex_id v : lattice.tetrahedron(t)) band.bits[std::size_t(v >> 6)] |= std::uint64_t(1) << (v & 63);
+  band.rank.resize(band.bits.size());
+  std::vector<Vertex_id> vids;
+  for (std::size_t w = 0; w < band.bits.size(); ++w) {
+    band.rank[w] = std::uint32_t(vids.size());
+    for (std::uint64_t x = band.bits[w]; x; x &= x - 1)
+      vids.push_back(Vertex_id(w * 64 + std::uint64_t(__builtin_ctzll(x))));
+  }
   band.vertices.resize(vids.size());
   band.points.resize(vids.size());
   for (std::size_t i = 0; i < vids.size(); ++i) {
@@ -200,8 +208,9 @@ inline void build_band(const BCC_lattice_3& lattice, const std::vector<Label>& l
         Band_edge e;
         e.v[0] = std::uint32_t(slots[i].key >> 32);
         e.v[1] = std::uint32_t(slots[i].key & 0xffffffffu);
-        e.alpha = float(lattice.is_long_edge(band.vertices[e.v[0]].id, band.vertices[e.v[1]].id) ? alpha_long
-                                                                                                   : alpha_short);
+        e.alpha =
+            float(lattice.is_long_edge(band.vertices[e.v[0]].id, band.vertices[e.v[1]].id) ? alpha_long
+                                                                                           : alpha_short);
         band.edges.push_back(e);
       }
       band.tets[slots[i].slot / 6].e[slots[i].slot % 6] = std::uint32_t(band.edges.size() - 1);
@@ -217,7 +226,9 @@ inline void build_band(const BCC_lattice_3& lattice, const std::vector<Label>& l
         if (key[2] != o.key[2]) return key[2] < o.key[2];
         return slot < o.slot;
       }
-      bool same_key(const Slot& o) const { return key[0] == o.key[0] && key[1] == o.key[1] && key[2] == o.key[2]; }
+      bool same_key(const Slot& o) const {
+        return key[0] == o.key[0] && key[1] == o.key[1] && key[2] == o.key[2];
+      }
     };
     std::vector<Slot> slots;
     slots.reserve(band.tets.size() * 4);

@@ -110,7 +110,8 @@ class Generalized_stencil {
         for (int m = 0; m < 3; ++m)
           for (int n = m + 1; n < 3; ++n) {
             const std::int32_t a = cut(bf.e[m]);
-            if (a == cut(bf.e[n]) && band_.points[std::size_t(a)].kind == Point_kind::VERTEX) cand.push_back(a);
+            if (a == cut(bf.e[n]) && band_.points[std::size_t(a)].kind == Point_kind::VERTEX)
+              cand.push_back(a);
           }
         cand.push_back(band_.find(bf.triple));
       } else {
@@ -192,7 +193,8 @@ class Generalized_stencil {
     double best_quality = -1;
     std::size_t best_index = 0;
     for (std::size_t c = 0; c < cand_.size(); ++c) {
-      if (std::find(cand_.begin(), cand_.begin() + std::ptrdiff_t(c), cand_[c]) != cand_.begin() + std::ptrdiff_t(c))
+      if (std::find(cand_.begin(), cand_.begin() + std::ptrdiff_t(c), cand_[c]) !=
+          cand_.begin() + std::ptrdiff_t(c))
         continue;
       const Vec3& q = band_.position(cand_[c]);
       if (!cone_is_valid(V, C, T, cand_[c], q)) continue;
@@ -228,7 +230,8 @@ class Generalized_stencil {
         const std::int32_t fresh = std::int32_t(band_.points.size());
         if (!cone_is_valid(V, C, T, fresh, x)) continue;
         const double quality = cone_quality(V, C, T, fresh, x);
-        if (best == no_point || degrees_of_sin2(quality) > degrees_of_sin2(best_quality) + steiner_margin_angle) {
+        if (best == no_point ||
+            degrees_of_sin2(quality) > degrees_of_sin2(best_quality) + steiner_margin_angle) {
           steiner = x;
           use_steiner = true;
           best_quality = quality;
@@ -248,11 +251,13 @@ class Generalized_stencil {
     }
 #ifdef LC3_DEBUG_STENCIL
     if (degrees_of_sin2(best_quality) < 3) {
-      const auto lq = min_max_dihedral_angles(band_.position(V[0]), band_.position(V[1]), band_.position(V[2]),
-                                              band_.position(V[3]));
-      std::fprintf(stderr, "bad tet %u quality %.2f steiner %d lattice tet %.2f %.2f labels %d %d %d %d real quad %d\n", t,
-                   degrees_of_sin2(best_quality), int(use_steiner), lq.min, lq.max, band_.label(V[0]), band_.label(V[1]),
-                   band_.label(V[2]), band_.label(V[3]), int(bt.quad != no_point));
+      const auto lq = min_max_dihedral_angles(band_.position(V[0]), band_.position(V[1]),
+                                              band_.position(V[2]), band_.position(V[3]));
+      std::fprintf(
+          stderr,
+          "bad tet %u quality %.2f steiner %d lattice tet %.2f %.2f labels %d %d %d %d real quad %d\n", t,
+          degrees_of_sin2(best_quality), int(use_steiner), lq.min, lq.max, band_.label(V[0]),
+          band_.label(V[1]), band_.label(V[2]), band_.label(V[3]), int(bt.quad != no_point));
       debug_dump(t, V, C, T);
     }
 #endif
@@ -275,7 +280,8 @@ class Generalized_stencil {
   static CGAL::Orientation orientation_2(const Vec3& a, const Vec3& b, const Vec3& c, int drop) {
     const int u = (drop + 1) % 3, w = (drop + 2) % 3;
     using P2 = Exact_kernel::Point_2;
-    return CGAL::orientation(P2(a[std::size_t(u)], a[std::size_t(w)]), P2(b[std::size_t(u)], b[std::size_t(w)]),
+    return CGAL::orientation(P2(a[std::size_t(u)], a[std::size_t(w)]),
+                             P2(b[std::size_t(u)], b[std::size_t(w)]),
                              P2(c[std::size_t(u)], c[std::size_t(w)]));
   }
 
@@ -378,8 +384,8 @@ class Generalized_stencil {
 
   /// Worst stencil tetrahedron of the cone from q, as min sin^2 of its
   /// dihedral angles.
-  double cone_quality(const std::int32_t V[4], const std::int32_t C[6], const std::int32_t T[4], std::int32_t Q,
-                      const Vec3& q) const {
+  double cone_quality(const std::int32_t V[4], const std::int32_t C[6], const std::int32_t T[4],
+                      std::int32_t Q, const Vec3& q) const {
     double worst = 1;
     for (const Flag& fl : flags()) {
       const std::int32_t a = V[fl.i], b = C[local_edge(fl.i, fl.j)], c = T[fl.l];
@@ -392,9 +398,10 @@ class Generalized_stencil {
   static constexpr double good_enough_angle = 12.0;
   static constexpr double steiner_margin_angle = 2.0;
 
-  bool cone_is_valid(const std::int32_t V[4], const std::int32_t C[6], const std::int32_t T[4], std::int32_t Q,
-                     const Vec3& q) const {
-    const std::uint32_t tv[4] = {std::uint32_t(V[0]), std::uint32_t(V[1]), std::uint32_t(V[2]), std::uint32_t(V[3])};
+  bool cone_is_valid(const std::int32_t V[4], const std::int32_t C[6], const std::int32_t T[4],
+                     std::int32_t Q, const Vec3& q) const {
+    const std::uint32_t tv[4] = {std::uint32_t(V[0]), std::uint32_t(V[1]), std::uint32_t(V[2]),
+                                 std::uint32_t(V[3])};
     const unsigned mq = std::size_t(Q) < band_.points.size() ? carrier(Q, tv, 4) : 15u;
     for (const Flag& fl : flags()) {
       const std::int32_t a = V[fl.i], b = C[local_edge(fl.i, fl.j)], c = T[fl.l];
@@ -409,7 +416,8 @@ class Generalized_stencil {
 
   void emit(const std::int32_t V[4], const std::int32_t C[6], const std::int32_t T[4], std::int32_t Q,
             std::vector<Stencil_tet>& out) const {
-    const std::uint32_t tv[4] = {std::uint32_t(V[0]), std::uint32_t(V[1]), std::uint32_t(V[2]), std::uint32_t(V[3])};
+    const std::uint32_t tv[4] = {std::uint32_t(V[0]), std::uint32_t(V[1]), std::uint32_t(V[2]),
+                                 std::uint32_t(V[3])};
     const unsigned mq = carrier(Q, tv, 4);
     for (const Flag& fl : flags()) {
       const std::int32_t a = V[fl.i], b = C[local_edge(fl.i, fl.j)], c = T[fl.l];
@@ -436,22 +444,26 @@ class Generalized_stencil {
   }
 
 #ifdef LC3_DEBUG_STENCIL
-  void debug_dump(std::uint32_t t, const std::int32_t V[4], const std::int32_t C[6], const std::int32_t T[4]) const {
+  void debug_dump(std::uint32_t t, const std::int32_t V[4], const std::int32_t C[6],
+                  const std::int32_t T[4]) const {
     auto kind = [&](std::int32_t p) { return int(band_.points[std::size_t(p)].kind); };
-    std::fprintf(stderr, "unresolved tet %u labels %d %d %d %d quad %d\n", t, band_.label(V[0]), band_.label(V[1]),
-                 band_.label(V[2]), band_.label(V[3]), band_.tets[t].quad);
+    std::fprintf(stderr, "unresolved tet %u labels %d %d %d %d quad %d\n", t, band_.label(V[0]),
+                 band_.label(V[1]), band_.label(V[2]), band_.label(V[3]), band_.tets[t].quad);
     for (int i = 0; i < 4; ++i) {
       const Vec3& p = band_.position(V[i]);
-      std::fprintf(stderr, " V%d=%d (%g %g %g) warped %d\n", i, V[i], p[0], p[1], p[2], int(band_.vertices[V[i]].warped));
+      std::fprintf(stderr, " V%d=%d (%g %g %g) warped %d\n", i, V[i], p[0], p[1], p[2],
+                   int(band_.vertices[V[i]].warped));
     }
     for (int e = 0; e < 6; ++e) {
       const Vec3& p = band_.position(C[e]);
-      std::fprintf(stderr, " C%d%d=%d kind %d (%g %g %g)\n", tet_edge[e][0], tet_edge[e][1], C[e], kind(C[e]), p[0], p[1], p[2]);
+      std::fprintf(stderr, " C%d%d=%d kind %d (%g %g %g)\n", tet_edge[e][0], tet_edge[e][1], C[e], kind(C[e]),
+                   p[0], p[1], p[2]);
     }
     for (int l = 0; l < 4; ++l) {
       const Vec3& p = band_.position(T[l]);
-      std::fprintf(stderr, " T%d=%d kind %d (%g %g %g) real %d fanvalid %d\n", l, T[l], kind(T[l]), p[0], p[1], p[2],
-                   band_.faces[band_.tets[t].f[l]].triple, int(fan_is_valid(band_.faces[band_.tets[t].f[l]], T[l])));
+      std::fprintf(stderr, " T%d=%d kind %d (%g %g %g) real %d fanvalid %d\n", l, T[l], kind(T[l]), p[0],
+                   p[1], p[2], band_.faces[band_.tets[t].f[l]].triple,
+                   int(fan_is_valid(band_.faces[band_.tets[t].f[l]], T[l])));
     }
   }
 #endif

@@ -58,9 +58,9 @@ namespace Lattice_cleaving_3 {
 namespace internal {
 
 struct Grading_options {
-  double max_cell_size = 0;   // physical units, 0: no cap
-  double rate = 1.0;          // allowed size <= h + rate * distance to the interface cells
-  int fine_margin = 0;        // cells within this Chebyshev distance of a fine cell stay fine too
+  double max_cell_size = 0;  // physical units, 0: no cap
+  double rate = 1.0;         // allowed size <= h + rate * distance to the interface cells
+  int fine_margin = 0;       // cells within this Chebyshev distance of a fine cell stay fine too
   std::function<double(double, double, double)> sizing;  // optional cap, physical units
 };
 
@@ -101,7 +101,8 @@ class Graded_octree {
     const double hmax = std::max({h[0], h[1], h[2]});
     int lmax = 0;
     while ((std::uint64_t(1) << (lmax + 1)) <= std::min({n_[0], n_[1], n_[2]})) {
-      if (options.max_cell_size > 0 && double(std::uint64_t(1) << (lmax + 1)) * hmax > options.max_cell_size * (1 + 1e-12))
+      if (options.max_cell_size > 0 &&
+          double(std::uint64_t(1) << (lmax + 1)) * hmax > options.max_cell_size * (1 + 1e-12))
         break;
       ++lmax;
     }
@@ -151,7 +152,8 @@ class Graded_octree {
       for (std::uint64_t k = 0; k < m[2]; ++k)
         for (std::uint64_t j = 0; j < m[1]; ++j)
           for (std::uint64_t i = 0; i < m[0]; ++i)
-            if (ok[std::size_t(i + m[0] * (j + m[1] * k))]) fill_block(i * s, j * s, k * s, s, std::uint8_t(l));
+            if (ok[std::size_t(i + m[0] * (j + m[1] * k))])
+              fill_block(i * s, j * s, k * s, s, std::uint8_t(l));
       ok_prev.swap(ok);
       dmin_prev.swap(dmin);
       if (!std::any_of(ok_prev.begin(), ok_prev.end(), [](std::uint8_t x) { return x != 0; })) {
@@ -180,7 +182,8 @@ class Graded_octree {
 
   /// Leaf level of fine cell (i,j,k), -1 outside the lattice.
   int level(std::int64_t i, std::int64_t j, std::int64_t k) const {
-    if (i < 0 || j < 0 || k < 0 || i >= std::int64_t(n_[0]) || j >= std::int64_t(n_[1]) || k >= std::int64_t(n_[2]))
+    if (i < 0 || j < 0 || k < 0 || i >= std::int64_t(n_[0]) || j >= std::int64_t(n_[1]) ||
+        k >= std::int64_t(n_[2]))
       return -1;
     return level_[cell(std::uint64_t(i), std::uint64_t(j), std::uint64_t(k))];
   }
@@ -297,13 +300,15 @@ class Graded_octree {
   Vertex_id vertex(std::int64_t X, std::int64_t Y, std::int64_t Z) const {
     const std::int64_t c[3] = {X, Y, Z};
     const bool even[3] = {X % 2 == 0, Y % 2 == 0, Z % 2 == 0};
-    if (even[0] && even[1] && even[2]) return lattice_.primal(std::uint64_t(X / 2), std::uint64_t(Y / 2), std::uint64_t(Z / 2));
+    if (even[0] && even[1] && even[2])
+      return lattice_.primal(std::uint64_t(X / 2), std::uint64_t(Y / 2), std::uint64_t(Z / 2));
     if (!even[0] && !even[1] && !even[2])
       return lattice_.dual(std::uint64_t(X / 2), std::uint64_t(Y / 2), std::uint64_t(Z / 2));
     for (int a = 0; a < 3; ++a)
       if (even[a]) {
         const int u = (a + 1) % 3, w = (a + 2) % 3;
-        return lattice_.boundary_centre(a, c[a] == 0 ? 0 : 1, std::uint64_t(c[u] / 2), std::uint64_t(c[w] / 2));
+        return lattice_.boundary_centre(a, c[a] == 0 ? 0 : 1, std::uint64_t(c[u] / 2),
+                                        std::uint64_t(c[w] / 2));
       }
     return 0;
   }
@@ -333,7 +338,8 @@ class Graded_octree {
   }
 
   template <class Tet_out, class Box_out>
-  void leaf(std::uint64_t i0, std::uint64_t j0, std::uint64_t k0, int l, Tet_out& tet_out, Box_out& box_out) const {
+  void leaf(std::uint64_t i0, std::uint64_t j0, std::uint64_t k0, int l, Tet_out& tet_out,
+            Box_out& box_out) const {
     const std::int64_t S = std::int64_t(1) << l;  // cell size in fine cells = half extent in half units
     const std::int64_t O[3] = {2 * std::int64_t(i0), 2 * std::int64_t(j0), 2 * std::int64_t(k0)};
     const std::int64_t E = 2 * S;  // extent in half units

@@ -80,7 +80,8 @@ class Interface_oracle {
   /// equal, from the linear interpolation of the vertex values. Returns
   /// false when the system is singular.
   template <int N>
-  bool junction(const std::array<Vec3, N>& p, const std::array<int, N>& labels, std::array<double, N>& bary) const {
+  bool junction(const std::array<Vec3, N>& p, const std::array<int, N>& labels,
+                std::array<double, N>& bary) const {
     double f[N][N];  // f[i][j]: indicator of labels[j] at vertex i
     for (int i = 0; i < N; ++i) domain_.indicators(to_point(p[std::size_t(i)]), labels.data(), N, f[i]);
     // Rows: (f_0 - f_j)(vertex i) for j = 1..N-1, then the partition of unity.

@@ -31,7 +31,8 @@ namespace internal {
 template <class K, class Material_of>
 void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, Band_complex& band,
                 Generalized_stencil& stencil, const Material_of& material_of, const Graded_octree* octree,
-                Cleaved_mesh_3<K>& mesh, Cleaving_statistics& stats, const std::function<void(double)>& progress) {
+                Cleaved_mesh_3<K>& mesh, Cleaving_statistics& stats,
+                const std::function<void(double)>& progress) {
   using Index = typename Cleaved_mesh_3<K>::Index;
   using Point_3 = typename K::Point_3;
   mesh.clear();
@@ -66,7 +67,7 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
   struct Half {
     std::uint64_t k0, k1;  // sorted vertex indices (a,b) and c
     Index tet;
-    std::uint8_t face;               // local face (opposite vertex) of the tet
+    std::uint8_t face;                // local face (opposite vertex) of the tet
     std::int32_t neighbour_material;  // material across the lattice face if no stencil face pairs
     bool operator<(const Half& o) const {
       if (k0 != o.k0) return k0 < o.k0;
@@ -149,10 +150,11 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
     const auto m = material_of(labels[lv[0]]);
     mesh.materials.push_back(m);
     if (box_face >= 0)
-      mesh.triangles.push_back({ids[std::size_t(outward[box_face][0])], ids[std::size_t(outward[box_face][1])],
+      mesh.triangles.push_back({ids[std::size_t(outward[box_face][0])],
+                                ids[std::size_t(outward[box_face][1])],
                                 ids[std::size_t(outward[box_face][2])]}),
           mesh.triangle_materials.push_back({m, Cleaved_mesh_3<K>::outside_material});
-    };
+  };
   const auto& n = lattice.cells();
   for (int a = 0; a < 3; ++a) {
     const int u = (a + 1) % 3, w = (a + 2) % 3;
@@ -183,8 +185,8 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
     };
     auto box_out = [&](Vertex_id a, Vertex_id b, Vertex_id c, Vertex_id opposite) {
       std::array<Index, 3> t{Index(a), Index(b), Index(c)};
-      if (orientation_3(lattice.position(a), lattice.position(b), lattice.position(c), lattice.position(opposite)) ==
-          CGAL::POSITIVE)
+      if (orientation_3(lattice.position(a), lattice.position(b), lattice.position(c),
+                        lattice.position(opposite)) == CGAL::POSITIVE)
         std::swap(t[1], t[2]);  // the normal points out of the box
       mesh.triangles.push_back(t);
       mesh.triangle_materials.push_back({material_of(labels[opposite]), Cleaved_mesh_3<K>::outside_material});

@@ -56,7 +56,8 @@ inline CGAL::Orientation orientation_3(const Vec3& a, const Vec3& b, const Vec3&
 /// tetrahedra by their worst dihedral angle without atan2 or sqrt.
 inline double min_sin2_dihedral(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3) {
   const Vec3* p[4] = {&p0, &p1, &p2, &p3};
-  static const int edges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+  static const int edges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
+                                  {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
   double worst = 1;
   for (const auto& e : edges) {
     const Vec3 d = *p[e[1]] - *p[e[0]];
@@ -373,7 +374,8 @@ class Snap_and_warp {
     for (Tet_id t : incident_) {
       const auto tv = lattice_.tetrahedron(t);
       std::array<Vec3, 4> p;
-      for (int i = 0; i < 4; ++i) p[std::size_t(i)] = tv[std::size_t(i)] == uid ? x : current_position(tv[std::size_t(i)]);
+      for (int i = 0; i < 4; ++i)
+        p[std::size_t(i)] = tv[std::size_t(i)] == uid ? x : current_position(tv[std::size_t(i)]);
       if (orientation_3(p[0], p[1], p[2], p[3]) != CGAL::POSITIVE) return false;
       if (guard_sin2_ > 0 && min_sin2_dihedral(p[0], p[1], p[2], p[3]) < guard_sin2_) return false;
     }

@@ -64,7 +64,8 @@ inline int violated_face(const std::array<double, 4>& b, const Ratio_matrix<4>& 
     bool all = true;
     for (int i = 0; i < 4 && all; ++i) {
       if (i == l) continue;
-      if (!(b[std::size_t(i)] > 0 && b[std::size_t(l)] < r[std::size_t(i)][std::size_t(l)] * b[std::size_t(i)]))
+      if (!(b[std::size_t(i)] > 0 &&
+            b[std::size_t(l)] < r[std::size_t(i)][std::size_t(l)] * b[std::size_t(i)]))
         all = false;
     }
     if (all) return l;
