@@ -422,7 +422,11 @@ inline int run_meshing(const Cleave3_options& options) {
         throw cleave3::Error(options.indicators[0] +
                              ": a single indicator volume is a single material: nothing to mesh (give one volume "
                              "per material, at least two)");
-      for (const auto& f : options.indicators) progress.message("reading " + f);
+      {
+        std::string list;
+        for (const auto& f : options.indicators) list += " " + f;
+        progress.message("reading " + std::to_string(options.indicators.size()) + " indicator volumes:" + list);
+      }
       CGAL::Indicator_volumes_cleaving_domain_3<K> domain(options.indicators);
       {
         std::ostringstream s;
