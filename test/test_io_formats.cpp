@@ -537,6 +537,9 @@ TEST(IndicatorVolumesDomain, CleaverSpheresFromSharedData) {
   if (!exists(files[0])) GTEST_SKIP() << "shared data not found at " << dir;
   Indicator_domain dom(files);
   ASSERT_EQ(dom.number_of_materials(), 4);
+  // A braced list of C strings (as in doc/io_formats.md) selects the file-name constructor.
+  Indicator_domain braced({files[0].c_str(), files[1].c_str()});
+  EXPECT_EQ(braced.number_of_materials(), 2);
   // Argmax voxel counts of the manifest: 7463, 2924, 5714, 5851.
   std::vector<std::size_t> counts(4, 0);
   for (std::size_t k = 0; k < 28; ++k)

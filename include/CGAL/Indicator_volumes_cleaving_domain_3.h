@@ -17,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -75,6 +76,10 @@ class Indicator_volumes_cleaving_domain_3 {
     }
     finish(std::move(labels));
   }
+
+  /// Same, for a braced list of file names: `domain({"c1.nii.gz", "c2.nii.gz"})`.
+  Indicator_volumes_cleaving_domain_3(std::initializer_list<std::string> paths, std::vector<int> labels = {})
+      : Indicator_volumes_cleaving_domain_3(std::vector<std::string>(paths), std::move(labels)) {}
 
   /// From volumes in memory; `names[m]` (default "volume m") names volume
   /// `m` in error messages.
