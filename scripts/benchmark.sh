@@ -37,7 +37,7 @@ if [ "$source_mode" = head ]; then
   mkdir -p "$src"
   git archive HEAD | tar -x -C "$src"
   mkdir -p "$src/benchmark"
-  cp benchmark/CMakeLists.txt benchmark/*.cpp "$src/benchmark/"
+  cp benchmark/CMakeLists.txt benchmark/*.cpp benchmark/*.h "$src/benchmark/"
   dirty="$(git status --porcelain -- include tools CMakeLists.txt | wc -l)"
   note="library sources: commit $commit (git archive HEAD; $dirty uncommitted change(s) to include/, tools/ or CMakeLists.txt in the working tree were not measured); built in Release, -O3"
 else

@@ -1,0 +1,189 @@
+#!/usr/bin/env python3
+"""Tables and figures of the peer benchmark (issue #6) from the result files
+of scripts/benchmark_peers.sh (<case>_<mesher>.txt, "key value" lines).
+
+Writes the CSV, one PNG per case overlaying the meshers' dihedral-angle
+histograms (fraction of angles per 1-degree bin, log scale), and the
+markdown section between "<!-- BEGIN GENERATED: benchmark_peers -->" and
+"<!-- END GENERATED: benchmark_peers -->" of --md (appended if absent).
+"""
+import argparse
+import csv
+import glob
+import os
+import platform
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+ORDER = ["cleaving", "tetgen", "mesh3_default", "mesh3_seeded", "mesh3_odt"]
+NAMES = {"cleaving": "ours (graded)", "tetgen": "TetGen on our surface", "mesh3_default": "Mesh_3 default",
+         "mesh3_seeded": "Mesh_3 seeded", "mesh3_odt": "Mesh_3 seeded+ODT"}
+COLOURS = {"cleaving": "tab:blue", "tetgen": "tab:green", "mesh3_default": "tab:red", "mesh3_seeded": "tab:orange",
+           "mesh3_odt": "tab:purple"}
+CASES = ["spheres", "mcx_colin27", "totalseg_torso", "iso2mesh_brain_aseg", "vtk_frog_tissue"]
+
+
+def read_kv(path):
+    r = {}
+    with open(path) as f:
+        for line in f:
+            line = line.rstrip("\n")
+            if not line:
+                continue
+            k, _, v = line.partition(" ")
+            r[k] = v
+    return r
+
+
+def f(x, p=2):
+    try:
+        return ("%." + str(p) + "f") % float(x)
+    except (TypeError, ValueError):
+        return "-"
+
+
+def mill(x):
+    try:
+        return "%.3fM" % (float(x) / 1e6)
+    except (TypeError, ValueError):
+        return "-"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    for k in ("work", "out-csv", "histograms", "fig", "md", "command", "commit", "started", "load-start", "load-end"):
+        ap.add_argument("--" + k, required=True)
+    a = ap.parse_args()
+
+    rows = []
+    for path in glob.glob(os.path.join(a.work, "*.txt")):
+        base = os.path.basename(path)[:-4]
+        if base.endswith("_calibration"):
+            continue
+        r = read_kv(path)
+        if "case" not in r:
+            continue
+        mesher = base[len(r["case"]) + 1:]
+        r["mesher"] = mesher
+        rows.append(r)
+    key = lambda r: (CASES.index(r["case"]) if r["case"] in CASES else 99, r["case"],
+                     ORDER.index(r["mesher"]) if r["mesher"] in ORDER else 99)
+    rows.sort(key=key)
+    cols = ["case", "mesher", "settings", "seconds", "peak_rss_bytes", "vertices", "tets", "dihedral_min",
+            "dihedral_max", "pct_lt10", "inverted", "flat", "open_faces", "valid", "max_volume_error",
+            "max_volume_error_label", "max_volume_error_nonzero_labels", "labels_checked", "labels_without_tets",
+            "total_volume_error", "volume_errors", "fem_unknowns", "fem_dirichlet_nodes", "fem_iterations",
+            "fem_relative_residual", "fem_lambda_min", "fem_lambda_max", "fem_condition", "fem_conductance",
+            "fem_seconds_solve", "size", "calibration_steps", "calibration_tets", "octree_levels"]
+    os.makedirs(os.path.dirname(a.out_csv) or ".", exist_ok=True)
+    with open(a.out_csv, "w", newline="") as fo:
+        w = csv.writer(fo)
+        w.writerow(cols)
+        for r in rows:
+            w.writerow([r.get(c, "") for c in cols])
+
+    # Figures.
+    centres = np.arange(180) + 0.5
+    cases = []
+    for r in rows:
+        if r["case"] not in cases:
+            cases.append(r["case"])
+    for c in cases:
+        fig, ax = plt.subplots(figsize=(8, 4.2))
+        for r in rows:
+            if r["case"] != c:
+                continue
+            hp = os.path.join(a.histograms, "%s_%s.csv" % (c, r["mesher"]))
+            if not os.path.exists(hp):
+                continue
+            counts = np.zeros(180)
+            with open(hp) as fh:
+                for h in csv.DictReader(fh):
+                    counts[int(h["bin_lo_degrees"])] = float(h["count"])
+            frac = counts / max(1.0, counts.sum())
+            ax.step(centres, np.where(frac > 0, frac, np.nan), where="mid", color=COLOURS.get(r["mesher"], "k"),
+                    linewidth=1.1, label="%s: %s tets [%s, %s]" % (NAMES.get(r["mesher"], r["mesher"]),
+                                                                   mill(r.get("tets")), f(r.get("dihedral_min")),
+                                                                   f(r.get("dihedral_max"))))
+        ax.set_yscale("log")
+        ax.set_xlim(0, 180)
+        ax.set_xticks(range(0, 181, 15))
+        ax.set_xlabel("dihedral angle (degrees, 1-degree bins, same formula for every mesh)")
+        ax.set_ylabel("fraction of all dihedral angles")
+        ax.set_title("%s: dihedral angles per mesher (legend: tets [min, max])" % c, fontsize=10)
+        ax.legend(fontsize=7, loc="lower center")
+        fig.tight_layout()
+        fig.savefig(os.path.join(a.fig, "peers_%s.png" % c), dpi=110)
+        plt.close(fig)
+
+    # Markdown.
+    md = []
+    md.append("Generated by `benchmark/peers_report.py` from `%s` (do not edit between the markers)." % a.command)
+    md.append("")
+    md.append("- library sources: commit %s (git archive HEAD), Release; peers: CGAL 5.5.1 Mesh_3 "
+              "(Sequential_tag), TetGen 1.5 (libtet1.5-dev); started %s; load average at start %s, at end %s; "
+              "%s, %d cores" % (a.commit, a.started, a.load_start, a.load_end, platform.machine(), os.cpu_count()))
+    md.append("")
+    md.append("### Size, time, memory, quality, volumes")
+    md.append("")
+    md.append("| case | mesher | vertices | tets | seconds | peak RSS MB | dihedral min | dihedral max | "
+              "% tets min < 10 | inverted / flat / open faces | max volume error vs image (label) | "
+              "max error, labels != 0 | labels without tets |")
+    md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        md.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s / %s / %s | %s%% (%s) | %s%% | %s |" % (
+            r["case"], NAMES.get(r["mesher"], r["mesher"]), mill(r.get("vertices")), mill(r.get("tets")),
+            f(r.get("seconds")), f(float(r.get("peak_rss_bytes", "nan")) / 1e6, 0), f(r.get("dihedral_min")),
+            f(r.get("dihedral_max")), f(r.get("pct_lt10"), 3), r.get("inverted", "-"), r.get("flat", "-"),
+            r.get("open_faces", "-"), f(100 * float(r.get("max_volume_error", "nan"))),
+            r.get("max_volume_error_label", "-"), f(100 * float(r.get("max_volume_error_nonzero_labels", "nan"))),
+            r.get("labels_without_tets", "-")))
+    md.append("")
+    md.append("### FEM: conduction between the box faces x = min and x = max, Jacobi-PCG to 1e-8")
+    md.append("")
+    md.append("| case | mesher | unknowns | Dirichlet nodes | CG iterations | lambda min / max (Lanczos) | "
+              "condition estimate | conductance u'Ku | solve s |")
+    md.append("|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        md.append("| %s | %s | %s | %s | %s | %s / %s | %s | %s | %s |" % (
+            r["case"], NAMES.get(r["mesher"], r["mesher"]), r.get("fem_unknowns", "-"),
+            r.get("fem_dirichlet_nodes", "-"), r.get("fem_iterations", "-"), r.get("fem_lambda_min", "-"),
+            r.get("fem_lambda_max", "-"), f(r.get("fem_condition"), 0), r.get("fem_conductance", "-"),
+            f(r.get("fem_seconds_solve"))))
+    md.append("")
+    md.append("### Settings actually used (calibration)")
+    md.append("")
+    md.append("| case | mesher | settings | calibration steps (refinement-only tets at the chosen size) |")
+    md.append("|---|---|---|---|")
+    for r in rows:
+        cal = ""
+        if r.get("calibration_steps"):
+            cal = "%s (%s)" % (r["calibration_steps"], mill(r.get("calibration_tets")))
+        md.append("| %s | %s | %s | %s |" % (r["case"], NAMES.get(r["mesher"], r["mesher"]),
+                                             r.get("settings", "-"), cal or "-"))
+    md.append("")
+    for c in cases:
+        md.append("![%s](fig/peers_%s.png)" % (c, c))
+    md.append("")
+    section = "\n".join(md)
+
+    begin, end = "<!-- BEGIN GENERATED: benchmark_peers -->", "<!-- END GENERATED: benchmark_peers -->"
+    text = open(a.md).read() if os.path.exists(a.md) else ""
+    b = text.find(begin)
+    e = text.find(end, b) if b >= 0 else -1
+    if b >= 0 and e >= 0:
+        text = text[:b + len(begin)] + "\n" + section + "\n" + text[e:]
+    else:
+        text = text + ("\n" if text else "") + begin + "\n" + section + "\n" + end + "\n"
+    with open(a.md + ".tmp", "w") as fo:
+        fo.write(text)
+    os.replace(a.md + ".tmp", a.md)
+    print("peers_report.py: %d rows, %d figures" % (len(rows), len(cases)))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,122 @@
+#!/usr/bin/env bash
+# Peer benchmark (issue #6): our mesher, CGAL Mesh_3 (default, seeded from
+# the image, seeded + ODT) and TetGen (on our interface triangles) on the
+# same label images, every mesh measured by the same checker
+# (benchmark/mesh_report.cpp) and the same FEM problem
+# (benchmark/fem_compare.cpp). Writes
+#   benchmark/results/peers.csv, benchmark/results/peers/<case>_<mesher>.csv
+#   (1-degree dihedral histograms), doc/fig/peers_<case>.png, and the section
+#   between the "benchmark_peers" markers of doc/benchmarks.md.
+#
+#   scripts/benchmark_peers.sh            all cases (about 20-30 minutes)
+#   scripts/benchmark_peers.sh --smoke    one small analytic case (seconds;
+#                                         results in $LC3_PEERS_BUILD_DIR/smoke,
+#                                         the repository is not touched)
+#
+# Like scripts/benchmark.sh it measures the library as committed (git
+# archive HEAD) with this folder's benchmark/ sources. Environment:
+# LC3_PEERS_BUILD_DIR (default /tmp/lc3-peers-build), LC3_DATA_DIR (default
+# ../shared/data), LC3_PEERS_CASES (default all: "spheres mcx_colin27
+# totalseg_torso iso2mesh_brain_aseg vtk_frog_tissue"), PYTHON.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root="$(pwd)"
+smoke=0
+if [ "${1:-}" = "--smoke" ]; then smoke=1; elif [ -n "${1:-}" ]; then
+  echo "usage: scripts/benchmark_peers.sh [--smoke]" >&2; exit 2
+fi
+build_dir="${LC3_PEERS_BUILD_DIR:-/tmp/lc3-peers-build}"
+data_dir="${LC3_DATA_DIR:-$(cd .. && pwd)/shared/data}"
+python="${PYTHON:-/usr/bin/python3}"
+
+commit="$(git rev-parse --short=12 HEAD)"
+src="$build_dir/src-HEAD"
+rm -rf "$src"
+mkdir -p "$src"
+git archive HEAD | tar -x -C "$src"
+mkdir -p "$src/benchmark"
+cp benchmark/CMakeLists.txt benchmark/*.cpp benchmark/*.h "$src/benchmark/"
+cmake -S "$src" -B "$build_dir/build" -DCMAKE_BUILD_TYPE=Release -DLC3_BUILD_BENCHMARKS=ON -DLC3_BUILD_TESTS=OFF \
+  -DLC3_BUILD_EXAMPLES=OFF >/dev/null
+# One at a time: peer_mesh3 alone needs ~3.3 GB and 45 s to compile.
+for t in peer_cleave mesh_report fem_compare peer_tetgen peer_mesh3; do
+  cmake --build "$build_dir/build" --target "$t" -j 1 >/dev/null
+done
+bin="$build_dir/build/bin"
+
+if [ "$smoke" = 1 ]; then
+  work="$build_dir/smoke"
+  out_csv="$work/peers.csv"; hist_dir="$work/histograms"; fig_dir="$work/fig"; md="$work/peers.md"
+  cases="spheres:2"
+  spheres_n=32
+else
+  work="$build_dir/work"
+  out_csv="benchmark/results/peers.csv"; hist_dir="benchmark/results/peers"; fig_dir="doc/fig"; md="doc/benchmarks.md"
+  # case:cell size in voxels for our mesher (the peers are calibrated to our tet count)
+  cases="${LC3_PEERS_CASES:-spheres mcx_colin27 totalseg_torso iso2mesh_brain_aseg vtk_frog_tissue}"
+  cases="$(for c in $cases; do case "$c" in
+    *:*) echo "$c";; spheres) echo spheres:1;; mcx_colin27) echo mcx_colin27:3;; totalseg_torso) echo totalseg_torso:2;;
+    iso2mesh_brain_aseg) echo iso2mesh_brain_aseg:3;; vtk_frog_tissue) echo vtk_frog_tissue:3;; *) echo "$c:3";; esac; done)"
+  spheres_n=96
+fi
+rm -rf "$work" "$hist_dir"
+mkdir -p "$work" "$hist_dir" "$fig_dir"
+started="$(date -u '+%Y-%m-%d %H:%M:%S UTC')"
+load_start="$(cut -d' ' -f1-3 /proc/loadavg)"
+
+status=0
+for entry in $cases; do
+  name="${entry%%:*}"; factor="${entry##*:}"
+  if [ "$name" = spheres ]; then
+    image="$work/spheres.nrrd"
+    "$python" benchmark/make_spheres.py "$image" "$spheres_n"
+    voxel=1
+  else
+    image="$data_dir/$name.nrrd"
+    voxel="$("$python" - "$image" <<'PY'
+import re, sys, gzip
+h = open(sys.argv[1], "rb").read(4096).split(b"\n\n")[0].decode("ascii", "replace")
+m = re.search(r"space directions:\s*(.*)", h) or re.search(r"spacings:\s*(.*)", h)
+nums = [abs(float(x)) for x in re.findall(r"-?[0-9.eE+-]+", m.group(1))]
+print(min(x for x in nums if x > 0))
+PY
+)"
+  fi
+  h="$("$python" -c "print($voxel * $factor)")"
+  tol="$("$python" -c "print(0.25 * $voxel)")"
+  echo "== $name: voxel $voxel, our cell size $h" >&2
+  run_one() {  # mesher-name mesh-file result-file
+    "$bin/mesh_report" --mesh "$2" --image "$image" --result "$3" --histogram "$hist_dir/${name}_$1.csv" || status=1
+    "$bin/fem_compare" --mesh "$2" --result "$3" --tol "$tol" || status=1
+  }
+  res="$work/${name}_cleaving.txt"
+  echo "case $name" > "$res"; echo "cell_factor $factor" >> "$res"
+  "$bin/peer_cleave" --input "$image" --cell-size "$h" --out "$work/${name}_cleaving.mesh" --result "$res" || { status=1; continue; }
+  run_one cleaving "$work/${name}_cleaving.mesh" "$res"
+  target="$(awk '$1=="tets"{print $2}' "$res")"
+
+  res="$work/${name}_tetgen.txt"
+  echo "case $name" > "$res"
+  if "$bin/peer_tetgen" --input "$work/${name}_cleaving.mesh" --out "$work/${name}_tetgen.mesh" --result "$res"; then
+    run_one tetgen "$work/${name}_tetgen.mesh" "$res"
+  else status=1; fi
+
+  cal="$work/${name}_mesh3_calibration.txt"
+  : > "$cal"
+  "$bin/peer_mesh3" --input "$image" --mode calibrate --target-tets "$target" --result "$cal" || { status=1; continue; }
+  size="$(awk '$1=="size"{print $2}' "$cal")"
+  for mode in default seeded odt; do
+    res="$work/${name}_mesh3_$mode.txt"
+    echo "case $name" > "$res"; cat "$cal" >> "$res"
+    if "$bin/peer_mesh3" --input "$image" --mode "$mode" --size "$size" --out "$work/${name}_mesh3_$mode.mesh" --result "$res"; then
+      run_one "mesh3_$mode" "$work/${name}_mesh3_$mode.mesh" "$res"
+    else status=1; fi
+    rm -f "$work/${name}_mesh3_$mode.mesh"
+  done
+  rm -f "$work/${name}_cleaving.mesh" "$work/${name}_tetgen.mesh"
+done
+
+"$python" benchmark/peers_report.py --work "$work" --out-csv "$out_csv" --histograms "$hist_dir" --fig "$fig_dir" \
+  --md "$md" --command "scripts/benchmark_peers.sh${1:+ $1}" --commit "$commit" --started "$started" \
+  --load-start "$load_start" --load-end "$(cut -d' ' -f1-3 /proc/loadavg)" || status=1
+exit "$status"
