@@ -86,3 +86,21 @@ if(stripped MATCHES "\n[0-9]+ [0-9]+ [0-9]+ [0-9]+ 1\n")
 endif()
 expect(0 "Validity: VALID" --check ${WORK_DIR}/strip.mesh --open-boundary)
 expect(1 "Validity: INVALID" --check ${WORK_DIR}/strip.mesh)
+
+# Grading (issue #4): graded by default, --uniform turns it off; the graded
+# mesh of the same finest cells is much smaller; the grading flags are
+# validated.
+expect(0 "graded \\(octree levels: [1-9]\\).*valid: yes" ${mickey} -o ${WORK_DIR}/graded.mesh --cell-size 2)
+expect(0 ", uniform\n.*valid: yes" ${mickey} -o ${WORK_DIR}/uniform.mesh --cell-size 2 --uniform)
+expect(0 "graded \\(octree levels: 1\\)" ${mickey} -o ${WORK_DIR}/capped.mesh --cell-size 2 --max-cell-size 4)
+expect(2 "option --grading-rate: -1 must be positive" ${mickey} -o ${WORK_DIR}/x.mesh --grading-rate -1)
+expect(2 "option --max-cell-size: 0 must be positive" ${mickey} -o ${WORK_DIR}/x.mesh --max-cell-size 0)
+expect(2 "nowhere.nrrd" ${mickey} -o ${WORK_DIR}/x.mesh --sizing-field ${WORK_DIR}/nowhere.nrrd)
+file(SIZE ${WORK_DIR}/graded.mesh graded_bytes)
+file(SIZE ${WORK_DIR}/uniform.mesh uniform_bytes)
+math(EXPR graded_times_3 "${graded_bytes} * 3")
+if(NOT graded_times_3 LESS uniform_bytes)
+  message(SEND_ERROR "graded mesh (${graded_bytes} bytes) not 3x smaller than uniform (${uniform_bytes} bytes)")
+else()
+  message(STATUS "ok: graded ${graded_bytes} bytes vs uniform ${uniform_bytes} bytes")
+endif()

@@ -11,6 +11,7 @@
 #include <CGAL/Labeled_image_cleaving_domain_3.h>
 #include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
 #include <CGAL/Lattice_cleaving_3/check_mesh.h>
+#include <CGAL/Lattice_cleaving_3/sizing_field.h>
 #include <CGAL/make_cleaved_mesh_3.h>
 #include <gtest/gtest.h>
 
@@ -387,6 +388,44 @@ TEST(Cleaving, GradedManyMaterialsAndSizingField) {
   CGAL::make_cleaved_mesh_3(
       one, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(2.0 / 32).max_cell_size(0.25)), &s);
   EXPECT_EQ(s.octree_levels, 2u);
+}
+
+TEST(Cleaving, SizingFieldFromVolume) {
+  // A 3x3x3 volume of sizes over the box: 0.125 (two cells of 1/16) on the
+  // x < 0 side, 1.0 on the other; trilinear in between.
+  LC::Scalar_image sizes;
+  sizes.dims = {3, 3, 3};
+  sizes.spacing = {1, 1, 1};
+  sizes.origin = {-1, -1, -1};
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) sizes.values.push_back(i == 0 ? 0.125f : 1.0f);
+  const auto f = LC::sizing_field_from_image(sizes);
+  EXPECT_DOUBLE_EQ(f(-1, 0, 0), 0.125);
+  EXPECT_DOUBLE_EQ(f(1, 0.3, -0.2), 1.0);
+  EXPECT_DOUBLE_EQ(f(-0.5, 0, 0), 0.5625);
+  EXPECT_DOUBLE_EQ(f(-7, 0, 0), 0.125);  // clamped outside
+  CGAL::Implicit_functions_cleaving_domain_3<K> one(std::vector<Function>{[](const P&) { return 1.0; }},
+                                                    kBox);
+  Result r;
+  r.mesh = CGAL::make_cleaved_mesh_3(
+      one, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(1.0 / 16).sizing_field(f)), &r.stats);
+  r.report = LC::check_mesh(r.mesh);
+  expect_valid(r);
+  double largest_left = 0;  // no tetrahedron edge longer than the cap on the left
+  for (const auto& t : r.mesh.tetrahedra) {
+    bool left = true;
+    for (auto v : t) left = left && r.mesh.points[v].x() < -0.9;
+    if (!left) continue;
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b)
+        largest_left = std::max(
+            largest_left,
+            std::sqrt(CGAL::to_double(CGAL::squared_distance(r.mesh.points[t[a]], r.mesh.points[t[b]]))));
+  }
+  EXPECT_LE(largest_left, 0.125 * std::sqrt(3.0) + 1e-12);
+  sizes.values[4] = -1;
+  EXPECT_THROW(LC::sizing_field_from_image(sizes), std::invalid_argument);
 }
 
 TEST(Cleaving, GradedRealVolume) {

@@ -20,6 +20,7 @@
 #include <CGAL/Lattice_cleaving_3/check_mesh.h>
 #include <CGAL/Lattice_cleaving_3/version.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -28,9 +29,8 @@
 #include <iostream>
 #include <locale>
 #include <optional>
-#include <string>
-#include <algorithm>
 #include <set>
+#include <string>
 #include <vector>
 
 namespace {
@@ -62,6 +62,11 @@ const char* const usage_text =
     "                      surface_A_B.off (A < B), surface_A_outside.off on the domain boundary\n"
     "  --cell-size H       lattice cell size in the input's physical units (e.g. mm);\n"
     "                      default: the smallest voxel spacing\n"
+    "  --uniform           no grading: the whole box at the finest cell size\n"
+    "  --max-cell-size S   graded meshes: the coarsest cell (physical units); default: no cap\n"
+    "  --grading-rate R    graded meshes: cells may grow as cell_size + R x distance to the\n"
+    "                      nearest interface cell (default 1)\n"
+    "  --sizing-field F    graded meshes: a scalar volume of maximum cell sizes (physical units)\n"
     "  --alpha-short A     violation threshold on the short (diagonal) lattice edges, in (0, 0.5)\n"
     "  --alpha-long B      violation threshold on the long (axis) lattice edges, in (0, 0.5)\n"
     "  --strip LABELS      remove these materials after meshing (comma list, e.g. 0 or 0,5);\n"
@@ -279,6 +284,16 @@ int main(int argc, char** argv) {
       if (!number(&options.alpha_short, true)) return exit_usage;
     } else if (a == "--alpha-long") {
       if (!number(&options.alpha_long, true)) return exit_usage;
+    } else if (a == "--uniform") {
+      options.uniform = true;
+      meshing_flags = true;
+    } else if (a == "--max-cell-size") {
+      if (!number(&options.max_cell_size, false)) return exit_usage;
+    } else if (a == "--grading-rate") {
+      if (!number(&options.grading_rate, false)) return exit_usage;
+    } else if (a == "--sizing-field") {
+      if (!value(&options.sizing_field)) return exit_usage;
+      meshing_flags = true;
     } else if (a.size() > 1 && a[0] == '-') {
       return usage_error("unknown option '" + a + "'");
     } else {
@@ -295,7 +310,8 @@ int main(int argc, char** argv) {
   if (open_boundary) return usage_error("--open-boundary only goes with --check");
   if (info) {
     if (meshing_flags) return usage_error("--info takes input files only (INPUT... or -I F1 F2 ...)");
-    if (have_indicators && !positional.empty()) return usage_error("--info: give either INPUT files or -I, not both");
+    if (have_indicators && !positional.empty())
+      return usage_error("--info: give either INPUT files or -I, not both");
     if (!have_indicators && positional.empty()) return usage_error("--info needs an input file");
     return run_info(have_indicators ? options.indicators : positional, have_indicators);
   }

@@ -27,6 +27,7 @@
 #include <CGAL/Lattice_cleaving_3/IO/atomic_file.h>
 #include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
 #include <CGAL/Lattice_cleaving_3/check_mesh.h>
+#include <CGAL/Lattice_cleaving_3/sizing_field.h>
 #include <CGAL/Lattice_cleaving_3/strip_materials.h>
 #include <CGAL/make_cleaved_mesh_3.h>
 
@@ -114,7 +115,8 @@ inline void check_writable(const std::string& what, const std::string& path) {
   if (fs::is_directory(path, ec)) throw Error(what + " '" + path + "' is a directory, not a file");
   const fs::path dir = fs::path(path).parent_path();
   if (!dir.empty() && !fs::is_directory(dir, ec))
-    throw Error("cannot write " + what + " '" + path + "': the directory '" + dir.string() + "' does not exist");
+    throw Error("cannot write " + what + " '" + path + "': the directory '" + dir.string() +
+                "' does not exist");
   if (::access(dir.empty() ? "." : dir.c_str(), W_OK) != 0)
     throw Error("cannot write " + what + " '" + path + "': " + std::strerror(errno));
 }
@@ -138,12 +140,13 @@ class Progress_printer {
       if (tty_ && !stage_.empty()) std::cerr << "\n";
       stage_ = stage;
       last_ = -1;
-      if (!tty_) std::cerr << "cleave3: [" << std::fixed << std::setprecision(1) << t << " s] " << stage << "\n";
+      if (!tty_)
+        std::cerr << "cleave3: [" << std::fixed << std::setprecision(1) << t << " s] " << stage << "\n";
     }
     const int percent = int(fraction * 100);
     if (tty_ && percent != last_) {
-      std::cerr << "\rcleave3: [" << std::fixed << std::setprecision(1) << t << " s] " << stage << " " << percent
-                << "%" << std::flush;
+      std::cerr << "\rcleave3: [" << std::fixed << std::setprecision(1) << t << " s] " << stage << " "
+                << percent << "%" << std::flush;
       last_ = percent;
     }
   }
@@ -166,8 +169,8 @@ class Progress_printer {
 };
 
 inline void write_meshing_report(std::ostream& os, const CGAL::Lattice_cleaving_3::Mesh_check_report& r,
-                                 const CGAL::Lattice_cleaving_3::Cleaving_statistics& s, const Cleave3_options& o,
-                                 double seconds, std::size_t rss, bool valid) {
+                                 const CGAL::Lattice_cleaving_3::Cleaving_statistics& s,
+                                 const Cleave3_options& o, double seconds, std::size_t rss, bool valid) {
   using CGAL::Lattice_cleaving_3::internal::json_number;
   using CGAL::Lattice_cleaving_3::internal::json_string;
   os.imbue(std::locale::classic());
@@ -176,7 +179,8 @@ inline void write_meshing_report(std::ostream& os, const CGAL::Lattice_cleaving_
     os << "  \"input\": " << json_string(o.input) << ",\n";
   } else {
     os << "  \"input\": [";
-    for (std::size_t i = 0; i < o.indicators.size(); ++i) os << (i ? ", " : "") << json_string(o.indicators[i]);
+    for (std::size_t i = 0; i < o.indicators.size(); ++i)
+      os << (i ? ", " : "") << json_string(o.indicators[i]);
     os << "],\n";
   }
   os << "  \"output\": [";
@@ -200,17 +204,20 @@ inline void write_meshing_report(std::ostream& os, const CGAL::Lattice_cleaving_
   os << "  \"meshing_seconds\": " << json_number(s.seconds_total) << ",\n";
   os << "  \"peak_rss_bytes\": " << rss << ",\n";
   os << "  \"threads\": " << o.threads << ",\n";
-  os << "  \"lattice_cells\": [" << s.lattice_cells[0] << ", " << s.lattice_cells[1] << ", " << s.lattice_cells[2]
-     << "],\n";
+  os << "  \"lattice_cells\": [" << s.lattice_cells[0] << ", " << s.lattice_cells[1] << ", "
+     << s.lattice_cells[2] << "],\n";
   os << "  \"cell_size\": [" << json_number(s.lattice_spacing[0]) << ", " << json_number(s.lattice_spacing[1])
      << ", " << json_number(s.lattice_spacing[2]) << "],\n";
   os << "  \"cut_lattice_tetrahedra\": " << s.cut_tetrahedra << ",\n";
   os << "  \"warps\": " << s.warps << ",\n";
+  os << "  \"graded\": " << (o.uniform ? "false" : "true") << ",\n";
+  os << "  \"octree_levels\": " << s.octree_levels << ",\n";
   os << "  \"materials\": {";
   bool first = true;
   for (const auto& m : r.materials) {
     os << (first ? "\n" : ",\n") << "    " << json_string(std::to_string(m.first))
-       << ": {\"tetrahedra\": " << m.second.tetrahedra << ", \"volume\": " << json_number(m.second.volume) << "}";
+       << ": {\"tetrahedra\": " << m.second.tetrahedra << ", \"volume\": " << json_number(m.second.volume)
+       << "}";
     first = false;
   }
   os << (first ? "},\n" : "\n  },\n");
@@ -221,7 +228,8 @@ inline void write_meshing_report(std::ostream& os, const CGAL::Lattice_cleaving_
 }
 
 /// The 180 one-degree bins as CSV.
-inline void write_histogram_csv(std::ostream& os, const CGAL::Lattice_cleaving_3::Dihedral_angle_histogram& h) {
+inline void write_histogram_csv(std::ostream& os,
+                                const CGAL::Lattice_cleaving_3::Dihedral_angle_histogram& h) {
   os.imbue(std::locale::classic());
   os << "bin_start_degrees,bin_end_degrees,count\n";
   for (std::size_t b = 0; b < CGAL::Lattice_cleaving_3::Dihedral_angle_histogram::number_of_bins; ++b)
@@ -242,7 +250,8 @@ inline std::string plot_script() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "LatticeCleaving3" / "cleave3_plot_histogram.py";
+    const fs::path installed =
+        exe.parent_path().parent_path() / "share" / "LatticeCleaving3" / "cleave3_plot_histogram.py";
     if (fs::is_regular_file(installed, ec)) return installed.string();
   }
   const std::string source = LC3_PLOT_SCRIPT_SOURCE;
@@ -313,7 +322,8 @@ inline void check_plotting_works(const std::string& plot) {
 
 /// Renders the histogram into a temporary next to `plot`; returns its name
 /// (renamed over `plot` once every other output is written).
-inline std::string render_plot(const std::string& plot, const CGAL::Lattice_cleaving_3::Dihedral_angle_histogram& h,
+inline std::string render_plot(const std::string& plot,
+                               const CGAL::Lattice_cleaving_3::Dihedral_angle_histogram& h,
                                const std::string& title) {
   const std::string csv = CGAL::Lattice_cleaving_3::IO::internal::create_temporary_file(plot + ".csv");
   const std::string png = CGAL::Lattice_cleaving_3::IO::internal::create_temporary_file(plot);
@@ -383,6 +393,14 @@ inline int run_meshing(const Cleave3_options& options) {
     if (options.alpha_short) p = p.alpha_short(*options.alpha_short);
     if (options.alpha_long) p = p.alpha_long(*options.alpha_long);
     if (options.threads) p = p.threads(options.threads);
+    p = p.grading(!options.uniform);
+    if (options.max_cell_size) p = p.max_cell_size(*options.max_cell_size);
+    if (options.grading_rate) p = p.grading_rate(*options.grading_rate);
+    if (!options.sizing_field.empty()) {
+      progress.message("reading " + options.sizing_field);
+      p = p.sizing_field(
+          LC::sizing_field_from_image(LC::read_scalar_image(options.sizing_field), options.sizing_field));
+    }
     if (!options.quiet) p = p.progress([&](const char* stage, double f) { progress(stage, f); });
     CGAL::Cleaving_criteria_3<K> criteria(p);
 
@@ -397,7 +415,8 @@ inline int run_meshing(const Cleave3_options& options) {
         std::string what = e.what();
         const std::string hint = "(read it with read_scalar_image)";
         const std::size_t at = what.find(hint);
-        if (at != std::string::npos) what.replace(at, hint.size(), "(give indicator volumes with -I F1 F2 ...)");
+        if (at != std::string::npos)
+          what.replace(at, hint.size(), "(give indicator volumes with -I F1 F2 ...)");
         throw cleave3::Error(what);
       }
       if (!image.warning.empty()) progress.message("warning: " + image.warning);
@@ -408,8 +427,9 @@ inline int run_meshing(const Cleave3_options& options) {
                              " voxels: nothing to mesh (at least two labels are needed)");
       {
         std::ostringstream s;
-        s << image.dims[0] << "x" << image.dims[1] << "x" << image.dims[2] << " voxels of " << image.spacing[0]
-          << " x " << image.spacing[1] << " x " << image.spacing[2] << ", " << counts.size() << " labels";
+        s << image.dims[0] << "x" << image.dims[1] << "x" << image.dims[2] << " voxels of "
+          << image.spacing[0] << " x " << image.spacing[1] << " x " << image.spacing[2] << ", "
+          << counts.size() << " labels";
         progress.message(s.str());
       }
       context = options.input;
@@ -419,13 +439,15 @@ inline int run_meshing(const Cleave3_options& options) {
       mesh = CGAL::make_cleaved_mesh_3(domain, criteria, &stats);
     } else {
       if (options.indicators.size() < 2)
-        throw cleave3::Error(options.indicators[0] +
-                             ": a single indicator volume is a single material: nothing to mesh (give one volume "
-                             "per material, at least two)");
+        throw cleave3::Error(
+            options.indicators[0] +
+            ": a single indicator volume is a single material: nothing to mesh (give one volume "
+            "per material, at least two)");
       {
         std::string list;
         for (const auto& f : options.indicators) list += " " + f;
-        progress.message("reading " + std::to_string(options.indicators.size()) + " indicator volumes:" + list);
+        progress.message("reading " + std::to_string(options.indicators.size()) +
+                         " indicator volumes:" + list);
       }
       CGAL::Indicator_volumes_cleaving_domain_3<K> domain(options.indicators);
       {
@@ -446,10 +468,12 @@ inline int run_meshing(const Cleave3_options& options) {
     if (!options.strip.empty()) {
       const std::set<std::int32_t> present(mesh.materials.begin(), mesh.materials.end());
       for (std::int32_t l : options.strip)
-        if (!present.count(l)) progress.message("warning: --strip: material " + std::to_string(l) + " is not in the mesh");
+        if (!present.count(l))
+          progress.message("warning: --strip: material " + std::to_string(l) + " is not in the mesh");
       progress("stripping materials", 0);
       mesh = LC::strip_materials(mesh, options.strip);
-      if (mesh.empty()) throw cleave3::Error("--strip removes every material of the mesh: nothing left to write");
+      if (mesh.empty())
+        throw cleave3::Error("--strip removes every material of the mesh: nothing left to write");
       LC::Mesh_check_options check_options;
       check_options.boundary_triangles_close_faces = true;
       progress("checking the stripped mesh", 0);
@@ -461,7 +485,8 @@ inline int run_meshing(const Cleave3_options& options) {
 
     if (!options.plot.empty()) {
       progress("plotting the histogram", 0);
-      plot_temp = cleave3::render_plot(options.plot, report.histogram, std::filesystem::path(options.input_name()).filename().string());
+      plot_temp = cleave3::render_plot(options.plot, report.histogram,
+                                       std::filesystem::path(options.input_name()).filename().string());
     }
     progress("writing the mesh", 0);
     for (const auto& o : options.outputs) {
@@ -500,11 +525,12 @@ inline int run_meshing(const Cleave3_options& options) {
         cleave3::write_meshing_report(os, report, stats, options, seconds, rss, valid);
       });
     if (!options.histogram.empty())
-      LC::IO::write_file_atomically(options.histogram,
-                                    [&](std::ostream& os) { cleave3::write_histogram_csv(os, report.histogram); });
+      LC::IO::write_file_atomically(
+          options.histogram, [&](std::ostream& os) { cleave3::write_histogram_csv(os, report.histogram); });
     if (!plot_temp.empty()) {
       if (std::rename(plot_temp.c_str(), options.plot.c_str()) != 0)
-        throw cleave3::Error("cannot rename the temporary file to '" + options.plot + "': " + std::strerror(errno));
+        throw cleave3::Error("cannot rename the temporary file to '" + options.plot +
+                             "': " + std::strerror(errno));
       plot_temp.clear();
     }
 
@@ -513,12 +539,16 @@ inline int run_meshing(const Cleave3_options& options) {
       for (const auto& o : options.outputs)
         for (const auto& f : cleave3::output_files(o)) std::cout << "cleave3: wrote " << f << "\n";
       if (!surfaces.empty())
-        std::cout << "cleave3: wrote " << surfaces.size() << " interface surfaces to " << options.surfaces << "\n";
+        std::cout << "cleave3: wrote " << surfaces.size() << " interface surfaces to " << options.surfaces
+                  << "\n";
       for (const auto* f : {&options.report, &options.histogram, &options.plot})
         if (!f->empty()) std::cout << "cleave3: wrote " << *f << "\n";
       std::cout << "  lattice: " << stats.lattice_cells[0] << "x" << stats.lattice_cells[1] << "x"
                 << stats.lattice_cells[2] << " cells of " << stats.lattice_spacing[0] << " x "
-                << stats.lattice_spacing[1] << " x " << stats.lattice_spacing[2] << "\n";
+                << stats.lattice_spacing[1] << " x " << stats.lattice_spacing[2]
+                << (options.uniform ? ", uniform"
+                                    : ", graded (octree levels: " + std::to_string(stats.octree_levels) + ")")
+                << "\n";
       std::cout << "  mesh: " << report.vertices << " vertices, " << report.tetrahedra << " tetrahedra, "
                 << report.triangles << " interface/boundary triangles";
       if (!options.strip.empty()) std::cout << " (after --strip)";
@@ -535,7 +565,8 @@ inline int run_meshing(const Cleave3_options& options) {
                 << " s), peak memory " << double(rss) / 1e6 << " MB\n";
     }
     if (!valid) {
-      std::cerr << "cleave3: the mesh failed the checker; run cleave3 --check on the .mesh output for details\n";
+      std::cerr
+          << "cleave3: the mesh failed the checker; run cleave3 --check on the .mesh output for details\n";
       return 1;
     }
     return 0;
@@ -548,8 +579,8 @@ inline int run_meshing(const Cleave3_options& options) {
   } catch (const std::exception& e) {
     if (!plot_temp.empty()) std::remove(plot_temp.c_str());
     progress.finish();
-    std::cerr << "cleave3: " << (context.empty() ? std::string() : context + ": ") << cleave3::one_line(e.what())
-              << "\n";
+    std::cerr << "cleave3: " << (context.empty() ? std::string() : context + ": ")
+              << cleave3::one_line(e.what()) << "\n";
     return 2;
   }
 }

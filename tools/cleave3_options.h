@@ -29,6 +29,10 @@ struct Cleave3_options {
   std::string plot;                     ///< --plot PNG path, empty if not asked
   std::vector<std::int32_t> strip;      ///< --strip labels
   unsigned threads = 0;                 ///< --threads; 0: library default (all hardware threads, <= 8)
+  bool uniform = false;                 ///< --uniform: no octree grading
+  std::optional<double> max_cell_size;  ///< --max-cell-size, > 0; unset: no cap
+  std::optional<double> grading_rate;   ///< --grading-rate, > 0; unset: library default (1)
+  std::string sizing_field;             ///< --sizing-field VOLUME (max cell size per voxel), empty if none
   bool quiet = false;                   ///< --quiet: no progress and no summary, errors only
 
   /// What the input is called in messages.
