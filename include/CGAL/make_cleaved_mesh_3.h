@@ -209,7 +209,6 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
 
   t0 = std::chrono::steady_clock::now();
   Generalized_stencil stencil(band, stats);
-  stencil.choose_face_points();
   stats.band_bytes = band.memory_bytes();
   Cleaved_mesh_3<K> mesh;
   std::vector<typename Cleaved_mesh_3<K>::Material> material_of_index(static_cast<std::size_t>(nm));

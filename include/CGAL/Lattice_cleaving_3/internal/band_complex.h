@@ -71,11 +71,13 @@ inline int local_edge(int i, int j) {
   return table[i][j];
 }
 
+constexpr std::uint32_t no_record = 0xffffffffu;
+
 struct Band_tet {
   Tet_id id = 0;
   std::uint32_t v[4];  // band vertices, positively oriented
-  std::uint32_t e[6];  // local edge order tet_edge
-  std::uint32_t f[4];  // f[i] is the face opposite v[i]
+  std::uint32_t e[6];  // cut edge record in local edge order tet_edge, no_record if uncut
+  std::uint32_t f[4];  // f[i]: record of the face opposite v[i] if it has three labels, else no_record
   std::int32_t quad = no_point;
 };
 
@@ -198,6 +200,8 @@ inline void build_band(const BCC_lattice_3& lattice, const std::vector<Label>& l
     for (std::uint32_t t = 0; t < band.tets.size(); ++t)
       for (int e = 0; e < 6; ++e) {
         std::uint32_t a = band.tets[t].v[tet_edge[e][0]], b = band.tets[t].v[tet_edge[e][1]];
+        band.tets[t].e[e] = no_record;
+        if (band.vertices[a].label == band.vertices[b].label) continue;  // virtual cut: no record
         if (a > b) std::swap(a, b);  // band indices follow lattice id order
         slots.push_back({(std::uint64_t(a) << 32) | b, t * 6 + std::uint32_t(e)});
       }
@@ -234,8 +238,12 @@ inline void build_band(const BCC_lattice_3& lattice, const std::vector<Label>& l
     slots.reserve(band.tets.size() * 4);
     for (std::uint32_t t = 0; t < band.tets.size(); ++t)
       for (int i = 0; i < 4; ++i) {
-        const Band_tet& bt = band.tets[t];
+        Band_tet& bt = band.tets[t];
+        bt.f[i] = no_record;
         std::array<std::uint32_t, 3> k{bt.v[(i + 1) % 4], bt.v[(i + 2) % 4], bt.v[(i + 3) % 4]};
+        const Label la = band.vertices[k[0]].label, lb = band.vertices[k[1]].label,
+                    lc = band.vertices[k[2]].label;
+        if (la == lb || lb == lc || la == lc) continue;  // no triple: the stencil picks a virtual one
         std::sort(k.begin(), k.end());
         slots.push_back({k, t * 4 + std::uint32_t(i)});
       }
@@ -261,7 +269,7 @@ inline void build_band(const BCC_lattice_3& lattice, const std::vector<Label>& l
   }
 
   // Adjacency, only where interface points can be: cut edges, faces with
-  // three labels, tetrahedra with four (the snap phases walk these).
+  // three labels (the only records), tetrahedra with four labels.
   auto distinct = [&](const std::uint32_t* v, int n) {
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j)
@@ -271,17 +279,15 @@ inline void build_band(const BCC_lattice_3& lattice, const std::vector<Label>& l
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   const std::size_t nv = band.vertices.size();
   for (std::uint32_t e = 0; e < band.edges.size(); ++e)
-    if (distinct(band.edges[e].v, 2))
-      for (int i = 0; i < 2; ++i) pairs.emplace_back(band.edges[e].v[i], e);
+    for (int i = 0; i < 2; ++i) pairs.emplace_back(band.edges[e].v[i], e);
   band.vertex_edges.build(nv, pairs);
   pairs.clear();
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edge_pairs;
   for (std::uint32_t f = 0; f < band.faces.size(); ++f)
-    if (distinct(band.faces[f].v, 3))
-      for (int i = 0; i < 3; ++i) {
-        pairs.emplace_back(band.faces[f].v[i], f);
-        edge_pairs.emplace_back(band.faces[f].e[i], f);
-      }
+    for (int i = 0; i < 3; ++i) {
+      pairs.emplace_back(band.faces[f].v[i], f);
+      edge_pairs.emplace_back(band.faces[f].e[i], f);
+    }
   band.vertex_faces.build(nv, pairs);
   band.edge_faces.build(band.edges.size(), edge_pairs);
   pairs.clear();

@@ -89,69 +89,91 @@ class Generalized_stencil {
  public:
   Generalized_stencil(Band_complex& band, Cleaving_statistics& stats) : band_(band), stats_(stats) {}
 
-  /// Resolved cut point of a band edge (real, possibly snapped, or virtual).
-  std::int32_t cut(std::uint32_t e) const {
-    const Band_edge& be = band_.edges[e];
-    return be.cut == no_point ? std::int32_t(be.v[0]) : band_.find(be.cut);
+  /// Resolved cut point of local edge e of band tet t: the cut (real,
+  /// possibly snapped), or, on an edge whose ends agree, the virtual cut at
+  /// the end with the smaller lattice id (band indices follow lattice ids).
+  std::int32_t cut(const Band_tet& t, int e) const {
+    if (t.e[e] != no_record) return band_.find(band_.edges[t.e[e]].cut);
+    return std::int32_t(std::min(t.v[tet_edge[e][0]], t.v[tet_edge[e][1]]));
   }
 
-  std::int32_t triple(std::uint32_t f) const { return face_point_[f]; }
-  std::int32_t quad(std::uint32_t t) const { return tet_point_[t]; }
-
-  void choose_face_points() {
-    face_point_.assign(band_.faces.size(), no_point);
-    std::vector<std::int32_t> cand;
-    for (std::uint32_t f = 0; f < band_.faces.size(); ++f) {
-      const Band_face& bf = band_.faces[f];
-      cand.clear();
-      if (bf.triple != no_point) {
-        // Fig. 7: when two cuts of the face went to the same vertex, one
-        // material has vanished from the face and the triple joins them.
-        for (int m = 0; m < 3; ++m)
-          for (int n = m + 1; n < 3; ++n) {
-            const std::int32_t a = cut(bf.e[m]);
-            if (a == cut(bf.e[n]) && band_.points[std::size_t(a)].kind == Point_kind::VERTEX)
-              cand.push_back(a);
-          }
-        cand.push_back(band_.find(bf.triple));
-      } else {
-        int virtual_edges = 0, m0 = -1;
-        for (int m = 0; m < 3; ++m)
-          if (band_.edges[bf.e[m]].cut == no_point) {
-            ++virtual_edges;
-            m0 = m;
-          }
-        if (virtual_edges == 1) {
-          const std::uint32_t x = band_.edges[bf.e[m0]].v[0];  // where the virtual cut went
-          for (int m = 0; m < 3; ++m)
-            if (m != m0 && (band_.edges[bf.e[m]].v[0] == x || band_.edges[bf.e[m]].v[1] == x))
-              cand.push_back(cut(bf.e[m]));
-          for (int m = 0; m < 3; ++m)
-            if (m != m0) cand.push_back(cut(bf.e[m]));
-        } else {
-          cand.push_back(std::int32_t(bf.v[0]));
-        }
-      }
-      const std::size_t preferred = cand.size();
-      for (int m = 0; m < 3; ++m) {
-        const std::int32_t c = cut(bf.e[m]);
-        if (band_.points[std::size_t(c)].kind != Point_kind::VERTEX) cand.push_back(c);
-      }
-      for (int i = 0; i < 3; ++i) cand.push_back(std::int32_t(bf.v[i]));
-      std::int32_t chosen = no_point;
-      for (std::size_t c = 0; c < cand.size(); ++c)
-        if (fan_is_valid(bf, cand[c])) {
-          chosen = cand[c];
-          if (c >= preferred) ++stats_.face_fallbacks;
-          break;
-        }
-      if (chosen == no_point) {
-        ++stats_.face_fallbacks;
-        chosen = cand.front();
-      }
-      face_point_[f] = chosen;
+  /// The face opposite local vertex l of a band tet, in the face's own terms:
+  /// its vertices in increasing lattice id, and C[m], the resolved cut of the
+  /// edge opposite v[m]. Both tets on either side of the face compute the
+  /// same, so the face's triple is chosen from face data only.
+  struct Face_view {
+    std::uint32_t v[3];
+    std::int32_t C[3];
+    bool cut_edge[3];  // the edge opposite v[m] has a (real) cut
+    std::int32_t triple = no_point;
+  };
+  Face_view face_view(const Band_tet& t, int l) const {
+    Face_view f;
+    int li[3], n = 0;
+    for (int i = 0; i < 4; ++i)
+      if (i != l) li[n++] = i;
+    std::sort(li, li + 3, [&](int a, int b) { return t.v[a] < t.v[b]; });
+    for (int m = 0; m < 3; ++m) {
+      f.v[m] = t.v[li[m]];
+      const int e = local_edge(li[(m + 1) % 3], li[(m + 2) % 3]);
+      f.C[m] = cut(t, e);
+      f.cut_edge[m] = t.e[e] != no_record;
     }
+    if (t.f[l] != no_record) f.triple = band_.faces[t.f[l]].triple;
+    return f;
   }
+
+  /// The triple of a face: the real one (or, Fig. 7, the vertex two of its
+  /// cuts went to), else the virtual one (Cleaver's rule); if that gives no
+  /// valid fan, an interior cut (always valid), else a vertex.
+  std::int32_t face_point(const Face_view& f) {
+    // A face without cuts (one label): every cut is virtual, at a vertex,
+    // and the fan from v[0] is the face itself: nothing to check.
+    if (!f.cut_edge[0] && !f.cut_edge[1] && !f.cut_edge[2]) return std::int32_t(f.v[0]);
+    std::int32_t cand[12];
+    int nc = 0;
+    if (f.triple != no_point) {
+      // Fig. 7: when two cuts of the face went to the same vertex, one
+      // material has vanished from the face and the triple joins them.
+      for (int m = 0; m < 3; ++m)
+        for (int n = m + 1; n < 3; ++n)
+          if (f.C[m] == f.C[n] && band_.points[std::size_t(f.C[m])].kind == Point_kind::VERTEX)
+            cand[nc++] = f.C[m];
+      cand[nc++] = band_.find(f.triple);
+    } else {
+      int virtual_edges = 0, m0 = -1;
+      for (int m = 0; m < 3; ++m)
+        if (!f.cut_edge[m]) {
+          ++virtual_edges;
+          m0 = m;
+        }
+      if (virtual_edges == 1) {
+        // The virtual cut went to the smaller end of edge m0: v[(m0+1)%3]
+        // or v[(m0+2)%3], whichever is smaller, i.e. the first in order.
+        const std::uint32_t x = std::min(f.v[(m0 + 1) % 3], f.v[(m0 + 2) % 3]);
+        // The other edge through x is the edge opposite the third vertex.
+        for (int m = 0; m < 3; ++m)
+          if (m != m0 && f.v[m] != x) cand[nc++] = f.C[m];
+        for (int m = 0; m < 3; ++m)
+          if (m != m0) cand[nc++] = f.C[m];
+      } else {
+        cand[nc++] = std::int32_t(f.v[0]);
+      }
+    }
+    const int preferred = nc;
+    for (int m = 0; m < 3; ++m)
+      if (band_.points[std::size_t(f.C[m])].kind != Point_kind::VERTEX) cand[nc++] = f.C[m];
+    for (int i = 0; i < 3; ++i) cand[nc++] = std::int32_t(f.v[i]);
+    for (int c = 0; c < nc; ++c)
+      if (fan_is_valid(f, cand[c])) {
+        if (c >= preferred) ++stats_.face_fallbacks;
+        return cand[c];
+      }
+    ++stats_.face_fallbacks;
+    return cand[0];
+  }
+
+  std::int32_t quad(std::uint32_t t) const { return tet_point_[t]; }
 
   /// Chooses the quadruple of band tet t and appends its stencil tetrahedra.
   /// Returns false when no candidate gives a valid cone (then the preferred
@@ -160,8 +182,8 @@ class Generalized_stencil {
     const Band_tet& bt = band_.tets[t];
     std::int32_t V[4], C[6], T[4];
     for (int i = 0; i < 4; ++i) V[i] = std::int32_t(bt.v[i]);
-    for (int e = 0; e < 6; ++e) C[e] = cut(bt.e[e]);
-    for (int l = 0; l < 4; ++l) T[l] = face_point_[bt.f[l]];
+    for (int e = 0; e < 6; ++e) C[e] = cut(bt, e);
+    for (int l = 0; l < 4; ++l) T[l] = face_point(face_view(bt, l));
 
     cand_.clear();
     if (bt.quad != no_point) cand_.push_back(band_.find(bt.quad));
@@ -345,7 +367,7 @@ class Generalized_stencil {
     return true;
   }
 
-  bool fan_is_valid(const Band_face& f, std::int32_t T) const {
+  bool fan_is_valid(const Face_view& f, std::int32_t T) const {
     const std::int32_t V[3] = {std::int32_t(f.v[0]), std::int32_t(f.v[1]), std::int32_t(f.v[2])};
     const Vec3& p0 = band_.position(V[0]);
     const Vec3 n = vcross(band_.position(V[1]) - p0, band_.position(V[2]) - p0);
@@ -357,7 +379,7 @@ class Generalized_stencil {
     if (s0 == CGAL::COLLINEAR) return false;
     const Vec3& pt = band_.position(T);
     for (int m = 0; m < 3; ++m) {
-      const std::int32_t c = cut(f.e[m]);
+      const std::int32_t c = f.C[m];
       const int i = (m + 1) % 3, j = (m + 2) % 3;
       for (int side = 0; side < 2; ++side) {
         const int a = side == 0 ? i : j, b = side == 0 ? j : i;
@@ -462,8 +484,8 @@ class Generalized_stencil {
     for (int l = 0; l < 4; ++l) {
       const Vec3& p = band_.position(T[l]);
       std::fprintf(stderr, " T%d=%d kind %d (%g %g %g) real %d fanvalid %d\n", l, T[l], kind(T[l]), p[0],
-                   p[1], p[2], band_.faces[band_.tets[t].f[l]].triple,
-                   int(fan_is_valid(band_.faces[band_.tets[t].f[l]], T[l])));
+                   p[1], p[2], face_view(band_.tets[t], l).triple,
+                   int(fan_is_valid(face_view(band_.tets[t], l), T[l])));
     }
   }
 #endif
@@ -471,7 +493,7 @@ class Generalized_stencil {
   Band_complex& band_;
   Cleaving_statistics& stats_;
   const double good_enough_sin2_ = sin2_of_degrees(good_enough_angle);
-  std::vector<std::int32_t> face_point_, tet_point_, cand_;
+  std::vector<std::int32_t> tet_point_, cand_;
 };
 
 }  // namespace internal
