@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 build_dir="${LC3_BUILD_DIR:-build}"
 jobs="${LC3_JOBS:-2}"
 
-scripts/install_dependencies.sh
+# gmsh: the test suite opens our .msh and .mesh files with the real Gmsh.
+scripts/install_dependencies.sh --with-gmsh
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DLC3_BUILD_TESTS=ON
 cmake --build "$build_dir" -j "$jobs"
 ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
