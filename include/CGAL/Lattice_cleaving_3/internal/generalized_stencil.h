@@ -164,13 +164,48 @@ class Generalized_stencil {
     for (int m = 0; m < 3; ++m)
       if (band_.points[std::size_t(f.C[m])].kind != Point_kind::VERTEX) cand[nc++] = f.C[m];
     for (int i = 0; i < 3; ++i) cand[nc++] = std::int32_t(f.v[i]);
-    for (int c = 0; c < nc; ++c)
-      if (fan_is_valid(f, cand[c])) {
-        if (c >= preferred) ++stats_.face_fallbacks;
-        return cand[c];
+    // A real triple is kept when valid. A virtual one is a free choice
+    // among the preferred candidates: take the valid one whose fan has the
+    // best worst triangle angle (face data only, so both sides agree).
+    const bool free_choice = f.triple == no_point;
+    int best = -1;
+    double best_quality = -1;
+    for (int c = 0; c < nc; ++c) {
+      if (best >= 0 && (c >= preferred || !free_choice)) break;
+      if (std::find(cand, cand + c, cand[c]) != cand + c) continue;
+      if (!fan_is_valid(f, cand[c])) continue;
+      const double q = free_choice && c < preferred ? fan_quality(f, cand[c]) : 0.0;
+      if (best < 0 || q > best_quality) {
+        best = c;
+        best_quality = q;
       }
-    ++stats_.face_fallbacks;
-    return cand[0];
+    }
+    if (best < 0) {
+      ++stats_.face_fallbacks;
+      return cand[0];
+    }
+    if (best >= preferred) ++stats_.face_fallbacks;
+    return cand[best];
+  }
+
+  /// Smallest sin^2 of the angles of the fan's non-degenerate triangles.
+  double fan_quality(const Face_view& f, std::int32_t T) const {
+    double worst = 1;
+    const Vec3& pt = band_.position(T);
+    for (int m = 0; m < 3; ++m) {
+      const std::int32_t c = f.C[m];
+      for (int side = 1; side <= 2; ++side) {
+        const std::int32_t x = std::int32_t(f.v[(m + side) % 3]);
+        if (x == c || c == T || x == T) continue;
+        const Vec3* p[3] = {&band_.position(x), &band_.position(c), &pt};
+        for (int k = 0; k < 3; ++k) {
+          const Vec3 a = *p[(k + 1) % 3] - *p[k], b = *p[(k + 2) % 3] - *p[k];
+          const double den = squared_length(a) * squared_length(b);
+          worst = std::min(worst, den > 0 ? squared_length(vcross(a, b)) / den : 0.0);
+        }
+      }
+    }
+    return worst;
   }
 
   std::int32_t quad(std::uint32_t t) const { return tet_point_[t]; }
