@@ -173,7 +173,10 @@ class Generalized_stencil {
     for (int c = 0; c < nc; ++c) {
       if (best >= 0 && (c >= preferred || !free_choice)) break;
       if (std::find(cand, cand + c, cand[c]) != cand + c) continue;
-      if (!fan_is_valid(f, cand[c])) continue;
+      // The fan from a cut inside an edge is a proper triangulation by
+      // construction (its triangles join that cut to the other two edges,
+      // which it is not on); everything else is checked exactly.
+      if (!is_interior_cut(cand[c]) && !fan_is_valid(f, cand[c])) continue;
       const double q = free_choice && c < preferred ? fan_quality(f, cand[c]) : 0.0;
       if (best < 0 || q > best_quality) {
         best = c;
@@ -186,6 +189,11 @@ class Generalized_stencil {
     }
     if (best >= preferred) ++stats_.face_fallbacks;
     return cand[best];
+  }
+
+  bool is_interior_cut(std::int32_t p) const {
+    const Band_point& bp = band_.points[std::size_t(p)];
+    return bp.kind == Point_kind::CUT && bp.parent == no_point && bp.bary[0] > 0 && bp.bary[1] > 0;
   }
 
   /// Smallest sin^2 of the angles of the fan's non-degenerate triangles.

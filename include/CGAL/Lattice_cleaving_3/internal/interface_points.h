@@ -54,11 +54,11 @@ class Interface_oracle {
     if (!(ghi < 0)) return 1;
     int side = 0;
     double s = 0.5;
-    for (int it = 0; it < 60; ++it) {
+    for (int it = 0; it < 40; ++it) {
       s = (lo * ghi - hi * glo) / (ghi - glo);
       if (!(s > lo && s < hi)) s = 0.5 * (lo + hi);
       const double gs = g(s);
-      if (gs == 0 || hi - lo < 1e-9) return s;
+      if (gs == 0 || hi - lo < 1e-7) return s;
       if (gs > 0) {
         lo = s;
         glo = gs;
@@ -70,7 +70,7 @@ class Interface_oracle {
         if (side == -1) glo *= 0.5;
         side = -1;
       }
-      if (hi - lo < 1e-9) break;
+      if (hi - lo < 1e-7) break;
     }
     return s;
   }

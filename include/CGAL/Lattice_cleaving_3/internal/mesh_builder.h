@@ -82,6 +82,7 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
   };
   static const int outward[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
   std::vector<Half> halves, local;
+  halves.reserve(std::size_t(8 * stats.cut_tetrahedra));
   // An interface triangle, oriented out of the smaller material's side.
   auto emit_interface = [&](const Half& A, std::int32_t ma, std::int32_t mb, bool flip) {
     const auto& tet = mesh.tetrahedra[A.tet];

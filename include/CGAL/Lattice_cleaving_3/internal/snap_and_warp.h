@@ -78,6 +78,7 @@ class Snap_and_warp {
 
   void compute_interface_points() {
     auto& B = band_;
+    B.points.reserve(B.points.size() + B.edges.size() + B.faces.size() + B.tets.size() / 8 + 1024);
     for (std::uint32_t e = 0; e < B.edges.size(); ++e) {
       const Band_edge& be = B.edges[e];
       if (B.label(be.v[0]) == B.label(be.v[1])) continue;
