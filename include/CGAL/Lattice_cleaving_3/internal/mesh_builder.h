@@ -105,7 +105,6 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
   // Lattice order: axis, then cell rows, then the plane index, then the
   // edge; tet ids increase along this walk (no division per tetrahedron).
   auto visit = [&](std::uint64_t t, int a, std::uint64_t ca, std::uint64_t iu, std::uint64_t iv, int e) {
-    if (octree && !octree->is_fine(a, ca, iu, iv)) return;  // the octree's
     const auto lv = lattice.tetrahedron(a, ca, iu, iv, e);
     int box_face = -1;  // local face of the lattice tet lying on the box
     if (lattice.kind(lv[0]) == BCC_lattice_3::Kind::BOUNDARY_CENTRE) box_face = 1;
@@ -162,8 +161,10 @@ void build_mesh(const BCC_lattice_3& lattice, const std::vector<Label>& labels, 
     for (std::uint64_t iv = 0; iv < n[std::size_t(w)]; ++iv) {
       if (progress) progress(double(a * n[std::size_t(w)] + iv) / double(3 * n[std::size_t(w)]));
       for (std::uint64_t iu = 0; iu < n[std::size_t(u)]; ++iu)
-        for (std::uint64_t ca = 0; ca <= n[std::size_t(a)]; ++ca)
+        for (std::uint64_t ca = 0; ca <= n[std::size_t(a)]; ++ca) {
+          if (octree && !octree->is_fine(a, ca, iu, iv)) continue;  // the octree's: no band tet there
           for (int e = 0; e < 4; ++e) visit(lattice.tet_id(a, ca, iu, iv, e), a, ca, iu, iv, e);
+        }
     }
   }
 
