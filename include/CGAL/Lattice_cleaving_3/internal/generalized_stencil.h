@@ -227,6 +227,9 @@ class Generalized_stencil {
     for (int i = 0; i < 4; ++i) V[i] = std::int32_t(bt.v[i]);
     for (int e = 0; e < 6; ++e) C[e] = cut(bt, e);
     for (int l = 0; l < 4; ++l) T[l] = face_point(face_view(bt, l));
+    // Carriers of the boundary points, once per tetrahedron.
+    for (int e = 0; e < 6; ++e) mC_[e] = carrier(C[e], bt.v, 4);
+    for (int l = 0; l < 4; ++l) mT_[l] = carrier(T[l], bt.v, 4);
 
     cand_.clear();
     if (bt.quad != no_point) cand_.push_back(band_.find(bt.quad));
@@ -388,6 +391,19 @@ class Generalized_stencil {
     }
   }
 
+  /// Hall's condition for four 4-bit carriers packed in 16 bits, tabulated.
+  static bool independent4(unsigned packed) {
+    static const std::vector<std::uint8_t> table = [] {
+      std::vector<std::uint8_t> t(1u << 16);
+      for (unsigned x = 0; x < t.size(); ++x) {
+        const unsigned m[4] = {x & 15u, (x >> 4) & 15u, (x >> 8) & 15u, (x >> 12) & 15u};
+        t[x] = independent(m, 4) ? 1 : 0;
+      }
+      return t;
+    }();
+    return table[packed] != 0;
+  }
+
   static int popcount(unsigned m) {
     int c = 0;
     for (; m; m &= m - 1) ++c;
@@ -469,10 +485,10 @@ class Generalized_stencil {
                                  std::uint32_t(V[3])};
     const unsigned mq = std::size_t(Q) < band_.points.size() ? carrier(Q, tv, 4) : 15u;
     for (const Flag& fl : flags()) {
-      const std::int32_t a = V[fl.i], b = C[local_edge(fl.i, fl.j)], c = T[fl.l];
+      const int e = local_edge(fl.i, fl.j);
+      const std::int32_t a = V[fl.i], b = C[e], c = T[fl.l];
       if (a == b || a == c || b == c || a == Q || b == Q || c == Q) continue;
-      const unsigned m[4] = {carrier(a, tv, 4), carrier(b, tv, 4), carrier(c, tv, 4), mq};
-      if (!independent(m, 4)) return false;
+      if (!independent4((1u << fl.i) | (mC_[e] << 4) | (mT_[fl.l] << 8) | (mq << 12))) return false;
       const CGAL::Orientation o = orientation_3(band_.position(a), band_.position(b), band_.position(c), q);
       if (o != (fl.odd ? CGAL::NEGATIVE : CGAL::POSITIVE)) return false;
     }
@@ -537,6 +553,7 @@ class Generalized_stencil {
   Cleaving_statistics& stats_;
   const double good_enough_sin2_ = sin2_of_degrees(good_enough_angle);
   std::vector<std::int32_t> tet_point_, cand_;
+  unsigned mC_[6] = {}, mT_[4] = {};  // carriers of the current tet's cuts and triples
 };
 
 }  // namespace internal
