@@ -24,7 +24,10 @@
 //   seeded     initialize_triangulation_from_labeled_image (one seed per
 //              connected component of every label) + refine_mesh_3
 //              (perturb + exude).
-//   odt        seeded + ODT smoothing (max 10 iterations) + perturb + exude.
+//   odt        make_mesh_3 + ODT smoothing (max 10 iterations) + perturb +
+//              exude (default initialisation: on Colin27 the seeded
+//              initialisation gave 3x the tets of the default one at the
+//              same size, and ODT on top of it did not fit the time budget).
 
 #include "peer_common.h"
 
@@ -172,15 +175,13 @@ int main(int argc, char** argv) {
     if (mode == "default") {
       c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria);
       settings = "make_mesh_3 default (perturb+exude)";
-    } else if (mode == "seeded" || mode == "odt") {
+    } else if (mode == "seeded") {
       ::initialize_triangulation_from_labeled_image(c3t3, domain, conv.image, criteria, (unsigned char)0);
-      if (mode == "seeded") {
-        CGAL::refine_mesh_3(c3t3, domain, criteria);
-        settings = "seeded from the image + refine_mesh_3 (perturb+exude)";
-      } else {
-        CGAL::refine_mesh_3(c3t3, domain, criteria, P::odt(P::max_iteration_number = 10));
-        settings = "seeded + ODT (10 it.) + perturb + exude";
-      }
+      CGAL::refine_mesh_3(c3t3, domain, criteria);
+      settings = "seeded from the image + refine_mesh_3 (perturb+exude)";
+    } else if (mode == "odt") {
+      c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, P::odt(P::max_iteration_number = 10));
+      settings = "make_mesh_3 + ODT (10 it.) + perturb + exude";
     } else {
       throw std::runtime_error("unknown --mode " + mode);
     }

@@ -21,7 +21,7 @@ import numpy as np  # noqa: E402
 
 ORDER = ["cleaving", "tetgen", "mesh3_default", "mesh3_seeded", "mesh3_odt"]
 NAMES = {"cleaving": "ours (graded)", "tetgen": "TetGen on our surface", "mesh3_default": "Mesh_3 default",
-         "mesh3_seeded": "Mesh_3 seeded", "mesh3_odt": "Mesh_3 seeded+ODT"}
+         "mesh3_seeded": "Mesh_3 seeded", "mesh3_odt": "Mesh_3 default+ODT"}
 COLOURS = {"cleaving": "tab:blue", "tetgen": "tab:green", "mesh3_default": "tab:red", "mesh3_seeded": "tab:orange",
            "mesh3_odt": "tab:purple"}
 CASES = ["spheres", "mcx_colin27", "totalseg_torso", "iso2mesh_brain_aseg", "vtk_frog_tissue"]

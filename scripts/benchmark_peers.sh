@@ -31,11 +31,16 @@ python="${PYTHON:-/usr/bin/python3}"
 
 commit="$(git rev-parse --short=12 HEAD)"
 src="$build_dir/src-HEAD"
-rm -rf "$src"
-mkdir -p "$src"
-git archive HEAD | tar -x -C "$src"
-mkdir -p "$src/benchmark"
-cp benchmark/CMakeLists.txt benchmark/*.cpp benchmark/*.h "$src/benchmark/"
+# Fresh sources in src-new, copied over src-HEAD only where they differ, so
+# that unchanged files keep their times and nothing is recompiled for nothing.
+rm -rf "$build_dir/src-new"
+mkdir -p "$build_dir/src-new/benchmark" "$src"
+git archive HEAD | tar -x -C "$build_dir/src-new"
+cp benchmark/CMakeLists.txt benchmark/*.cpp benchmark/*.h "$build_dir/src-new/benchmark/"
+(cd "$build_dir/src-new" && find . -type f) | while read -r f; do
+  if ! cmp -s "$build_dir/src-new/$f" "$src/$f"; then mkdir -p "$(dirname "$src/$f")"; cp -p "$build_dir/src-new/$f" "$src/$f"; fi
+done
+rm -rf "$build_dir/src-new"
 cmake -S "$src" -B "$build_dir/build" -DCMAKE_BUILD_TYPE=Release -DLC3_BUILD_BENCHMARKS=ON -DLC3_BUILD_TESTS=OFF \
   -DLC3_BUILD_EXAMPLES=OFF >/dev/null
 # One at a time: peer_mesh3 alone needs ~3.3 GB and 45 s to compile.
@@ -55,9 +60,9 @@ else
   # case:cell size in voxels for our mesher (the peers are calibrated to our tet count)
   cases="${LC3_PEERS_CASES:-spheres mcx_colin27 totalseg_torso iso2mesh_brain_aseg vtk_frog_tissue}"
   cases="$(for c in $cases; do case "$c" in
-    *:*) echo "$c";; spheres) echo spheres:1;; mcx_colin27) echo mcx_colin27:3;; totalseg_torso) echo totalseg_torso:2;;
-    iso2mesh_brain_aseg) echo iso2mesh_brain_aseg:3;; vtk_frog_tissue) echo vtk_frog_tissue:3;; *) echo "$c:3";; esac; done)"
-  spheres_n=96
+    *:*) echo "$c";; spheres) echo spheres:2;; mcx_colin27) echo mcx_colin27:4;; totalseg_torso) echo totalseg_torso:2;;
+    iso2mesh_brain_aseg) echo iso2mesh_brain_aseg:4;; vtk_frog_tissue) echo vtk_frog_tissue:5;; *) echo "$c:3";; esac; done)"
+  spheres_n=96  # our graded mesh at cell 2: ~0.5M tets
 fi
 rm -rf "$work" "$hist_dir"
 mkdir -p "$work" "$hist_dir" "$fig_dir"
@@ -108,7 +113,8 @@ PY
   for mode in default seeded odt; do
     res="$work/${name}_mesh3_$mode.txt"
     echo "case $name" > "$res"; cat "$cal" >> "$res"
-    if "$bin/peer_mesh3" --input "$image" --mode "$mode" --size "$size" --out "$work/${name}_mesh3_$mode.mesh" --result "$res"; then
+    # A guard against runaway runs (10 minutes); a timeout shows as a missing row.
+    if timeout 600 "$bin/peer_mesh3" --input "$image" --mode "$mode" --size "$size" --out "$work/${name}_mesh3_$mode.mesh" --result "$res"; then
       run_one "mesh3_$mode" "$work/${name}_mesh3_$mode.mesh" "$res"
     else status=1; fi
     rm -f "$work/${name}_mesh3_$mode.mesh"
