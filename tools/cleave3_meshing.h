@@ -212,15 +212,7 @@ inline void write_meshing_report(std::ostream& os, const CGAL::Lattice_cleaving_
   os << "  \"warps\": " << s.warps << ",\n";
   os << "  \"graded\": " << (o.uniform ? "false" : "true") << ",\n";
   os << "  \"octree_levels\": " << s.octree_levels << ",\n";
-  os << "  \"materials\": {";
-  bool first = true;
-  for (const auto& m : r.materials) {
-    os << (first ? "\n" : ",\n") << "    " << json_string(std::to_string(m.first))
-       << ": {\"tetrahedra\": " << m.second.tetrahedra << ", \"volume\": " << json_number(m.second.volume)
-       << "}";
-    first = false;
-  }
-  os << (first ? "},\n" : "\n  },\n");
+  CGAL::Lattice_cleaving_3::internal::write_materials_json(os, r.materials);
   os << "  \"histogram\": [";
   for (std::size_t b = 0; b < CGAL::Lattice_cleaving_3::Dihedral_angle_histogram::number_of_bins; ++b)
     os << (b ? ", " : "") << r.histogram[b];

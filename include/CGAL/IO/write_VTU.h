@@ -32,19 +32,18 @@ bool write_VTU(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
     Lattice_cleaving_3::internal::Medit_writer w(os);
     w.text("<?xml version=\"1.0\"?>\n");
     w.text("<!-- Written by Lattice Cleaving 3. CellData \"material\" = material label. -->\n");
-    w.text("<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n");
+    w.text(
+        "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+        "header_type=\"UInt64\">\n");
     w.text("  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"");
     w.integer(mesh.points.size());
     w.text("\" NumberOfCells=\"");
     w.integer(mesh.tetrahedra.size());
     w.text("\">\n      <Points>\n");
-    w.text("        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"ascii\">\n");
+    w.text(
+        "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"ascii\">\n");
     for (const auto& p : mesh.points) {
-      w.real(CGAL::to_double(p.x()));
-      w.put(' ');
-      w.real(CGAL::to_double(p.y()));
-      w.put(' ');
-      w.real(CGAL::to_double(p.z()));
+      w.point(p);
       w.put('\n');
     }
     w.text("        </DataArray>\n      </Points>\n      <Cells>\n");

@@ -61,6 +61,16 @@ class Medit_writer {
                                    std::numeric_limits<double>::max_digits10);
     buffer_.append(buf, res.ptr);
   }
+  /// The three coordinates of a point, separated by spaces (no newline).
+  template <class Point>
+  void point(const Point& p) {
+    real(CGAL::to_double(p.x()));
+    put(' ');
+    real(CGAL::to_double(p.y()));
+    put(' ');
+    real(CGAL::to_double(p.z()));
+  }
+
   void put(char c) {
     buffer_ += c;
     maybe_flush();
@@ -185,11 +195,7 @@ bool write_MEDIT(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
     w.integer(mesh.points.size());
     w.put('\n');
     for (const auto& p : mesh.points) {
-      w.real(CGAL::to_double(p.x()));
-      w.put(' ');
-      w.real(CGAL::to_double(p.y()));
-      w.put(' ');
-      w.real(CGAL::to_double(p.z()));
+      w.point(p);
       w.text(" 0\n");
     }
     w.text("Tetrahedra\n");

@@ -47,7 +47,8 @@ template <class K>
 bool write_GMSH(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
   using Material = typename Cleaved_mesh_3<K>::Material;
   constexpr Material outside = Cleaved_mesh_3<K>::outside_material;
-  if (mesh.materials.size() != mesh.tetrahedra.size() || mesh.triangle_materials.size() != mesh.triangles.size())
+  if (mesh.materials.size() != mesh.tetrahedra.size() ||
+      mesh.triangle_materials.size() != mesh.triangles.size())
     return false;
   std::vector<Material> labels(mesh.materials.begin(), mesh.materials.end());
   std::sort(labels.begin(), labels.end());
@@ -104,8 +105,11 @@ bool write_GMSH(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
     Lattice_cleaving_3::internal::Medit_writer w(os);
     auto name_of = [&](Material m) { return m == outside ? std::string("outside") : std::to_string(m); };
     w.text("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
-    w.text("$Comments\nWritten by Lattice Cleaving 3. Physical group material_L: tetrahedra of material label L; "
-           "interface_A_B / boundary_A: triangles between materials A and B / A and the outside.\n$EndComments\n");
+    w.text(
+        "$Comments\nWritten by Lattice Cleaving 3. Physical group material_L: tetrahedra of material label "
+        "L; "
+        "interface_A_B / boundary_A: triangles between materials A and B / A and the "
+        "outside.\n$EndComments\n");
     w.text("$PhysicalNames\n");
     w.integer(nm + np);
     w.put('\n');

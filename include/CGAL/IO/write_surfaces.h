@@ -47,7 +47,8 @@ inline std::string interface_surface_file_name(std::int32_t a, std::int32_t b) {
 /// the smaller label into the larger, and from the material into the
 /// outside for a boundary surface (outward). Returns false if the stream fails.
 template <class K>
-bool write_interface_surface_OFF(std::ostream& os, const Cleaved_mesh_3<K>& mesh, std::int32_t a, std::int32_t b) {
+bool write_interface_surface_OFF(std::ostream& os, const Cleaved_mesh_3<K>& mesh, std::int32_t a,
+                                 std::int32_t b) {
   if (mesh.triangle_materials.size() != mesh.triangles.size()) return false;
   constexpr std::int32_t outside = Cleaved_mesh_3<K>::outside_material;
   std::int32_t from = std::min(a, b), into = std::max(a, b);
@@ -77,11 +78,7 @@ bool write_interface_surface_OFF(std::ostream& os, const Cleaved_mesh_3<K>& mesh
     w.text(" 0\n");
     for (std::uint32_t v : used) {
       const auto& p = mesh.points[v];
-      w.real(CGAL::to_double(p.x()));
-      w.put(' ');
-      w.real(CGAL::to_double(p.y()));
-      w.put(' ');
-      w.real(CGAL::to_double(p.z()));
+      w.point(p);
       w.put('\n');
     }
     for (const auto& f : faces) {
@@ -106,10 +103,12 @@ std::vector<std::string> write_interface_surfaces(const std::string& dir, const 
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (!std::filesystem::is_directory(dir))
-    throw std::runtime_error("cannot create the directory '" + dir + "'" + (ec ? ": " + ec.message() : std::string()));
+    throw std::runtime_error("cannot create the directory '" + dir + "'" +
+                             (ec ? ": " + ec.message() : std::string()));
   std::vector<std::string> written;
   for (const auto& ab : interface_material_pairs(mesh)) {
-    const std::string path = (std::filesystem::path(dir) / interface_surface_file_name(ab[0], ab[1])).string();
+    const std::string path =
+        (std::filesystem::path(dir) / interface_surface_file_name(ab[0], ab[1])).string();
     Lattice_cleaving_3::IO::write_file_atomically(path, [&](std::ostream& os) {
       if (!write_interface_surface_OFF(os, mesh, ab[0], ab[1]))
         throw std::runtime_error("cannot write '" + path + "'");

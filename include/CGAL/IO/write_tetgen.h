@@ -28,11 +28,7 @@ bool write_TETGEN_node(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
       const auto& p = mesh.points[i];
       w.integer(i);
       w.put(' ');
-      w.real(CGAL::to_double(p.x()));
-      w.put(' ');
-      w.real(CGAL::to_double(p.y()));
-      w.put(' ');
-      w.real(CGAL::to_double(p.z()));
+      w.point(p);
       w.put('\n');
     }
     w.text("# Written by Lattice Cleaving 3\n");

@@ -494,6 +494,19 @@ inline std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
+/// `  "materials": {"label": {"tetrahedra": n, "volume": v}, ...},` as one
+/// JSON member (with its trailing comma), shared by every JSON report.
+inline void write_materials_json(std::ostream& os, const std::map<int, Material_statistics>& materials) {
+  os << "  \"materials\": {";
+  bool first = true;
+  for (const auto& m : materials) {
+    os << (first ? "\n" : ",\n") << "    " << json_string(std::to_string(m.first))
+       << ": {\"tetrahedra\": " << m.second.tetrahedra << ", \"volume\": " << json_number(m.second.volume)
+       << "}";
+    first = false;
+  }
+  os << (first ? "},\n" : "\n  },\n");
+}
 }  // namespace internal
 
 /// Writes the report as one JSON object (keys as in `Mesh_check_report`,
@@ -540,15 +553,7 @@ inline void write_report_json(std::ostream& os, const Mesh_check_report& r) {
   number("volume", r.volume);
   number("box_volume", r.box_volume);
   number("volume_relative_error", r.volume_relative_error);
-  os << "  \"materials\": {";
-  bool first = true;
-  for (const auto& m : r.materials) {
-    os << (first ? "\n" : ",\n") << "    " << json_string(std::to_string(m.first))
-       << ": {\"tetrahedra\": " << m.second.tetrahedra << ", \"volume\": " << json_number(m.second.volume)
-       << "}";
-    first = false;
-  }
-  os << (first ? "},\n" : "\n  },\n");
+  internal::write_materials_json(os, r.materials);
   number("dihedral_min", r.dihedral_min);
   number("dihedral_max", r.dihedral_max);
   number("min_dihedral_threshold", r.min_dihedral_threshold);
