@@ -204,6 +204,7 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
     go.sizing = params.sizing_field_;
     octree = std::make_unique<Graded_octree>(lattice, band, go);
     stats.octree_levels = unsigned(octree->max_level());
+    stats.fine_cells = octree->fine_cells();
   }
   stats.seconds_grading = seconds_since(t0);
 

@@ -172,6 +172,8 @@ class Graded_octree {
     }
   }
 
+  std::uint64_t fine_cells() const { return fine_cells_; }
+
   /// Upper estimate of the number of output tetrahedra (to reserve memory).
   std::uint64_t estimated_tetrahedra(std::uint64_t cut_tetrahedra) const {
     return 12 * fine_cells_ + 12 * cut_tetrahedra + std::uint64_t(48 * coarse_leaves_);
