@@ -418,19 +418,23 @@ inline std::vector<unsigned char> parse_ascii(const std::string& path, const uns
   return out;
 }
 
+/// Reads the text line starting at byte pos of a file buffer (without the
+/// end of line, "\r\n" or "\n") and moves pos past it; false at the end.
+inline bool read_header_line(const std::vector<unsigned char>& file, std::size_t& pos, std::string& line) {
+  if (pos >= file.size()) return false;
+  std::size_t e = pos;
+  while (e < file.size() && file[e] != '\n') ++e;
+  line.assign(reinterpret_cast<const char*>(file.data()) + pos, e - pos);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  pos = e < file.size() ? e + 1 : e;
+  return true;
+}
+
 // ----------------------------------------------------------------- NRRD
 inline Raw_volume read_nrrd(const std::string& path, const std::vector<unsigned char>& file) {
   Raw_volume vol;
   std::size_t pos = 0;
-  auto next_line = [&](std::string& line) -> bool {
-    if (pos >= file.size()) return false;
-    std::size_t e = pos;
-    while (e < file.size() && file[e] != '\n') ++e;
-    line.assign(reinterpret_cast<const char*>(file.data()) + pos, e - pos);
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    pos = e < file.size() ? e + 1 : e;
-    return true;
-  };
+  auto next_line = [&](std::string& line) { return read_header_line(file, pos, line); };
   std::string line;
   if (!next_line(line) || line.size() < 7 || line.compare(0, 4, "NRRD") != 0)
     fail(path, "not a NRRD file (missing 'NRRD000X' magic line)");
@@ -1053,15 +1057,7 @@ inline bool vtk_type(const std::string& t0, Voxel_kind& k) {
 inline Raw_volume read_vtk_legacy(const std::string& path, const std::vector<unsigned char>& file) {
   Raw_volume vol;
   std::size_t pos = 0;
-  auto next_line = [&](std::string& line) -> bool {
-    if (pos >= file.size()) return false;
-    std::size_t e = pos;
-    while (e < file.size() && file[e] != '\n') ++e;
-    line.assign(reinterpret_cast<const char*>(file.data()) + pos, e - pos);
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    pos = e < file.size() ? e + 1 : e;
-    return true;
-  };
+  auto next_line = [&](std::string& line) { return read_header_line(file, pos, line); };
   std::string line;
   if (!next_line(line) || lower(line).compare(0, 14, "# vtk datafile") != 0)
     fail(path, "not a VTK legacy file (missing '# vtk DataFile Version' line)");
