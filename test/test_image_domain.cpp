@@ -4,6 +4,7 @@
 // Label image readers (NRRD, NIfTI-1, INR), CGAL::Image_3 conversion and
 // CGAL::Labeled_image_cleaving_domain_3.
 
+#include "test_support.h"
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Labeled_image_cleaving_domain_3.h>
 #include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
@@ -63,21 +64,7 @@ std::map<int, std::size_t> histogram(const std::vector<std::int32_t>& labels) {
   return h;
 }
 
-// A private temp dir, removed at exit.
-struct Temp_dir {
-  std::string path;
-  Temp_dir() {
-    char buf[] = "/tmp/lc3_test_image_XXXXXX";
-    const char* d = ::mkdtemp(buf);
-    path = d ? d : "/tmp";
-  }
-  ~Temp_dir() { std::system(("rm -rf '" + path + "'").c_str()); }
-  std::string file(const std::string& name) const { return path + "/" + name; }
-};
-Temp_dir& tmp() {
-  static Temp_dir t;
-  return t;
-}
+using lc3_test::tmp;
 
 std::vector<unsigned char> slurp(const std::string& p) {
   std::ifstream in(p, std::ios::binary);

@@ -5,6 +5,7 @@
 // CGAL::Indicator_volumes_cleaving_domain_3, strip_materials() and the
 // VTU / Gmsh / TetGen / OFF-surface writers.
 
+#include "test_support.h"
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/write_VTU.h>
 #include <CGAL/IO/write_cleaved_mesh_3.h>
@@ -50,20 +51,7 @@ namespace LC = CGAL::Lattice_cleaving_3;
 
 namespace {
 
-struct Temp_dir {
-  std::string path;
-  Temp_dir() {
-    char buf[] = "/tmp/lc3_test_io_XXXXXX";
-    const char* d = ::mkdtemp(buf);
-    path = d ? d : "/tmp";
-  }
-  ~Temp_dir() { std::system(("rm -rf '" + path + "'").c_str()); }
-  std::string file(const std::string& name) const { return path + "/" + name; }
-};
-Temp_dir& tmp() {
-  static Temp_dir t;
-  return t;
-}
+using lc3_test::tmp;
 
 bool exists(const std::string& p) {
   struct stat st;
