@@ -123,7 +123,6 @@ struct Band_complex {
   }
   std::vector<std::uint64_t> bits;
   std::vector<std::uint32_t> rank;
-  Vertex_id lattice_id(std::uint32_t band_vertex) const { return vertices[band_vertex].id; }
 
   std::size_t memory_bytes() const {
     auto csr = [](const Csr& c) { return (c.start.capacity() + c.data.capacity()) * sizeof(std::uint32_t); };

@@ -216,8 +216,6 @@ class Generalized_stencil {
     return worst;
   }
 
-  std::int32_t quad(std::uint32_t t) const { return tet_point_[t]; }
-
   /// Chooses the quadruple of band tet t and appends its stencil tetrahedra.
   /// Returns false when no candidate gives a valid cone (then the preferred
   /// candidate is used and the mesh checker will see the bad tetrahedra).
@@ -317,28 +315,11 @@ class Generalized_stencil {
     } else if (best != no_point && best_index >= preferred) {
       ++stats_.quad_fallbacks;
     }
-#ifdef LC3_DEBUG_STENCIL
-    if (degrees_of_sin2(best_quality) < 3) {
-      const auto lq = min_max_dihedral_angles(band_.position(V[0]), band_.position(V[1]),
-                                              band_.position(V[2]), band_.position(V[3]));
-      std::fprintf(
-          stderr,
-          "bad tet %u quality %.2f steiner %d lattice tet %.2f %.2f labels %d %d %d %d real quad %d\n", t,
-          degrees_of_sin2(best_quality), int(use_steiner), lq.min, lq.max, band_.label(V[0]),
-          band_.label(V[1]), band_.label(V[2]), band_.label(V[3]), int(bt.quad != no_point));
-      debug_dump(t, V, C, T);
-    }
-#endif
     if (best != no_point) {
       emit(V, C, T, best, out);
-      tet_point_.push_back(best);
       return true;
     }
-#ifdef LC3_DEBUG_STENCIL
-    debug_dump(t, V, C, T);
-#endif
     emit(V, C, T, cand_.front(), out);
-    tet_point_.push_back(cand_.front());
     return false;
   }
 
@@ -524,35 +505,10 @@ class Generalized_stencil {
     }
   }
 
-#ifdef LC3_DEBUG_STENCIL
-  void debug_dump(std::uint32_t t, const std::int32_t V[4], const std::int32_t C[6],
-                  const std::int32_t T[4]) const {
-    auto kind = [&](std::int32_t p) { return int(band_.points[std::size_t(p)].kind); };
-    std::fprintf(stderr, "unresolved tet %u labels %d %d %d %d quad %d\n", t, band_.label(V[0]),
-                 band_.label(V[1]), band_.label(V[2]), band_.label(V[3]), band_.tets[t].quad);
-    for (int i = 0; i < 4; ++i) {
-      const Vec3& p = band_.position(V[i]);
-      std::fprintf(stderr, " V%d=%d (%g %g %g) warped %d\n", i, V[i], p[0], p[1], p[2],
-                   int(band_.vertices[V[i]].warped));
-    }
-    for (int e = 0; e < 6; ++e) {
-      const Vec3& p = band_.position(C[e]);
-      std::fprintf(stderr, " C%d%d=%d kind %d (%g %g %g)\n", tet_edge[e][0], tet_edge[e][1], C[e], kind(C[e]),
-                   p[0], p[1], p[2]);
-    }
-    for (int l = 0; l < 4; ++l) {
-      const Vec3& p = band_.position(T[l]);
-      std::fprintf(stderr, " T%d=%d kind %d (%g %g %g) real %d fanvalid %d\n", l, T[l], kind(T[l]), p[0],
-                   p[1], p[2], face_view(band_.tets[t], l).triple,
-                   int(fan_is_valid(face_view(band_.tets[t], l), T[l])));
-    }
-  }
-#endif
-
   Band_complex& band_;
   Cleaving_statistics& stats_;
   const double good_enough_sin2_ = sin2_of_degrees(good_enough_angle);
-  std::vector<std::int32_t> tet_point_, cand_;
+  std::vector<std::int32_t> cand_;
   unsigned mC_[6] = {}, mT_[4] = {};  // carriers of the current tet's cuts and triples
 };
 
