@@ -4,10 +4,13 @@
 // The band: the explicit, sparse part of the lattice where materials change.
 //
 // Only lattice tetrahedra whose four vertex labels are not all equal ("cut"
-// tetrahedra) are stored, with their edges, faces and vertices, plus the
-// interface points (cuts on edges, triples on faces, quadruples in
-// tetrahedra). Everything else stays implicit in BCC_lattice_3. Records are
-// flat arrays indexed by 32-bit integers; adjacency is in CSR arrays.
+// tetrahedra) are stored, with their vertices, the edges that carry a cut
+// (ends with different labels) and the faces that carry a triple (three
+// labels), plus the interface points (cuts, triples, quadruples).
+// Everything else stays implicit in BCC_lattice_3: an uncut edge's virtual
+// cut and a face's virtual triple are derived from the tetrahedron when the
+// stencil needs them. Records are flat arrays indexed by 32-bit integers;
+// adjacency is in CSR arrays.
 //
 // Interface points live in one table. A point is either a root (it has its
 // own position) or snapped: `parent` names the lower-order point it was
