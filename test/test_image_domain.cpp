@@ -91,14 +91,7 @@ std::vector<unsigned char> gzip(const std::vector<unsigned char>& in) {
   return out;
 }
 
-template <class T>
-std::vector<unsigned char> to_bytes(const std::vector<T>& v, bool big_endian) {
-  std::vector<unsigned char> b(v.size() * sizeof(T));
-  std::memcpy(b.data(), v.data(), b.size());
-  if (big_endian)
-    for (std::size_t i = 0; i < b.size(); i += sizeof(T)) std::reverse(b.begin() + long(i), b.begin() + long(i + sizeof(T)));
-  return b;
-}
+using lc3_test::to_bytes;
 
 // A small test volume with a few labels; values via f(i,j,k).
 std::array<std::size_t, 3> small_dims{{7, 5, 4}};

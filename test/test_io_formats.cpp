@@ -73,15 +73,7 @@ std::vector<unsigned char> zlib_compress(const std::vector<unsigned char>& in) {
   return out;
 }
 
-template <class T>
-std::vector<unsigned char> to_bytes(const std::vector<T>& v, bool big_endian) {
-  std::vector<unsigned char> b(v.size() * sizeof(T));
-  std::memcpy(b.data(), v.data(), b.size());
-  if (big_endian)
-    for (std::size_t i = 0; i < b.size(); i += sizeof(T))
-      std::reverse(b.begin() + long(i), b.begin() + long(i + sizeof(T)));
-  return b;
-}
+using lc3_test::to_bytes;
 
 const std::array<std::size_t, 3> dims{{5, 4, 3}};
 // Values that use the type's range: negative for signed types, > 2^15 for 32-bit.

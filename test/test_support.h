@@ -6,8 +6,11 @@
 #ifndef LC3_TEST_SUPPORT_H
 #define LC3_TEST_SUPPORT_H
 
+#include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <string>
+#include <vector>
 
 #include <stdlib.h>
 
@@ -31,6 +34,17 @@ struct Temp_dir {
 inline Temp_dir& tmp() {
   static Temp_dir t;
   return t;
+}
+
+/// The bytes of v in little- or big-endian order (what a file would hold).
+template <class T>
+std::vector<unsigned char> to_bytes(const std::vector<T>& v, bool big_endian) {
+  std::vector<unsigned char> b(v.size() * sizeof(T));
+  std::memcpy(b.data(), v.data(), b.size());
+  if (big_endian)
+    for (std::size_t i = 0; i < b.size(); i += sizeof(T))
+      std::reverse(b.begin() + long(i), b.begin() + long(i + sizeof(T)));
+  return b;
 }
 
 }  // namespace lc3_test

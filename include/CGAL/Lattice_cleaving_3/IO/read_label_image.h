@@ -25,8 +25,8 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <charconv>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -60,25 +60,43 @@ enum class Voxel_kind { U8, I8, U16, I16, U32, I32, U64, I64, F32, F64 };
 
 inline std::size_t voxel_bytes(Voxel_kind t) {
   switch (t) {
-    case Voxel_kind::U8: case Voxel_kind::I8: return 1;
-    case Voxel_kind::U16: case Voxel_kind::I16: return 2;
-    case Voxel_kind::U32: case Voxel_kind::I32: case Voxel_kind::F32: return 4;
-    default: return 8;
+    case Voxel_kind::U8:
+    case Voxel_kind::I8:
+      return 1;
+    case Voxel_kind::U16:
+    case Voxel_kind::I16:
+      return 2;
+    case Voxel_kind::U32:
+    case Voxel_kind::I32:
+    case Voxel_kind::F32:
+      return 4;
+    default:
+      return 8;
   }
 }
 
 inline const char* voxel_name(Voxel_kind t) {
   switch (t) {
-    case Voxel_kind::U8: return "uint8";
-    case Voxel_kind::I8: return "int8";
-    case Voxel_kind::U16: return "uint16";
-    case Voxel_kind::I16: return "int16";
-    case Voxel_kind::U32: return "uint32";
-    case Voxel_kind::I32: return "int32";
-    case Voxel_kind::U64: return "uint64";
-    case Voxel_kind::I64: return "int64";
-    case Voxel_kind::F32: return "float";
-    default: return "double";
+    case Voxel_kind::U8:
+      return "uint8";
+    case Voxel_kind::I8:
+      return "int8";
+    case Voxel_kind::U16:
+      return "uint16";
+    case Voxel_kind::I16:
+      return "int16";
+    case Voxel_kind::U32:
+      return "uint32";
+    case Voxel_kind::I32:
+      return "int32";
+    case Voxel_kind::U64:
+      return "uint64";
+    case Voxel_kind::I64:
+      return "int64";
+    case Voxel_kind::F32:
+      return "float";
+    default:
+      return "double";
   }
 }
 
@@ -129,8 +147,10 @@ inline std::vector<unsigned char> read_file(const std::string& path) {
   {
     std::error_code ec;
     const std::filesystem::file_status st = std::filesystem::status(path, ec);
-    if (st.type() == std::filesystem::file_type::not_found) fail(path, "no such file (missing or unreadable)");
-    if (st.type() == std::filesystem::file_type::directory) fail(path, "unreadable: this is a directory, not a file");
+    if (st.type() == std::filesystem::file_type::not_found)
+      fail(path, "no such file (missing or unreadable)");
+    if (st.type() == std::filesystem::file_type::directory)
+      fail(path, "unreadable: this is a directory, not a file");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -246,9 +266,9 @@ inline std::size_t checked_bytes(const std::string& path, const std::array<std::
   if (have > 0 && need > have) {
     std::ostringstream s;
     s.precision(3);
-    s << "image too large for memory: " << d[0] << "x" << d[1] << "x" << d[2] << " voxels of " << voxel_name(t)
-      << " need " << need / 1e9 << " GB (decoded data + labels), the machine has " << have / 1e9
-      << " GB of physical memory";
+    s << "image too large for memory: " << d[0] << "x" << d[1] << "x" << d[2] << " voxels of "
+      << voxel_name(t) << " need " << need / 1e9 << " GB (decoded data + labels), the machine has "
+      << have / 1e9 << " GB of physical memory";
     fail(path, s.str());
   }
   return v * voxel_bytes(t);
@@ -256,7 +276,8 @@ inline std::size_t checked_bytes(const std::string& path, const std::array<std::
 
 inline void swap_bytes(std::vector<unsigned char>& b, std::size_t w) {
   if (w <= 1) return;
-  for (std::size_t i = 0; i + w <= b.size(); i += w) std::reverse(b.begin() + std::ptrdiff_t(i), b.begin() + std::ptrdiff_t(i + w));
+  for (std::size_t i = 0; i + w <= b.size(); i += w)
+    std::reverse(b.begin() + std::ptrdiff_t(i), b.begin() + std::ptrdiff_t(i + w));
 }
 
 /// The double nearest to the shortest decimal representation of `v`
@@ -338,21 +359,32 @@ inline std::vector<std::vector<double>> parse_vectors(const std::string& path, c
 
 inline bool nrrd_type(const std::string& t0, Voxel_kind& k) {
   std::string t = lower(trim(t0));
-  if (t == "uchar" || t == "unsigned char" || t == "uint8" || t == "uint8_t") k = Voxel_kind::U8;
-  else if (t == "signed char" || t == "int8" || t == "int8_t") k = Voxel_kind::I8;
-  else if (t == "short" || t == "short int" || t == "signed short" || t == "signed short int" || t == "int16" ||
-           t == "int16_t") k = Voxel_kind::I16;
-  else if (t == "ushort" || t == "unsigned short" || t == "unsigned short int" || t == "uint16" || t == "uint16_t")
+  if (t == "uchar" || t == "unsigned char" || t == "uint8" || t == "uint8_t")
+    k = Voxel_kind::U8;
+  else if (t == "signed char" || t == "int8" || t == "int8_t")
+    k = Voxel_kind::I8;
+  else if (t == "short" || t == "short int" || t == "signed short" || t == "signed short int" ||
+           t == "int16" || t == "int16_t")
+    k = Voxel_kind::I16;
+  else if (t == "ushort" || t == "unsigned short" || t == "unsigned short int" || t == "uint16" ||
+           t == "uint16_t")
     k = Voxel_kind::U16;
-  else if (t == "int" || t == "signed int" || t == "int32" || t == "int32_t") k = Voxel_kind::I32;
-  else if (t == "uint" || t == "unsigned int" || t == "uint32" || t == "uint32_t") k = Voxel_kind::U32;
+  else if (t == "int" || t == "signed int" || t == "int32" || t == "int32_t")
+    k = Voxel_kind::I32;
+  else if (t == "uint" || t == "unsigned int" || t == "uint32" || t == "uint32_t")
+    k = Voxel_kind::U32;
   else if (t == "longlong" || t == "long long" || t == "long long int" || t == "signed long long" ||
-           t == "signed long long int" || t == "int64" || t == "int64_t") k = Voxel_kind::I64;
+           t == "signed long long int" || t == "int64" || t == "int64_t")
+    k = Voxel_kind::I64;
   else if (t == "ulonglong" || t == "unsigned long long" || t == "unsigned long long int" || t == "uint64" ||
-           t == "uint64_t") k = Voxel_kind::U64;
-  else if (t == "float") k = Voxel_kind::F32;
-  else if (t == "double") k = Voxel_kind::F64;
-  else return false;
+           t == "uint64_t")
+    k = Voxel_kind::U64;
+  else if (t == "float")
+    k = Voxel_kind::F32;
+  else if (t == "double")
+    k = Voxel_kind::F64;
+  else
+    return false;
   return true;
 }
 
@@ -382,37 +414,97 @@ inline std::vector<unsigned char> parse_ascii(const std::string& path, const uns
     if (t != Voxel_kind::F32 && t != Voxel_kind::F64) {
       double lo = 0, hi = 0;
       switch (t) {
-        case Voxel_kind::U8: hi = 255; break;
-        case Voxel_kind::I8: lo = -128; hi = 127; break;
-        case Voxel_kind::U16: hi = 65535; break;
-        case Voxel_kind::I16: lo = -32768; hi = 32767; break;
-        case Voxel_kind::U32: hi = 4294967295.0; break;
-        case Voxel_kind::I32: lo = -2147483648.0; hi = 2147483647.0; break;
-        case Voxel_kind::U64: hi = 18446744073709549568.0; break;
-        default: lo = -9223372036854775808.0; hi = 9223372036854774784.0; break;
+        case Voxel_kind::U8:
+          hi = 255;
+          break;
+        case Voxel_kind::I8:
+          lo = -128;
+          hi = 127;
+          break;
+        case Voxel_kind::U16:
+          hi = 65535;
+          break;
+        case Voxel_kind::I16:
+          lo = -32768;
+          hi = 32767;
+          break;
+        case Voxel_kind::U32:
+          hi = 4294967295.0;
+          break;
+        case Voxel_kind::I32:
+          lo = -2147483648.0;
+          hi = 2147483647.0;
+          break;
+        case Voxel_kind::U64:
+          hi = 18446744073709549568.0;
+          break;
+        default:
+          lo = -9223372036854775808.0;
+          hi = 9223372036854774784.0;
+          break;
       }
       if (!(v >= lo && v <= hi)) {
         std::ostringstream s;
         s << "ASCII voxel value " << v << " (value " << i << ") out of range for " << voxel_name(t);
         fail(path, s.str());
       }
-    } else if (t == Voxel_kind::F32 && std::isfinite(v) && std::abs(v) > double(std::numeric_limits<float>::max())) {
+    } else if (t == Voxel_kind::F32 && std::isfinite(v) &&
+               std::abs(v) > double(std::numeric_limits<float>::max())) {
       std::ostringstream s;
       s << "ASCII voxel value " << v << " (value " << i << ") out of range for float";
       fail(path, s.str());
     }
     unsigned char* dst = out.data() + i * voxel_bytes(t);
     switch (t) {
-      case Voxel_kind::U8: { std::uint8_t x = std::uint8_t(v); std::memcpy(dst, &x, 1); break; }
-      case Voxel_kind::I8: { std::int8_t x = std::int8_t(v); std::memcpy(dst, &x, 1); break; }
-      case Voxel_kind::U16: { std::uint16_t x = std::uint16_t(v); std::memcpy(dst, &x, 2); break; }
-      case Voxel_kind::I16: { std::int16_t x = std::int16_t(v); std::memcpy(dst, &x, 2); break; }
-      case Voxel_kind::U32: { std::uint32_t x = std::uint32_t(v); std::memcpy(dst, &x, 4); break; }
-      case Voxel_kind::I32: { std::int32_t x = std::int32_t(v); std::memcpy(dst, &x, 4); break; }
-      case Voxel_kind::U64: { std::uint64_t x = std::uint64_t(v); std::memcpy(dst, &x, 8); break; }
-      case Voxel_kind::I64: { std::int64_t x = std::int64_t(v); std::memcpy(dst, &x, 8); break; }
-      case Voxel_kind::F32: { float x = float(v); std::memcpy(dst, &x, 4); break; }
-      case Voxel_kind::F64: { std::memcpy(dst, &v, 8); break; }
+      case Voxel_kind::U8: {
+        std::uint8_t x = std::uint8_t(v);
+        std::memcpy(dst, &x, 1);
+        break;
+      }
+      case Voxel_kind::I8: {
+        std::int8_t x = std::int8_t(v);
+        std::memcpy(dst, &x, 1);
+        break;
+      }
+      case Voxel_kind::U16: {
+        std::uint16_t x = std::uint16_t(v);
+        std::memcpy(dst, &x, 2);
+        break;
+      }
+      case Voxel_kind::I16: {
+        std::int16_t x = std::int16_t(v);
+        std::memcpy(dst, &x, 2);
+        break;
+      }
+      case Voxel_kind::U32: {
+        std::uint32_t x = std::uint32_t(v);
+        std::memcpy(dst, &x, 4);
+        break;
+      }
+      case Voxel_kind::I32: {
+        std::int32_t x = std::int32_t(v);
+        std::memcpy(dst, &x, 4);
+        break;
+      }
+      case Voxel_kind::U64: {
+        std::uint64_t x = std::uint64_t(v);
+        std::memcpy(dst, &x, 8);
+        break;
+      }
+      case Voxel_kind::I64: {
+        std::int64_t x = std::int64_t(v);
+        std::memcpy(dst, &x, 8);
+        break;
+      }
+      case Voxel_kind::F32: {
+        float x = float(v);
+        std::memcpy(dst, &x, 4);
+        break;
+      }
+      case Voxel_kind::F64: {
+        std::memcpy(dst, &v, 8);
+        break;
+      }
     }
   }
   return out;
@@ -428,6 +520,24 @@ inline bool read_header_line(const std::vector<unsigned char>& file, std::size_t
   if (!line.empty() && line.back() == '\r') line.pop_back();
   pos = e < file.size() ? e + 1 : e;
   return true;
+}
+
+/// The nbytes of voxel data at offset of a single-file image (the whole
+/// file gzip-compressed when gz), or a "truncated data" error.
+inline std::vector<unsigned char> single_file_payload(const std::vector<unsigned char>& file, bool gz,
+                                                      std::size_t offset, std::size_t nbytes,
+                                                      const std::string& path) {
+  std::vector<unsigned char> inflated;
+  if (gz) inflated = inflate_data(file.data(), file.size(), offset + nbytes, path, false);
+  const std::vector<unsigned char>& all = gz ? inflated : file;
+  if (all.size() < offset + nbytes) {
+    std::ostringstream s;
+    s << "truncated data: expected " << nbytes << " bytes, got "
+      << (all.size() > offset ? all.size() - offset : 0);
+    fail(path, s.str());
+  }
+  return std::vector<unsigned char>(all.begin() + std::ptrdiff_t(offset),
+                                    all.begin() + std::ptrdiff_t(offset + nbytes));
 }
 
 // ----------------------------------------------------------------- NRRD
@@ -448,7 +558,10 @@ inline Raw_volume read_nrrd(const std::string& path, const std::vector<unsigned 
   bool header_ended = false;
   std::string type_name;
   while (next_line(line)) {
-    if (line.empty()) { header_ended = true; break; }
+    if (line.empty()) {
+      header_ended = true;
+      break;
+    }
     if (line[0] == '#') continue;
     if (line.find(":=") != std::string::npos) continue;  // key/value pairs
     const std::size_t c = line.find(": ");
@@ -477,8 +590,10 @@ inline Raw_volume read_nrrd(const std::string& path, const std::vector<unsigned 
       have_sizes = true;
     } else if (key == "endian") {
       const std::string v = lower(value);
-      if (v == "big") big_endian = true;
-      else if (v != "little") fail(path, "malformed NRRD endian '" + value + "'");
+      if (v == "big")
+        big_endian = true;
+      else if (v != "little")
+        fail(path, "malformed NRRD endian '" + value + "'");
       have_endian = true;
     } else if (key == "encoding") {
       encoding = lower(value);
@@ -492,8 +607,10 @@ inline Raw_volume read_nrrd(const std::string& path, const std::vector<unsigned 
       spacings.clear();
       for (const std::string& w : split_ws(value)) {
         double x;
-        if (lower(w) == "nan") x = std::numeric_limits<double>::quiet_NaN();
-        else if (!parse_double(w, x)) fail(path, "malformed NRRD spacings '" + value + "'");
+        if (lower(w) == "nan")
+          x = std::numeric_limits<double>::quiet_NaN();
+        else if (!parse_double(w, x))
+          fail(path, "malformed NRRD spacings '" + value + "'");
         spacings.push_back(x);
       }
     } else if (key == "data file" || key == "datafile") {
@@ -503,7 +620,8 @@ inline Raw_volume read_nrrd(const std::string& path, const std::vector<unsigned 
       if (!parse_size(value, s)) fail(path, "malformed NRRD line skip '" + value + "'");
       line_skip = (long long)s;
     } else if (key == "byte skip" || key == "byteskip") {
-      if (trim(value) == "-1") byte_skip = -1;
+      if (trim(value) == "-1")
+        byte_skip = -1;
       else {
         std::size_t s;
         if (!parse_size(value, s)) fail(path, "malformed NRRD byte skip '" + value + "'");
@@ -631,8 +749,9 @@ inline Raw_volume read_nifti(const std::string& path, const std::vector<unsigned
   std::memcpy(&sizeof_hdr, h.data(), 4);
   bool swap = false;
   if (sizeof_hdr != 348) {
-    std::int32_t sw = std::int32_t((std::uint32_t(sizeof_hdr) >> 24) | ((std::uint32_t(sizeof_hdr) >> 8) & 0xff00u) |
-                                   ((std::uint32_t(sizeof_hdr) << 8) & 0xff0000u) | (std::uint32_t(sizeof_hdr) << 24));
+    std::int32_t sw =
+        std::int32_t((std::uint32_t(sizeof_hdr) >> 24) | ((std::uint32_t(sizeof_hdr) >> 8) & 0xff00u) |
+                     ((std::uint32_t(sizeof_hdr) << 8) & 0xff0000u) | (std::uint32_t(sizeof_hdr) << 24));
     if (sw != 348) fail(path, "not a NIfTI-1 file (sizeof_hdr is not 348)");
     swap = true;
   }
@@ -642,47 +761,83 @@ inline Raw_volume read_nifti(const std::string& path, const std::vector<unsigned
     if (swap) std::reverse(b, b + n);
     std::memcpy(out, b, n);
   };
-  auto i16 = [&](std::size_t off) { std::int16_t v; rd(off, 2, &v); return v; };
-  auto f32 = [&](std::size_t off) { float v; rd(off, 4, &v); return double(v); };
+  auto i16 = [&](std::size_t off) {
+    std::int16_t v;
+    rd(off, 2, &v);
+    return v;
+  };
+  auto f32 = [&](std::size_t off) {
+    float v;
+    rd(off, 4, &v);
+    return double(v);
+  };
   // Geometry fields are float32 in NIfTI-1: read them as the shortest
   // decimal that rounds to the stored float (0.2f -> 0.2, not
   // 0.20000000298), i.e. the value the writer most likely meant, so that a
   // NIfTI file and a NRRD copy (decimal text) give the same geometry.
-  auto f32_decimal = [&](std::size_t off) { float v; rd(off, 4, &v); return float_as_decimal(v); };
+  auto f32_decimal = [&](std::size_t off) {
+    float v;
+    rd(off, 4, &v);
+    return float_as_decimal(v);
+  };
   const std::string magic(reinterpret_cast<const char*>(h.data()) + 344, 3);
-  if (magic == "ni1") fail(path, "NIfTI-1 header/image pairs (.hdr/.img) are not supported; use a single .nii file");
+  if (magic == "ni1")
+    fail(path, "NIfTI-1 header/image pairs (.hdr/.img) are not supported; use a single .nii file");
   if (magic != "n+1") fail(path, "not a single-file NIfTI-1 image (magic is not 'n+1')");
   Raw_volume vol;
   const int ndim = i16(40);
   if (ndim < 1 || ndim > 7) fail(path, "bad dimension count: NIfTI dim[0] is " + std::to_string(ndim));
   std::int16_t dim[8];
   for (int a = 0; a < 8; ++a) dim[a] = i16(40 + 2 * std::size_t(a));
-  if (ndim < 3) fail(path, "bad dimension count: NIfTI image has " + std::to_string(ndim) + " dimensions, 3 required");
+  if (ndim < 3)
+    fail(path, "bad dimension count: NIfTI image has " + std::to_string(ndim) + " dimensions, 3 required");
   for (int a = 4; a <= ndim; ++a)
     if (dim[a] != 1)
-      fail(path, "bad dimension count: NIfTI image has " + std::to_string(ndim) +
-                     " dimensions with dim[" + std::to_string(a) + "] = " + std::to_string(dim[a]) +
+      fail(path, "bad dimension count: NIfTI image has " + std::to_string(ndim) + " dimensions with dim[" +
+                     std::to_string(a) + "] = " + std::to_string(dim[a]) +
                      " (time series / vector images are not label images)");
   for (int a = 0; a < 3; ++a) {
-    if (dim[a + 1] <= 0) fail(path, "zero image dimension (NIfTI dim[" + std::to_string(a + 1) + "] = " +
-                                        std::to_string(dim[a + 1]) + ")");
+    if (dim[a + 1] <= 0)
+      fail(path, "zero image dimension (NIfTI dim[" + std::to_string(a + 1) +
+                     "] = " + std::to_string(dim[a + 1]) + ")");
     vol.dims[std::size_t(a)] = std::size_t(dim[a + 1]);
   }
   const int datatype = i16(70);
   switch (datatype) {
-    case 2: vol.type = Voxel_kind::U8; break;
-    case 4: vol.type = Voxel_kind::I16; break;
-    case 8: vol.type = Voxel_kind::I32; break;
-    case 16: vol.type = Voxel_kind::F32; break;
-    case 64: vol.type = Voxel_kind::F64; break;
-    case 256: vol.type = Voxel_kind::I8; break;
-    case 512: vol.type = Voxel_kind::U16; break;
-    case 768: vol.type = Voxel_kind::U32; break;
-    case 1024: vol.type = Voxel_kind::I64; break;
-    case 1280: vol.type = Voxel_kind::U64; break;
+    case 2:
+      vol.type = Voxel_kind::U8;
+      break;
+    case 4:
+      vol.type = Voxel_kind::I16;
+      break;
+    case 8:
+      vol.type = Voxel_kind::I32;
+      break;
+    case 16:
+      vol.type = Voxel_kind::F32;
+      break;
+    case 64:
+      vol.type = Voxel_kind::F64;
+      break;
+    case 256:
+      vol.type = Voxel_kind::I8;
+      break;
+    case 512:
+      vol.type = Voxel_kind::U16;
+      break;
+    case 768:
+      vol.type = Voxel_kind::U32;
+      break;
+    case 1024:
+      vol.type = Voxel_kind::I64;
+      break;
+    case 1280:
+      vol.type = Voxel_kind::U64;
+      break;
     default:
-      fail(path, "unsupported NIfTI datatype " + std::to_string(datatype) +
-                     " (supported: uint8, int8, int16, uint16, int32, uint32, int64, uint64, float32, float64)");
+      fail(path,
+           "unsupported NIfTI datatype " + std::to_string(datatype) +
+               " (supported: uint8, int8, int16, uint16, int32, uint32, int64, uint64, float32, float64)");
   }
   const std::size_t nbytes = checked_bytes(path, vol.dims, vol.type);
   for (int a = 0; a < 3; ++a) {
@@ -714,36 +869,21 @@ inline Raw_volume read_nifti(const std::string& path, const std::vector<unsigned
       for (int c = 0; c < 3; ++c)
         if ((r != c && m[r][c] != 0.0) || (r == c && m[r][c] <= 0.0)) rot = true;
     if (rot)
-      add_warning(vol.warning,
-                  "NIfTI sform has a rotation or axis flip: ignored (voxel index order kept, spacing = pixdim, "
-                  "origin = sform translation)");
+      add_warning(
+          vol.warning,
+          "NIfTI sform has a rotation or axis flip: ignored (voxel index order kept, spacing = pixdim, "
+          "origin = sform translation)");
   } else if (qform_code > 0) {
     for (int a = 0; a < 3; ++a) vol.origin[std::size_t(a)] = f32_decimal(268 + 4 * std::size_t(a));
     const double b = f32(256), c = f32(260), d = f32(264), qfac = f32(76);
     if (b != 0.0 || c != 0.0 || d != 0.0 || qfac < 0.0)
-      add_warning(vol.warning,
-                  "NIfTI qform has a rotation or axis flip: ignored (voxel index order kept, spacing = pixdim, "
-                  "origin = qform offset)");
+      add_warning(
+          vol.warning,
+          "NIfTI qform has a rotation or axis flip: ignored (voxel index order kept, spacing = pixdim, "
+          "origin = qform offset)");
   }
   if (vox_offset > std::numeric_limits<std::size_t>::max() - nbytes) fail(path, "malformed NIfTI vox_offset");
-  if (gz) {
-    std::vector<unsigned char> all = inflate_data(file.data(), file.size(), vox_offset + nbytes, path, false);
-    if (all.size() < vox_offset + nbytes) {
-      std::ostringstream s;
-      s << "truncated data: expected " << nbytes << " bytes, got "
-        << (all.size() > vox_offset ? all.size() - vox_offset : 0);
-      fail(path, s.str());
-    }
-    vol.bytes.assign(all.begin() + std::ptrdiff_t(vox_offset), all.begin() + std::ptrdiff_t(vox_offset + nbytes));
-  } else {
-    if (file.size() < vox_offset + nbytes) {
-      std::ostringstream s;
-      s << "truncated data: expected " << nbytes << " bytes, got "
-        << (file.size() > vox_offset ? file.size() - vox_offset : 0);
-      fail(path, s.str());
-    }
-    vol.bytes.assign(file.begin() + std::ptrdiff_t(vox_offset), file.begin() + std::ptrdiff_t(vox_offset + nbytes));
-  }
+  vol.bytes = single_file_payload(file, gz, vox_offset, nbytes, path);
   if (swap) swap_bytes(vol.bytes, voxel_bytes(vol.type));
   return vol;
 }
@@ -755,7 +895,8 @@ inline Raw_volume read_inr(const std::string& path, const std::vector<unsigned c
   if (gz) head_buf = inflate_data(file.data(), file.size(), 1 << 16, path, false);
   const std::vector<unsigned char>& hb = gz ? head_buf : file;
   const std::string text(reinterpret_cast<const char*>(hb.data()), std::min<std::size_t>(hb.size(), 1 << 16));
-  if (text.compare(0, 12, "#INRIMAGE-4#") != 0) fail(path, "not an INRIMAGE-4 file (missing '#INRIMAGE-4#{' magic)");
+  if (text.compare(0, 12, "#INRIMAGE-4#") != 0)
+    fail(path, "not an INRIMAGE-4 file (missing '#INRIMAGE-4#{' magic)");
   const std::size_t end = text.find("##}");
   if (end == std::string::npos) fail(path, "malformed INR header (no '##}' terminator)");
   const std::size_t header_size = ((end + 4 + 255) / 256) * 256;
@@ -775,41 +916,71 @@ inline Raw_volume read_inr(const std::string& path, const std::vector<unsigned c
     auto need_double = [&](int a) {
       double x;
       if (!parse_double(val, x)) fail(path, "malformed INR header field " + key + "='" + val + "'");
-      if (key[0] == 'V') vol.spacing[std::size_t(a)] = x;
-      else vol.origin[std::size_t(a)] = x;
+      if (key[0] == 'V')
+        vol.spacing[std::size_t(a)] = x;
+      else
+        vol.origin[std::size_t(a)] = x;
     };
-    if (key == "XDIM") { need_size(xd); hx = true; }
-    else if (key == "YDIM") { need_size(yd); hy = true; }
-    else if (key == "ZDIM") { need_size(zd); hz = true; }
-    else if (key == "VDIM") need_size(vd);
-    else if (key == "TYPE") type = val;
+    if (key == "XDIM") {
+      need_size(xd);
+      hx = true;
+    } else if (key == "YDIM") {
+      need_size(yd);
+      hy = true;
+    } else if (key == "ZDIM") {
+      need_size(zd);
+      hz = true;
+    } else if (key == "VDIM")
+      need_size(vd);
+    else if (key == "TYPE")
+      type = val;
     else if (key == "PIXSIZE") {
       const std::size_t sp = val.find(' ');
-      if (!parse_size(val.substr(0, sp), bits)) fail(path, "malformed INR header field PIXSIZE='" + val + "'");
-    } else if (key == "VX") need_double(0);
-    else if (key == "VY") need_double(1);
-    else if (key == "VZ") need_double(2);
-    else if (key == "TX") need_double(0);
-    else if (key == "TY") need_double(1);
-    else if (key == "TZ") need_double(2);
-    else if (key == "CPU") cpu = lower(val);
+      if (!parse_size(val.substr(0, sp), bits))
+        fail(path, "malformed INR header field PIXSIZE='" + val + "'");
+    } else if (key == "VX")
+      need_double(0);
+    else if (key == "VY")
+      need_double(1);
+    else if (key == "VZ")
+      need_double(2);
+    else if (key == "TX")
+      need_double(0);
+    else if (key == "TY")
+      need_double(1);
+    else if (key == "TZ")
+      need_double(2);
+    else if (key == "CPU")
+      cpu = lower(val);
   }
   if (!hx || !hy || !hz) fail(path, "malformed INR header: XDIM, YDIM and ZDIM are required");
-  if (vd != 1) fail(path, "bad dimension count: INR VDIM is " + std::to_string(vd) + " (vector images unsupported)");
+  if (vd != 1)
+    fail(path, "bad dimension count: INR VDIM is " + std::to_string(vd) + " (vector images unsupported)");
   if (type == "unsigned fixed") {
-    if (bits == 8) vol.type = Voxel_kind::U8;
-    else if (bits == 16) vol.type = Voxel_kind::U16;
-    else if (bits == 32) vol.type = Voxel_kind::U32;
-    else fail(path, "unsupported INR voxel type: unsigned fixed " + std::to_string(bits) + " bits");
+    if (bits == 8)
+      vol.type = Voxel_kind::U8;
+    else if (bits == 16)
+      vol.type = Voxel_kind::U16;
+    else if (bits == 32)
+      vol.type = Voxel_kind::U32;
+    else
+      fail(path, "unsupported INR voxel type: unsigned fixed " + std::to_string(bits) + " bits");
   } else if (type == "signed fixed") {
-    if (bits == 8) vol.type = Voxel_kind::I8;
-    else if (bits == 16) vol.type = Voxel_kind::I16;
-    else if (bits == 32) vol.type = Voxel_kind::I32;
-    else fail(path, "unsupported INR voxel type: signed fixed " + std::to_string(bits) + " bits");
+    if (bits == 8)
+      vol.type = Voxel_kind::I8;
+    else if (bits == 16)
+      vol.type = Voxel_kind::I16;
+    else if (bits == 32)
+      vol.type = Voxel_kind::I32;
+    else
+      fail(path, "unsupported INR voxel type: signed fixed " + std::to_string(bits) + " bits");
   } else if (type == "float") {
-    if (bits == 32) vol.type = Voxel_kind::F32;
-    else if (bits == 64) vol.type = Voxel_kind::F64;
-    else fail(path, "unsupported INR voxel type: float " + std::to_string(bits) + " bits");
+    if (bits == 32)
+      vol.type = Voxel_kind::F32;
+    else if (bits == 64)
+      vol.type = Voxel_kind::F64;
+    else
+      fail(path, "unsupported INR voxel type: float " + std::to_string(bits) + " bits");
   } else {
     fail(path, "unsupported INR voxel type '" + type + "'");
   }
@@ -819,44 +990,41 @@ inline Raw_volume read_inr(const std::string& path, const std::vector<unsigned c
     if (!(vol.spacing[std::size_t(a)] > 0.0) || !std::isfinite(vol.spacing[std::size_t(a)]))
       fail(path, "INR voxel size (VX/VY/VZ) is zero, negative or not finite");
   bool big;
-  if (cpu == "decm" || cpu == "alpha" || cpu == "pc") big = false;
-  else if (cpu == "sun" || cpu == "sgi") big = true;
-  else fail(path, "unknown INR CPU '" + cpu + "' (byte order)");
-  if (gz) {
-    std::vector<unsigned char> all = inflate_data(file.data(), file.size(), header_size + nbytes, path, false);
-    if (all.size() < header_size + nbytes) {
-      std::ostringstream s;
-      s << "truncated data: expected " << nbytes << " bytes, got "
-        << (all.size() > header_size ? all.size() - header_size : 0);
-      fail(path, s.str());
-    }
-    vol.bytes.assign(all.begin() + std::ptrdiff_t(header_size), all.begin() + std::ptrdiff_t(header_size + nbytes));
-  } else {
-    if (file.size() < header_size + nbytes) {
-      std::ostringstream s;
-      s << "truncated data: expected " << nbytes << " bytes, got "
-        << (file.size() > header_size ? file.size() - header_size : 0);
-      fail(path, s.str());
-    }
-    vol.bytes.assign(file.begin() + std::ptrdiff_t(header_size), file.begin() + std::ptrdiff_t(header_size + nbytes));
-  }
+  if (cpu == "decm" || cpu == "alpha" || cpu == "pc")
+    big = false;
+  else if (cpu == "sun" || cpu == "sgi")
+    big = true;
+  else
+    fail(path, "unknown INR CPU '" + cpu + "' (byte order)");
+  vol.bytes = single_file_payload(file, gz, header_size, nbytes, path);
   if (big == host_is_little_endian()) swap_bytes(vol.bytes, voxel_bytes(vol.type));
   return vol;
 }
 
 // ----------------------------------------------------------------- MetaImage
 inline bool metaimage_type(const std::string& t, Voxel_kind& k) {
-  if (t == "MET_UCHAR") k = Voxel_kind::U8;
-  else if (t == "MET_CHAR") k = Voxel_kind::I8;
-  else if (t == "MET_USHORT") k = Voxel_kind::U16;
-  else if (t == "MET_SHORT") k = Voxel_kind::I16;
-  else if (t == "MET_UINT") k = Voxel_kind::U32;
-  else if (t == "MET_INT") k = Voxel_kind::I32;
-  else if (t == "MET_ULONG_LONG") k = Voxel_kind::U64;
-  else if (t == "MET_LONG_LONG") k = Voxel_kind::I64;
-  else if (t == "MET_FLOAT") k = Voxel_kind::F32;
-  else if (t == "MET_DOUBLE") k = Voxel_kind::F64;
-  else return false;
+  if (t == "MET_UCHAR")
+    k = Voxel_kind::U8;
+  else if (t == "MET_CHAR")
+    k = Voxel_kind::I8;
+  else if (t == "MET_USHORT")
+    k = Voxel_kind::U16;
+  else if (t == "MET_SHORT")
+    k = Voxel_kind::I16;
+  else if (t == "MET_UINT")
+    k = Voxel_kind::U32;
+  else if (t == "MET_INT")
+    k = Voxel_kind::I32;
+  else if (t == "MET_ULONG_LONG")
+    k = Voxel_kind::U64;
+  else if (t == "MET_LONG_LONG")
+    k = Voxel_kind::I64;
+  else if (t == "MET_FLOAT")
+    k = Voxel_kind::F32;
+  else if (t == "MET_DOUBLE")
+    k = Voxel_kind::F64;
+  else
+    return false;
   return true;
 }
 
@@ -872,7 +1040,8 @@ inline bool metaimage_bool(const std::string& path, const std::string& key, cons
 inline Raw_volume read_metaimage(const std::string& path, const std::vector<unsigned char>& file) {
   Raw_volume vol;
   std::size_t pos = 0;
-  bool have_ndims = false, have_dims = false, have_type = false, binary = true, msb = false, compressed = false;
+  bool have_ndims = false, have_dims = false, have_type = false, binary = true, msb = false,
+       compressed = false;
   bool have_spacing = false;
   long long header_size = 0;
   std::size_t ndims = 0, channels = 1;
@@ -904,15 +1073,18 @@ inline Raw_volume read_metaimage(const std::string& path, const std::vector<unsi
       }
     };
     if (k == "objecttype") {
-      if (lower(value) != "image") fail(path, "MetaImage ObjectType is '" + value.substr(0, 40) + "', not Image");
+      if (lower(value) != "image")
+        fail(path, "MetaImage ObjectType is '" + value.substr(0, 40) + "', not Image");
     } else if (k == "ndims") {
-      if (!parse_size(value, ndims)) fail(path, "malformed MetaImage field NDims = '" + value.substr(0, 40) + "'");
+      if (!parse_size(value, ndims))
+        fail(path, "malformed MetaImage field NDims = '" + value.substr(0, 40) + "'");
       have_ndims = true;
     } else if (k == "dimsize") {
       std::vector<std::size_t> d;
       for (const std::string& w : split_ws(value)) {
         std::size_t x;
-        if (!parse_size(w, x)) fail(path, "malformed MetaImage field DimSize = '" + value.substr(0, 60) + "'");
+        if (!parse_size(w, x))
+          fail(path, "malformed MetaImage field DimSize = '" + value.substr(0, 60) + "'");
         d.push_back(x);
       }
       if (d.size() != 3)
@@ -944,8 +1116,9 @@ inline Raw_volume read_metaimage(const std::string& path, const std::vector<unsi
           for (int c = 0; c < 3; ++c)
             if (m[std::size_t(3 * r + c)] != (r == c ? 1.0 : 0.0)) identity = false;
         if (!identity)
-          add_warning(vol.warning, "MetaImage TransformMatrix is not the identity: rotation/flips ignored, "
-                                   "voxel index order kept");
+          add_warning(vol.warning,
+                      "MetaImage TransformMatrix is not the identity: rotation/flips ignored, "
+                      "voxel index order kept");
       }
     } else if (k == "binarydata") {
       binary = metaimage_bool(path, key, value);
@@ -954,10 +1127,12 @@ inline Raw_volume read_metaimage(const std::string& path, const std::vector<unsi
     } else if (k == "compresseddata") {
       compressed = metaimage_bool(path, key, value);
     } else if (k == "headersize") {
-      if (value == "-1") header_size = -1;
+      if (value == "-1")
+        header_size = -1;
       else {
         std::size_t h;
-        if (!parse_size(value, h)) fail(path, "malformed MetaImage HeaderSize = '" + value.substr(0, 40) + "'");
+        if (!parse_size(value, h))
+          fail(path, "malformed MetaImage HeaderSize = '" + value.substr(0, 40) + "'");
         header_size = (long long)std::min<std::size_t>(h, std::size_t(1) << 40);
       }
     } else if (k == "elementdatafile") {
@@ -966,13 +1141,16 @@ inline Raw_volume read_metaimage(const std::string& path, const std::vector<unsi
     }
     // Other fields (Comment, AnatomicalOrientation, CenterOfRotation, ...) are not needed.
   }
-  if (data_file.empty()) fail(path, "MetaImage header has no ElementDataFile field (it must be the last field)");
+  if (data_file.empty())
+    fail(path, "MetaImage header has no ElementDataFile field (it must be the last field)");
   if (!have_ndims) fail(path, "MetaImage header has no NDims field");
-  if (ndims != 3) fail(path, "bad dimension count: MetaImage NDims is " + std::to_string(ndims) + ", 3 required");
+  if (ndims != 3)
+    fail(path, "bad dimension count: MetaImage NDims is " + std::to_string(ndims) + ", 3 required");
   if (!have_dims) fail(path, "MetaImage header has no DimSize field");
   if (!have_type) fail(path, "MetaImage header has no ElementType field");
   if (channels != 1)
-    fail(path, "MetaImage ElementNumberOfChannels is " + std::to_string(channels) + " (vector images unsupported)");
+    fail(path,
+         "MetaImage ElementNumberOfChannels is " + std::to_string(channels) + " (vector images unsupported)");
   const std::size_t nbytes = checked_bytes(path, vol.dims, vol.type);
   const std::vector<double>& sp = have_spacing ? spacing : element_size;
   if (!sp.empty()) {
@@ -1038,17 +1216,28 @@ inline Raw_volume read_metaimage(const std::string& path, const std::vector<unsi
 // ----------------------------------------------------------------- VTK legacy
 inline bool vtk_type(const std::string& t0, Voxel_kind& k) {
   const std::string t = lower(t0);
-  if (t == "unsigned_char" || t == "vtktypeuint8") k = Voxel_kind::U8;
-  else if (t == "char" || t == "signed_char" || t == "vtktypeint8") k = Voxel_kind::I8;
-  else if (t == "unsigned_short" || t == "vtktypeuint16") k = Voxel_kind::U16;
-  else if (t == "short" || t == "vtktypeint16") k = Voxel_kind::I16;
-  else if (t == "unsigned_int" || t == "vtktypeuint32") k = Voxel_kind::U32;
-  else if (t == "int" || t == "vtktypeint32") k = Voxel_kind::I32;
-  else if (t == "vtktypeuint64") k = Voxel_kind::U64;
-  else if (t == "vtktypeint64" || t == "vtkidtype") k = Voxel_kind::I64;
-  else if (t == "float" || t == "vtktypefloat32") k = Voxel_kind::F32;
-  else if (t == "double" || t == "vtktypefloat64") k = Voxel_kind::F64;
-  else return false;
+  if (t == "unsigned_char" || t == "vtktypeuint8")
+    k = Voxel_kind::U8;
+  else if (t == "char" || t == "signed_char" || t == "vtktypeint8")
+    k = Voxel_kind::I8;
+  else if (t == "unsigned_short" || t == "vtktypeuint16")
+    k = Voxel_kind::U16;
+  else if (t == "short" || t == "vtktypeint16")
+    k = Voxel_kind::I16;
+  else if (t == "unsigned_int" || t == "vtktypeuint32")
+    k = Voxel_kind::U32;
+  else if (t == "int" || t == "vtktypeint32")
+    k = Voxel_kind::I32;
+  else if (t == "vtktypeuint64")
+    k = Voxel_kind::U64;
+  else if (t == "vtktypeint64" || t == "vtkidtype")
+    k = Voxel_kind::I64;
+  else if (t == "float" || t == "vtktypefloat32")
+    k = Voxel_kind::F32;
+  else if (t == "double" || t == "vtktypefloat64")
+    k = Voxel_kind::F64;
+  else
+    return false;
   return true;
 }
 
@@ -1077,8 +1266,8 @@ inline Raw_volume read_vtk_legacy(const std::string& path, const std::vector<uns
     const std::string key = lower(w[0]);
     auto three_numbers = [&](std::array<double, 3>& out) {
       double x[3];
-      if (w.size() != 4 || !parse_double(w[1], x[0]) || !parse_double(w[2], x[1]) || !parse_double(w[3], x[2]) ||
-          !std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+      if (w.size() != 4 || !parse_double(w[1], x[0]) || !parse_double(w[2], x[1]) ||
+          !parse_double(w[3], x[2]) || !std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
         fail(path, "malformed VTK " + w[0] + " line '" + line.substr(0, 60) + "' (expected 3 numbers)");
       for (int a = 0; a < 3; ++a) out[std::size_t(a)] = x[a];
     };
@@ -1142,8 +1331,8 @@ inline Raw_volume read_vtk_legacy(const std::string& path, const std::vector<uns
   const std::size_t n = nbytes / voxel_bytes(vol.type);
   if (point_data != n) {
     std::ostringstream s;
-    s << "VTK POINT_DATA is " << point_data << " but DIMENSIONS " << dims[0] << " " << dims[1] << " " << dims[2]
-      << " need " << n << " values";
+    s << "VTK POINT_DATA is " << point_data << " but DIMENSIONS " << dims[0] << " " << dims[1] << " "
+      << dims[2] << " need " << n << " values";
     fail(path, s.str());
   }
   for (int a = 0; a < 3; ++a) {
@@ -1179,10 +1368,12 @@ inline Raw_volume read_raw_volume(const std::string& path) {
   if (ends_with(name, ".vtk")) return read_vtk_legacy(path, file);
   // Unknown extension: sniff the content.
   if (file.size() >= 4 && std::memcmp(file.data(), "NRRD", 4) == 0) return read_nrrd(path, file);
-  if (file.size() >= 14 && lower(std::string(reinterpret_cast<const char*>(file.data()), 14)) == "# vtk datafile")
+  if (file.size() >= 14 &&
+      lower(std::string(reinterpret_cast<const char*>(file.data()), 14)) == "# vtk datafile")
     return read_vtk_legacy(path, file);
   {
-    const std::string start(reinterpret_cast<const char*>(file.data()), std::min<std::size_t>(file.size(), 64));
+    const std::string start(reinterpret_cast<const char*>(file.data()),
+                            std::min<std::size_t>(file.size(), 64));
     const std::string first = lower(trim(start.substr(0, start.find('='))));
     if (start.find('=') != std::string::npos &&
         (first == "objecttype" || first == "ndims" || first == "comment" || first == "objectsubtype"))
@@ -1216,16 +1407,26 @@ inline T load(const unsigned char* p) {
 inline double value_at(const Raw_volume& v, std::size_t i) {
   const unsigned char* p = v.bytes.data() + i * voxel_bytes(v.type);
   switch (v.type) {
-    case Voxel_kind::U8: return double(*p);
-    case Voxel_kind::I8: return double(load<std::int8_t>(p));
-    case Voxel_kind::U16: return double(load<std::uint16_t>(p));
-    case Voxel_kind::I16: return double(load<std::int16_t>(p));
-    case Voxel_kind::U32: return double(load<std::uint32_t>(p));
-    case Voxel_kind::I32: return double(load<std::int32_t>(p));
-    case Voxel_kind::U64: return double(load<std::uint64_t>(p));
-    case Voxel_kind::I64: return double(load<std::int64_t>(p));
-    case Voxel_kind::F32: return double(load<float>(p));
-    default: return load<double>(p);
+    case Voxel_kind::U8:
+      return double(*p);
+    case Voxel_kind::I8:
+      return double(load<std::int8_t>(p));
+    case Voxel_kind::U16:
+      return double(load<std::uint16_t>(p));
+    case Voxel_kind::I16:
+      return double(load<std::int16_t>(p));
+    case Voxel_kind::U32:
+      return double(load<std::uint32_t>(p));
+    case Voxel_kind::I32:
+      return double(load<std::int32_t>(p));
+    case Voxel_kind::U64:
+      return double(load<std::uint64_t>(p));
+    case Voxel_kind::I64:
+      return double(load<std::int64_t>(p));
+    case Voxel_kind::F32:
+      return double(load<float>(p));
+    default:
+      return load<double>(p);
   }
 }
 
@@ -1265,10 +1466,12 @@ inline Label_image read_label_image(const std::string& path) {
         fail(path, std::string("voxel type ") + voxel_name(v.type) +
                        " with non-integer values: this looks like an indicator field, not a label image "
                        "(read it with read_scalar_image)");
-      fail(path, "scl_slope/scl_inter scaling gives non-integer values: this looks like an indicator field "
-                 "(e.g. a probability map), not a label image (read it with read_scalar_image)");
+      fail(path,
+           "scl_slope/scl_inter scaling gives non-integer values: this looks like an indicator field "
+           "(e.g. a probability map), not a label image (read it with read_scalar_image)");
     }
-    if (x < double(std::numeric_limits<std::int32_t>::min()) || x > double(std::numeric_limits<std::int32_t>::max()))
+    if (x < double(std::numeric_limits<std::int32_t>::min()) ||
+        x > double(std::numeric_limits<std::int32_t>::max()))
       fail(path, "label value " + std::to_string(x) + " does not fit in int32");
     img.labels[i] = std::int32_t(x);
   }
