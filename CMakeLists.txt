@@ -58,7 +58,19 @@ function(lc3_add_executable name)
 endfunction()
 
 # The command-line program build/bin/cleave3.
-lc3_add_executable(cleave3 tools/cleave3.cpp)
+# One translation unit per part; only cleave3_domain.cpp instantiates the
+# mesher, so a change elsewhere recompiles in seconds.
+lc3_add_executable(cleave3
+  tools/cleave3.cpp
+  tools/cleave3_check.cpp
+  tools/cleave3_checks.cpp
+  tools/cleave3_common.cpp
+  tools/cleave3_criteria.cpp
+  tools/cleave3_domain.cpp
+  tools/cleave3_info.cpp
+  tools/cleave3_meshing.cpp
+  tools/cleave3_outputs.cpp
+  tools/cleave3_plot.cpp)
 target_include_directories(cleave3 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 # `cleave3 --plot` runs tools/cleave3_plot_histogram.py (installed to
 # share/LatticeCleaving3/) with Debian's python3 (matplotlib); CLEAVE3_PYTHON

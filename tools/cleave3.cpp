@@ -11,13 +11,13 @@
 // Exit codes: 0 success / valid mesh, 1 invalid mesh, 2 usage, input or
 // output error (one line on stderr, prefixed "cleave3: ").
 
+#include "cleave3_check.h"
+#include "cleave3_common.h"
 #include "cleave3_info.h"
 #include "cleave3_meshing.h"
 #include "cleave3_options.h"
+#include "cleave3_outputs.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/IO/write_cleaved_mesh_3.h>
-#include <CGAL/Lattice_cleaving_3/check_mesh.h>
 #include <CGAL/Lattice_cleaving_3/version.h>
 
 #include <algorithm>
@@ -27,7 +27,6 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
-#include <locale>
 #include <optional>
 #include <set>
 #include <string>
@@ -35,9 +34,8 @@
 
 namespace {
 
-constexpr int exit_valid = 0;
-constexpr int exit_invalid = 1;
-constexpr int exit_usage = 2;
+using cleave3::exit_usage;
+using cleave3::exit_valid;
 
 const char* const usage_text =
     "Usage:\n"
@@ -122,35 +120,6 @@ bool readable(const std::string& path, std::string* why) {
     return false;
   }
   return true;
-}
-
-int run_check(const std::string& path, bool json, bool open_boundary) {
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    std::cerr << "cleave3: cannot open '" << path << "': " << std::strerror(errno) << "\n";
-    return exit_usage;
-  }
-  CGAL::Cleaved_mesh_3<K> mesh;
-  std::string error;
-  if (!CGAL::IO::read_MEDIT(in, mesh, &error)) {
-    std::cerr << "cleave3: cannot read '" << path << "': " << error << "\n";
-    return exit_usage;
-  }
-  CGAL::Lattice_cleaving_3::Mesh_check_options check_options;
-  check_options.boundary_triangles_close_faces = open_boundary;
-  const auto report = CGAL::Lattice_cleaving_3::check_mesh(mesh, check_options);
-  std::cout.imbue(std::locale::classic());
-  if (json) {
-    CGAL::Lattice_cleaving_3::write_report_json(std::cout, report);
-  } else {
-    std::cout << "File: " << path << "\n";
-    CGAL::Lattice_cleaving_3::write_report_text(std::cout, report);
-  }
-  // A file without triangles is a plain volume mesh; if it lists triangles,
-  // they must be right.
-  const bool ok = report.valid() && (mesh.triangles.empty() || report.triangles_valid());
-  return ok ? exit_valid : exit_invalid;
 }
 
 // "0,5,17" -> {0, 5, 17}; false on anything else.

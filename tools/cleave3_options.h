@@ -3,7 +3,7 @@
 //
 // The validated command line of `cleave3 INPUT -o OUTPUT ...` (or
 // `cleave3 -I F1 F2 ... -o OUTPUT ...`), handed to run_meshing()
-// (tools/cleave3_meshing.h).
+// (tools/cleave3_meshing.cpp).
 
 #ifndef LC3_TOOLS_CLEAVE3_OPTIONS_H
 #define LC3_TOOLS_CLEAVE3_OPTIONS_H

@@ -44,6 +44,7 @@
 #include <unistd.h>
 
 #include <CGAL/Lattice_cleaving_3/IO/Label_image.h>
+#include <CGAL/Lattice_cleaving_3/IO/text_utilities.h>
 
 #ifndef LC3_MAX_IMAGE_VOXELS
 /// Largest number of voxels a reader accepts (header sanity limit): 2^31.
@@ -127,21 +128,9 @@ inline void add_warning(std::string& w, const std::string& s) {
   w += s;
 }
 
-inline std::string lower(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-inline std::string trim(const std::string& s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  return s.substr(b, e - b);
-}
-
-inline bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
+using IO::internal::ends_with;
+using IO::internal::lower;
+using IO::internal::trim;
 
 inline std::vector<unsigned char> read_file(const std::string& path) {
   {

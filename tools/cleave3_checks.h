@@ -1,0 +1,28 @@
+// Copyright (c) 2026 Lattice Cleaving 3 contributors.
+// SPDX-License-Identifier: MIT
+//
+// The checks of the meshing mode: every mesh is checked with exact
+// predicates before it is written; --strip removes materials and checks
+// again.
+
+#ifndef LC3_TOOLS_CLEAVE3_CHECKS_H
+#define LC3_TOOLS_CLEAVE3_CHECKS_H
+
+#include "cleave3_common.h"
+#include "cleave3_options.h"
+
+#include <CGAL/Lattice_cleaving_3/check_mesh.h>
+
+namespace cleave3 {
+
+struct Checked_mesh {
+  CGAL::Lattice_cleaving_3::Mesh_check_report report;  ///< of the mesh as written
+  bool valid = false;  ///< the mesh passed the checker (before and after --strip)
+};
+
+/// Checks `mesh`, applies --strip to it, and checks the stripped mesh.
+Checked_mesh check_and_strip(const Cleave3_options& o, Progress_printer& progress, Mesh* mesh);
+
+}  // namespace cleave3
+
+#endif  // LC3_TOOLS_CLEAVE3_CHECKS_H

@@ -1,0 +1,89 @@
+// Copyright (c) 2026 Lattice Cleaving 3 contributors.
+// SPDX-License-Identifier: MIT
+
+#include "cleave3_domain.h"
+
+#include <CGAL/Indicator_volumes_cleaving_domain_3.h>
+#include <CGAL/Labeled_image_cleaving_domain_3.h>
+#include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
+#include <CGAL/make_cleaved_mesh_3.h>
+
+#include <sstream>
+#include <stdexcept>
+
+namespace cleave3 {
+
+namespace {
+
+namespace LC = CGAL::Lattice_cleaving_3;
+
+LC::Label_image read_labels(const std::string& path) {
+  try {
+    return LC::read_label_image(path);
+  } catch (const std::runtime_error& e) {
+    // The library suggests its own API; cleave3 users need the flag.
+    std::string what = e.what();
+    const std::string hint = "(read it with read_scalar_image)";
+    const std::size_t at = what.find(hint);
+    if (at != std::string::npos) what.replace(at, hint.size(), "(give indicator volumes with -I F1 F2 ...)");
+    throw Error(what);
+  }
+}
+
+Mesh mesh_label_volume(const Cleave3_options& o, const Criteria& criteria, Progress_printer& progress,
+                       LC::Cleaving_statistics* stats, std::string* context) {
+  progress.message("reading " + o.input);
+  LC::Label_image image = read_labels(o.input);
+  if (!image.warning.empty()) progress.message("warning: " + image.warning);
+  const auto counts = label_counts(image.labels);
+  if (counts.size() < 2)
+    throw Error(o.input + ": a single label (" + std::to_string(counts.begin()->first) + ") in all " +
+                std::to_string(image.number_of_voxels()) +
+                " voxels: nothing to mesh (at least two labels are needed)");
+  {
+    std::ostringstream s;
+    s << image.dims[0] << "x" << image.dims[1] << "x" << image.dims[2] << " voxels of " << image.spacing[0]
+      << " x " << image.spacing[1] << " x " << image.spacing[2] << ", " << counts.size() << " labels";
+    progress.message(s.str());
+  }
+  *context = o.input;
+  CGAL::Labeled_image_cleaving_domain_3<Kernel> domain(image);
+  image.labels.clear();
+  image.labels.shrink_to_fit();
+  return CGAL::make_cleaved_mesh_3(domain, criteria, stats);
+}
+
+Mesh mesh_indicator_volumes(const Cleave3_options& o, const Criteria& criteria, Progress_printer& progress,
+                            LC::Cleaving_statistics* stats, std::string* context) {
+  if (o.indicators.size() < 2)
+    throw Error(o.indicators[0] +
+                ": a single indicator volume is a single material: nothing to mesh (give one volume "
+                "per material, at least two)");
+  {
+    std::string list;
+    for (const auto& f : o.indicators) list += " " + f;
+    progress.message("reading " + std::to_string(o.indicators.size()) + " indicator volumes:" + list);
+  }
+  CGAL::Indicator_volumes_cleaving_domain_3<Kernel> domain(o.indicators);
+  {
+    std::ostringstream s;
+    const auto& d = domain.dims();
+    const auto& sp = domain.spacing();
+    s << d[0] << "x" << d[1] << "x" << d[2] << " voxels of " << sp[0] << " x " << sp[1] << " x " << sp[2]
+      << ", " << domain.number_of_materials() << " indicator volumes (materials 1.."
+      << domain.number_of_materials() << ")";
+    progress.message(s.str());
+  }
+  *context = o.input_name();
+  return CGAL::make_cleaved_mesh_3(domain, criteria, stats);
+}
+
+}  // namespace
+
+Mesh mesh_input(const Cleave3_options& o, const Criteria& criteria, Progress_printer& progress,
+                LC::Cleaving_statistics* stats, std::string* context) {
+  return o.indicators.empty() ? mesh_label_volume(o, criteria, progress, stats, context)
+                              : mesh_indicator_volumes(o, criteria, progress, stats, context);
+}
+
+}  // namespace cleave3

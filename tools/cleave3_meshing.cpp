@@ -1,0 +1,69 @@
+// Copyright (c) 2026 Lattice Cleaving 3 contributors.
+// SPDX-License-Identifier: MIT
+
+#include "cleave3_meshing.h"
+
+#include "cleave3_checks.h"
+#include "cleave3_common.h"
+#include "cleave3_criteria.h"
+#include "cleave3_domain.h"
+#include "cleave3_outputs.h"
+#include "cleave3_plot.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <new>
+#include <string>
+#include <vector>
+
+int run_meshing(const Cleave3_options& options) {
+  using namespace cleave3;
+  const auto start = std::chrono::steady_clock::now();
+  Progress_printer progress(options.quiet);
+  // Errors from the library are prefixed with this (the readers name the
+  // file themselves; meshing errors need the input's name).
+  std::string context;
+  std::string plot_temp;
+  try {
+    // Everything that can be checked before reading is checked first.
+    check_outputs_writable(options);
+    const Criteria criteria = make_criteria(options, progress);
+    CGAL::Lattice_cleaving_3::Cleaving_statistics stats;
+    Mesh mesh = mesh_input(options, criteria, progress, &stats, &context);
+    const Checked_mesh checked = check_and_strip(options, progress, &mesh);
+    context.clear();
+
+    if (!options.plot.empty()) {
+      progress("plotting the histogram", 0);
+      plot_temp = render_plot(options.plot, checked.report.histogram,
+                              std::filesystem::path(options.input_name()).filename().string());
+    }
+    progress("writing the mesh", 0);
+    const std::vector<std::string> surfaces = write_mesh_outputs(options, mesh);
+    progress.finish();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const Run_summary run{checked.report, stats, seconds, peak_rss_bytes(), checked.valid};
+    write_run_files(options, run, &plot_temp);
+    if (!options.quiet) print_summary(options, run, surfaces);
+    if (!checked.valid) {
+      std::cerr
+          << "cleave3: the mesh failed the checker; run cleave3 --check on the .mesh output for details\n";
+      return exit_invalid;
+    }
+    return exit_valid;
+  } catch (const std::bad_alloc&) {
+    if (!plot_temp.empty()) std::remove(plot_temp.c_str());
+    progress.finish();
+    std::cerr << "cleave3: " << (context.empty() ? options.input_name() : context)
+              << ": out of memory (try a larger --cell-size)\n";
+    return exit_usage;
+  } catch (const std::exception& e) {
+    if (!plot_temp.empty()) std::remove(plot_temp.c_str());
+    progress.finish();
+    std::cerr << "cleave3: " << (context.empty() ? std::string() : context + ": ") << one_line(e.what())
+              << "\n";
+    return exit_usage;
+  }
+}

@@ -1,0 +1,211 @@
+// Copyright (c) 2026 Lattice Cleaving 3 contributors.
+// SPDX-License-Identifier: MIT
+
+#include "cleave3_outputs.h"
+
+#include "cleave3_plot.h"
+
+#include <CGAL/IO/write_VTU.h>
+#include <CGAL/IO/write_cleaved_mesh_3.h>
+#include <CGAL/IO/write_gmsh.h>
+#include <CGAL/IO/write_surfaces.h>
+#include <CGAL/IO/write_tetgen.h>
+#include <CGAL/Lattice_cleaving_3/IO/atomic_file.h>
+#include <CGAL/Lattice_cleaving_3/IO/text_utilities.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <locale>
+#include <ostream>
+#include <stdexcept>
+#include <system_error>
+
+#include <unistd.h>
+
+namespace cleave3 {
+
+namespace {
+
+using CGAL::Lattice_cleaving_3::IO::internal::ends_with;
+using CGAL::Lattice_cleaving_3::IO::internal::lower;
+
+/// Throws unless `path` can be created: its directory exists and it is not
+/// itself a directory.
+void check_writable(const std::string& what, const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw Error(what + " '" + path + "' is a directory, not a file");
+  const fs::path dir = fs::path(path).parent_path();
+  if (!dir.empty() && !fs::is_directory(dir, ec))
+    throw Error("cannot write " + what + " '" + path + "': the directory '" + dir.string() +
+                "' does not exist");
+  if (::access(dir.empty() ? "." : dir.c_str(), W_OK) != 0)
+    throw Error("cannot write " + what + " '" + path + "': " + std::strerror(errno));
+}
+
+void write_meshing_report(std::ostream& os, const Cleave3_options& o, const Run_summary& run) {
+  using CGAL::Lattice_cleaving_3::internal::json_number;
+  using CGAL::Lattice_cleaving_3::internal::json_string;
+  const auto& r = run.report;
+  const auto& s = run.statistics;
+  os.imbue(std::locale::classic());
+  os << "{\n";
+  if (o.indicators.empty()) {
+    os << "  \"input\": " << json_string(o.input) << ",\n";
+  } else {
+    os << "  \"input\": [";
+    for (std::size_t i = 0; i < o.indicators.size(); ++i)
+      os << (i ? ", " : "") << json_string(o.indicators[i]);
+    os << "],\n";
+  }
+  os << "  \"output\": [";
+  for (std::size_t i = 0; i < o.outputs.size(); ++i) os << (i ? ", " : "") << json_string(o.outputs[i]);
+  os << "],\n";
+  if (!o.strip.empty()) {
+    os << "  \"stripped_materials\": [";
+    for (std::size_t i = 0; i < o.strip.size(); ++i) os << (i ? ", " : "") << o.strip[i];
+    os << "],\n";
+  }
+  os << "  \"valid\": " << (run.valid ? "true" : "false") << ",\n";
+  os << "  \"vertices\": " << r.vertices << ",\n";
+  os << "  \"tetrahedra\": " << r.tetrahedra << ",\n";
+  os << "  \"triangles\": " << r.triangles << ",\n";
+  os << "  \"dihedral_min\": " << json_number(r.dihedral_min) << ",\n";
+  os << "  \"dihedral_max\": " << json_number(r.dihedral_max) << ",\n";
+  os << "  \"inverted_tetrahedra\": " << r.inverted_tetrahedra << ",\n";
+  os << "  \"flat_tetrahedra\": " << r.flat_tetrahedra << ",\n";
+  os << "  \"small_angle_tetrahedra\": " << r.small_angle_tetrahedra << ",\n";
+  os << "  \"seconds\": " << json_number(run.seconds) << ",\n";
+  os << "  \"meshing_seconds\": " << json_number(s.seconds_total) << ",\n";
+  os << "  \"peak_rss_bytes\": " << run.peak_rss << ",\n";
+  os << "  \"threads\": " << o.threads << ",\n";
+  os << "  \"lattice_cells\": [" << s.lattice_cells[0] << ", " << s.lattice_cells[1] << ", "
+     << s.lattice_cells[2] << "],\n";
+  os << "  \"cell_size\": [" << json_number(s.lattice_spacing[0]) << ", " << json_number(s.lattice_spacing[1])
+     << ", " << json_number(s.lattice_spacing[2]) << "],\n";
+  os << "  \"cut_lattice_tetrahedra\": " << s.cut_tetrahedra << ",\n";
+  os << "  \"warps\": " << s.warps << ",\n";
+  os << "  \"graded\": " << (o.uniform ? "false" : "true") << ",\n";
+  os << "  \"octree_levels\": " << s.octree_levels << ",\n";
+  CGAL::Lattice_cleaving_3::internal::write_materials_json(os, r.materials);
+  os << "  \"histogram\": [";
+  for (std::size_t b = 0; b < CGAL::Lattice_cleaving_3::Dihedral_angle_histogram::number_of_bins; ++b)
+    os << (b ? ", " : "") << r.histogram[b];
+  os << "]\n}\n";
+}
+
+}  // namespace
+
+Cleave3_format output_format(const std::string& path) {
+  const std::string l = lower(path);
+  if (ends_with(l, ".mesh")) return Cleave3_format::medit;
+  if (ends_with(l, ".vtu")) return Cleave3_format::vtu;
+  if (ends_with(l, ".msh")) return Cleave3_format::gmsh;
+  if (ends_with(l, ".node") || ends_with(l, ".ele")) return Cleave3_format::tetgen;
+  return Cleave3_format::unknown;
+}
+
+std::vector<std::string> output_files(const std::string& path) {
+  if (output_format(path) != Cleave3_format::tetgen) return {path};
+  const std::string stem = path.substr(0, path.find_last_of('.'));
+  return {stem + ".node", stem + ".ele"};
+}
+
+void check_outputs_writable(const Cleave3_options& o) {
+  for (const auto& out : o.outputs)
+    for (const auto& f : output_files(out)) check_writable("output", f);
+  if (!o.report.empty()) check_writable("report", o.report);
+  if (!o.histogram.empty()) check_writable("histogram", o.histogram);
+  if (!o.plot.empty()) {
+    check_writable("plot", o.plot);
+    check_plotting_works(o.plot);
+  }
+  if (!o.surfaces.empty() && std::filesystem::exists(o.surfaces) &&
+      !std::filesystem::is_directory(o.surfaces))
+    throw Error("--surfaces '" + o.surfaces + "' exists and is not a directory");
+}
+
+std::vector<std::string> write_mesh_outputs(const Cleave3_options& o, const Mesh& mesh) {
+  namespace LC = CGAL::Lattice_cleaving_3;
+  for (const auto& out : o.outputs) {
+    auto write = [&](const std::string& path, auto&& writer) {
+      LC::IO::write_file_atomically(path, [&](std::ostream& os) {
+        if (!writer(os)) throw std::runtime_error("cannot write '" + path + "' (writer failed)");
+      });
+    };
+    switch (output_format(out)) {
+      case Cleave3_format::medit:
+        write(out, [&](std::ostream& os) { return CGAL::IO::write_MEDIT(os, mesh); });
+        break;
+      case Cleave3_format::vtu:
+        write(out, [&](std::ostream& os) { return CGAL::IO::write_VTU(os, mesh); });
+        break;
+      case Cleave3_format::gmsh:
+        write(out, [&](std::ostream& os) { return CGAL::IO::write_GMSH(os, mesh); });
+        break;
+      case Cleave3_format::tetgen: {
+        const auto files = output_files(out);
+        write(files[0], [&](std::ostream& os) { return CGAL::IO::write_TETGEN_node(os, mesh); });
+        write(files[1], [&](std::ostream& os) { return CGAL::IO::write_TETGEN_ele(os, mesh); });
+        break;
+      }
+      default:
+        throw Error("unknown output format '" + out + "'");
+    }
+  }
+  if (o.surfaces.empty()) return {};
+  return CGAL::IO::write_interface_surfaces(o.surfaces, mesh);
+}
+
+void write_run_files(const Cleave3_options& o, const Run_summary& run, std::string* plot_temp) {
+  namespace LC = CGAL::Lattice_cleaving_3;
+  if (!o.report.empty())
+    LC::IO::write_file_atomically(o.report, [&](std::ostream& os) { write_meshing_report(os, o, run); });
+  if (!o.histogram.empty())
+    LC::IO::write_file_atomically(o.histogram,
+                                  [&](std::ostream& os) { write_histogram_csv(os, run.report.histogram); });
+  if (!plot_temp->empty()) {
+    if (std::rename(plot_temp->c_str(), o.plot.c_str()) != 0)
+      throw Error("cannot rename the temporary file to '" + o.plot + "': " + std::strerror(errno));
+    plot_temp->clear();
+  }
+}
+
+void print_summary(const Cleave3_options& o, const Run_summary& run,
+                   const std::vector<std::string>& surfaces) {
+  const auto& report = run.report;
+  const auto& stats = run.statistics;
+  std::cout.imbue(std::locale::classic());
+  for (const auto& out : o.outputs)
+    for (const auto& f : output_files(out)) std::cout << "cleave3: wrote " << f << "\n";
+  if (!surfaces.empty())
+    std::cout << "cleave3: wrote " << surfaces.size() << " interface surfaces to " << o.surfaces << "\n";
+  for (const auto* f : {&o.report, &o.histogram, &o.plot})
+    if (!f->empty()) std::cout << "cleave3: wrote " << *f << "\n";
+  std::cout << "  lattice: " << stats.lattice_cells[0] << "x" << stats.lattice_cells[1] << "x"
+            << stats.lattice_cells[2] << " cells of " << stats.lattice_spacing[0] << " x "
+            << stats.lattice_spacing[1] << " x " << stats.lattice_spacing[2]
+            << (o.uniform ? ", uniform"
+                          : ", graded (octree levels: " + std::to_string(stats.octree_levels) + ")")
+            << "\n";
+  std::cout << "  mesh: " << report.vertices << " vertices, " << report.tetrahedra << " tetrahedra, "
+            << report.triangles << " interface/boundary triangles";
+  if (!o.strip.empty()) std::cout << " (after --strip)";
+  std::cout << "\n";
+  std::cout << "  valid: " << (run.valid ? "yes" : "NO") << " (inverted " << report.inverted_tetrahedra
+            << ", flat " << report.flat_tetrahedra << ", open faces " << report.open_faces << ")\n";
+  std::cout << std::setprecision(4) << "  dihedral angles: min " << report.dihedral_min << ", max "
+            << report.dihedral_max << " degrees; " << report.small_angle_tetrahedra << " tets below "
+            << report.min_dihedral_threshold << "\n";
+  std::cout << "  materials (label: tetrahedra, volume):\n";
+  for (const auto& m : report.materials)
+    std::cout << "    " << m.first << ": " << m.second.tetrahedra << ", " << m.second.volume << "\n";
+  std::cout << std::setprecision(3) << "  time: " << run.seconds << " s (meshing " << stats.seconds_total
+            << " s), peak memory " << double(run.peak_rss) / 1e6 << " MB\n";
+}
+
+}  // namespace cleave3
