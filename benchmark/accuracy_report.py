@@ -1,0 +1,295 @@
+# Copyright (c) 2026 Lattice Cleaving 3 contributors.
+# SPDX-License-Identifier: MIT
+"""Tables, curves and target verdicts of the accuracy-against-size benchmark
+(issue #9) from the cached runs of benchmark/accuracy_vs_size.py. Writes the
+section between the "accuracy_vs_size" markers of doc/benchmarks.md and
+doc/fig/accuracy_<volume>.png. Never meshes anything."""
+
+import math
+import os
+import re
+import subprocess
+
+BEGIN = "<!-- BEGIN GENERATED: accuracy_vs_size -->"
+END = "<!-- END GENERATED: accuracy_vs_size -->"
+CURVE_NAMES = {
+    "mesh3": "Mesh_3 default",
+    "baseline": "today (graded release)",
+    "baseline_matched": "today, matched to Mesh_3",
+    "adaptive": "adaptive (current)",
+    "adaptive_matched": "adaptive, matched to Mesh_3",
+    "defaults": "current defaults",
+    "scale": "current defaults",
+}
+STYLE = {"mesh3": ("tab:red", "s"), "baseline": ("tab:gray", "o"), "adaptive": ("tab:blue", "^"),
+         "defaults": ("black", "*")}
+
+
+def ok(r):
+    return r is not None and "failed" not in r
+
+
+def mb(b):
+    return "%.0f" % (b / 2 ** 20) if b else "-"
+
+
+def fmt_tets(n):
+    return "%.2fM" % (n / 1e6) if n >= 1e5 else "%.0fk" % (n / 1e3)
+
+
+def lost_of(r):
+    return r["accuracy"]["labels_lost"]
+
+
+def param_text(r):
+    if r["curve"] in ("defaults", "scale"):
+        return "defaults"
+    names = {"size": "s=%g mm", "cell_factor": "cell %gx voxel"}
+    return names.get(r["param"], r["param"].replace("_", "-") + " %g") % r["value"]
+
+
+def row(r):
+    a = r["accuracy"]
+    lost = lost_of(r)
+    return "| %s | %s | %s | %.1f | %s | %.3f (%s) | %.3f | %.1f%% (%s) | %s | %.2f / %.1f |" % (
+        CURVE_NAMES.get(r["curve"], r["curve"]), param_text(r), fmt_tets(r["tets"]), r["seconds"],
+        mb(r["peak_rss_bytes"]), a["min_dice"], a["min_dice_label"], a["mean_dice"], 100 * a["max_volume_error"],
+        a["max_volume_error_label"], ",".join(str(x) for x in lost) if lost else "0", a["dihedral_min"],
+        a["dihedral_max"])
+
+
+HEADER = ("| mesher | parameter | tets | seconds | peak RSS MB | min Dice (label) | mean Dice | "
+          "max volume error (label) | labels lost | dihedral min / max |\n|---|---|---|---|---|---|---|---|---|---|")
+
+
+def interp(points, tets):
+    """Min Dice of a curve at a tet count, linear in log(tets) between its runs; None outside."""
+    pts = sorted((p["tets"], p["accuracy"]["min_dice"]) for p in points)
+    for (n0, d0), (n1, d1) in zip(pts, pts[1:]):
+        if n0 <= tets <= n1 and n1 > n0:
+            t = math.log(tets / n0) / math.log(n1 / n0)
+            return d0 + t * (d1 - d0)
+    for n, d in pts:
+        if n == tets:
+            return d
+    return None
+
+
+def nearest(pool, target, tol=0.10):
+    c = [r for r in pool if abs(r["tets"] / target - 1) <= tol]
+    return min(c, key=lambda r: abs(r["tets"] / target - 1)) if c else None
+
+
+def plot(volume, runs, fig_dir):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for ax, key, title in ((axes[0], "min_dice", "min Dice (labels >= 1000 voxels)"),
+                           (axes[1], "mean_dice", "mean Dice (labels >= 1000 voxels)")):
+        for curve in ("mesh3", "baseline", "adaptive", "defaults"):
+            pts = [r for r in runs if r["curve"] in (curve, curve + "_matched")]
+            if not pts:
+                continue
+            pts.sort(key=lambda r: r["tets"])
+            color, marker = STYLE[curve]
+            ax.plot([r["tets"] for r in pts], [r["accuracy"][key] for r in pts],
+                    linestyle="none" if curve == "defaults" else "-", marker=marker, color=color,
+                    markersize=11 if curve == "defaults" else 5, label=CURVE_NAMES[curve])
+        ax.set_xscale("log")
+        ax.set_xlabel("tetrahedra")
+        ax.set_title(title)
+        ax.grid(True, which="both", alpha=0.3)
+        for t in (0.2e6, 1e6, 3e6):
+            ax.axvline(t, color="k", alpha=0.15, linewidth=0.8)
+    axes[0].legend(loc="lower right", fontsize=8)
+    fig.suptitle(volume)
+    fig.tight_layout()
+    os.makedirs(fig_dir, exist_ok=True)
+    path = os.path.join(fig_dir, "accuracy_%s.png" % volume)
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return path
+
+
+def verdict(flag):
+    return "**met**" if flag is True else ("**not met**" if flag is False else "**not measured**")
+
+
+def targets(opts, by_volume, defaults, scale):
+    out = ["### Targets of issue #9", ""]
+    volumes = list(by_volume)
+
+    # 1. Accuracy at equal size.
+    lines, flags = [], []
+    for v in volumes:
+        runs = by_volume[v]
+        adaptive = [r for r in runs if r["curve"] in ("adaptive", "adaptive_matched")]
+        for m in sorted((r for r in runs if r["curve"] == "mesh3"), key=lambda r: r["tets"]):
+            a = nearest(adaptive, m["tets"])
+            if a is None:
+                lines.append("| %s | %s | %.3f | - (no adaptive mesh within 10%%) | - | - |" % (
+                    v, fmt_tets(m["tets"]), m["accuracy"]["min_dice"]))
+                flags.append(None)
+                continue
+            kept_by_m3 = set(lost_of(a)) - set(lost_of(m))
+            good = a["accuracy"]["min_dice"] > m["accuracy"]["min_dice"] and not kept_by_m3
+            flags.append(good)
+            lines.append("| %s | %s | %.3f | %.3f (%s, %+.1f%% tets) | %s | %s |" % (
+                v, fmt_tets(m["tets"]), m["accuracy"]["min_dice"], a["accuracy"]["min_dice"], fmt_tets(a["tets"]),
+                100 * (a["tets"] / m["tets"] - 1), ",".join(map(str, sorted(kept_by_m3))) or "none",
+                "yes" if good else "no"))
+    overall = None if not flags or any(f is None for f in flags) and not any(f is False for f in flags) else all(flags)
+    if flags and all(f is not None for f in flags):
+        overall = all(flags)
+    elif any(f is False for f in flags):
+        overall = False
+    out += ["1. **Accuracy at equal size** (adaptive min Dice above Mesh_3 default's at a tet count within 10%%, "
+            "no label lost that Mesh_3 keeps): %s" % verdict(overall), "",
+            "| volume | Mesh_3 tets | Mesh_3 min Dice | adaptive min Dice (tets, difference) | labels lost by us, kept by "
+            "Mesh_3 | better |", "|---|---|---|---|---|---|"] + lines + [""]
+
+    # 2. Better than today at every size.
+    lines, flags = [], []
+    for v in volumes:
+        runs = by_volume[v]
+        base = [r for r in runs if r["curve"] in ("baseline", "baseline_matched")]
+        for a in sorted((r for r in runs if r["curve"] in ("adaptive", "adaptive_matched")), key=lambda r: r["tets"]):
+            b = interp(base, a["tets"])
+            if b is None:
+                continue
+            good = a["accuracy"]["min_dice"] > b
+            flags.append(good)
+            lines.append("| %s | %s | %.3f | %.3f | %s |" % (v, fmt_tets(a["tets"]), a["accuracy"]["min_dice"], b,
+                                                           "yes" if good else "no"))
+    overall = (all(flags) if flags else None)
+    out += ["2. **Better than today at every size** (adaptive min Dice above today's graded release at the same "
+            "tet count; today's value interpolated in log(tets) between its runs): %s" % verdict(overall), "",
+            "| volume | adaptive tets | adaptive min Dice | today's min Dice at that count | better |",
+            "|---|---|---|---|---|"] + lines + [""]
+
+    # 3. FEM-sized defaults and 6. quality at defaults.
+    lines, f3, f6 = [], [], []
+    for r in sorted(defaults, key=lambda r: r["volume"]):
+        a = r["accuracy"]
+        small = r["tets"] <= 3e6
+        angles = a["dihedral_min"] >= 4 and a["dihedral_max"] <= 172 and a["inverted_tetrahedra"] == 0 and \
+            a["flat_tetrahedra"] == 0
+        f3.append(small)
+        f6.append(angles)
+        lines.append("| %s | %s | %.1f | %s | %.3f (%s) | %.2f / %.1f | %d / %d | %s | %s |" % (
+            r["volume"], fmt_tets(r["tets"]), r["seconds"], mb(r["peak_rss_bytes"]), a["min_dice"],
+            a["min_dice_label"], a["dihedral_min"], a["dihedral_max"], a["inverted_tetrahedra"],
+            a["flat_tetrahedra"], "yes" if small else "no", "yes" if angles else "no"))
+    out += ["3. **FEM-sized defaults** (at most 3M tets at the default settings on every volume): %s" %
+            verdict(all(f3) if f3 else None),
+            "6. **Quality at defaults** (0 inverted or flat, dihedral angles within [4, 172]): %s" %
+            verdict(all(f6) if f6 else None), "",
+            "| volume | default tets | seconds | peak RSS MB | min Dice (label) | dihedral min / max | "
+            "inverted / flat | <= 3M | in [4, 172] |", "|---|---|---|---|---|---|---|---|---|"] + lines + [""]
+
+    # 4. Cost at matched counts.
+    lines, flags = [], []
+    for v in volumes:
+        runs = by_volume[v]
+        adaptive = [r for r in runs if r["curve"] in ("adaptive", "adaptive_matched")]
+        for m in sorted((r for r in runs if r["curve"] == "mesh3"), key=lambda r: r["tets"]):
+            a = nearest(adaptive, m["tets"])
+            if a is None:
+                continue
+            speed = m["seconds"] / a["seconds"]
+            mem = a["peak_rss_bytes"] / m["peak_rss_bytes"]
+            good = speed >= 20 and mem <= 1 / 3
+            flags.append(good)
+            lines.append("| %s | %s / %s | %.1f / %.2f | %.1fx | %s / %s | %.2f | %s |" % (
+                v, fmt_tets(m["tets"]), fmt_tets(a["tets"]), m["seconds"], a["seconds"], speed,
+                mb(m["peak_rss_bytes"]), mb(a["peak_rss_bytes"]), mem, "yes" if good else "no"))
+    out += ["4. **Cost** (at least 20x faster than Mesh_3 default and at most 1/3 of its peak memory at matched "
+            "counts, single-threaded, the whole meshing call): %s" % verdict(all(flags) if flags else None), "",
+            "| volume | tets Mesh_3 / ours | seconds Mesh_3 / ours | speed-up | peak MB Mesh_3 / ours | memory ratio | "
+            "met |", "|---|---|---|---|---|---|---|"] + lines + [""]
+
+    # 5. Scale.
+    if scale:
+        r = scale[0]
+        good = r["peak_rss_bytes"] <= 8e9 and r["seconds"] <= 180
+        out += ["5. **Scale** (512^3 brain_aseg upsample at defaults within 8 GB and 3 minutes): %s: %s tets, "
+                "%.1f s meshing (%.1f s for the whole process), peak RSS %s MB, min Dice %.3f, dihedral %.2f / %.1f."
+                % (verdict(good), fmt_tets(r["tets"]), r["seconds"], r["process_wall_seconds"],
+                   mb(r["peak_rss_bytes"]), r["accuracy"]["min_dice"], r["accuracy"]["dihedral_min"],
+                   r["accuracy"]["dihedral_max"]), ""]
+    else:
+        out += ["5. **Scale** (512^3 at defaults within 8 GB and 3 minutes): %s (no run)." % verdict(None), ""]
+    return out
+
+
+def git(*args):
+    try:
+        return subprocess.run(["git"] + list(args), stdout=subprocess.PIPE, text=True, check=True,
+                              cwd=os.path.dirname(os.path.dirname(os.path.abspath(__file__)))).stdout.strip()
+    except Exception:
+        return "?"
+
+
+def report(opts, load_runs):
+    import glob
+    import json
+    runs, failed = [], []
+    for p in sorted(glob.glob(os.path.join(opts.results, "runs", "*.json"))):
+        with open(p) as f:
+            r = json.load(f)
+        (runs if ok(r) else failed).append(r)
+    by_volume = {}
+    for r in runs:
+        if r["curve"] in ("defaults", "scale"):
+            continue
+        by_volume.setdefault(r["volume"], []).append(r)
+    for r in runs:
+        if r["curve"] == "defaults" and r["volume"] in by_volume:
+            by_volume[r["volume"]].append(r)
+    order = [v for v in ("mcx_colin27", "mcx_usc195_head", "iso2mesh_brain_aseg", "totalseg_torso",
+                         "vtk_frog_tissue", "thin_layers") if v in by_volume]
+    order += sorted(v for v in by_volume if v not in order)
+    by_volume = {v: by_volume[v] for v in order}
+    defaults = [r for r in runs if r["curve"] == "defaults"]
+    scale = [r for r in runs if r["curve"] == "scale"]
+    dates = sorted(r["date"] for r in runs if "date" in r)
+
+    md = [BEGIN, "Generated by `benchmark/accuracy_vs_size.py report` from the cached runs in "
+          "`benchmark/results/accuracy/runs/` (do not edit between the markers; rerun `%s`)." % opts.command_line, ""]
+    if dates:
+        md += ["- runs from %s to %s; every mesher single-threaded, under `nice -n 10` on the shared 2-core machine "
+               "(each run's load average is in its JSON file)" % (dates[0], dates[-1])]
+    commands = {}
+    for r in runs:
+        commands.setdefault(r["curve"].replace("_matched", ""), r.get("command", ""))
+    for c, cmd in sorted(commands.items()):
+        md.append("- %s, e.g.: `%s`" % (CURVE_NAMES.get(c, c), re.sub(r"/tmp/[^ ]*/", "", cmd)))
+    md += ["- measured by `benchmark/mesh_accuracy` (`CGAL::Lattice_cleaving_3::label_accuracy`): min and mean "
+           "Dice over labels of at least 1000 voxels (label 0 included), voxels sampled at their 8 octant centres; "
+           "volume error = |mesh - voxel volume| / voxel volume, largest over those labels; labels lost = image "
+           "labels without a tetrahedron (any size); seconds and peak RSS: the meshing call as reported by the "
+           "mesher (Mesh_3: `make_mesh_3`; ours: `meshing_seconds` and `peak_rss_bytes` of `cleave3 --report`)", ""]
+    if failed:
+        md += ["Runs that failed or timed out: " + "; ".join(
+            "%s %s %s=%s (%s)" % (r["curve"], r["volume"], r["param"], r["value"], r["failed"]) for r in failed), ""]
+    md += targets(opts, by_volume, defaults, scale)
+    md += ["### Curves and tables per volume", ""]
+    for v, rs in by_volume.items():
+        path = plot(v, rs, opts.fig)
+        md += ["#### %s" % v, "", "![%s](fig/%s)" % (v, os.path.basename(path)), "", HEADER]
+        key = {"mesh3": 0, "baseline": 1, "baseline_matched": 1, "adaptive": 2, "adaptive_matched": 2, "defaults": 3}
+        for r in sorted(rs, key=lambda r: (key.get(r["curve"], 9), r["tets"])):
+            md.append(row(r))
+        md.append("")
+    md.append(END)
+
+    with open(opts.doc) as f:
+        doc = f.read()
+    text = "\n".join(md)
+    if BEGIN in doc and END in doc:
+        doc = doc[:doc.index(BEGIN)] + text + doc[doc.index(END) + len(END):]
+    else:
+        doc = doc.rstrip("\n") + "\n\n## Accuracy against size (issue #9)\n\n" + text + "\n"
+    with open(opts.doc, "w") as f:
+        f.write(doc)
