@@ -51,14 +51,14 @@ def param_text(r):
 def row(r):
     a = r["accuracy"]
     lost = lost_of(r)
-    return "| %s | %s | %s | %.1f | %s | %.3f (%s) | %.3f | %.1f%% (%s) | %s | %.2f / %.1f |" % (
-        CURVE_NAMES.get(r["curve"], r["curve"]), param_text(r), fmt_tets(r["tets"]), r["seconds"],
+    return "| %s | %s | %s | %.1f (%.1f) | %s | %.3f (%s) | %.3f | %.1f%% (%s) | %s | %.2f / %.1f |" % (
+        CURVE_NAMES.get(r["curve"], r["curve"]), param_text(r), fmt_tets(r["tets"]), r["seconds"], cpu_seconds(r),
         mb(r["peak_rss_bytes"]), a["min_dice"], a["min_dice_label"], a["mean_dice"], 100 * a["max_volume_error"],
         a["max_volume_error_label"], ",".join(str(x) for x in lost) if lost else "0", a["dihedral_min"],
         a["dihedral_max"])
 
 
-HEADER = ("| mesher | parameter | tets | seconds | peak RSS MB | min Dice (label) | mean Dice | "
+HEADER = ("| mesher | parameter | tets | seconds wall (CPU-equivalent) | peak RSS MB | min Dice (label) | mean Dice | "
           "max volume error (label) | labels lost | dihedral min / max |\n|---|---|---|---|---|---|---|---|---|---|")
 
 
@@ -73,6 +73,13 @@ def interp(points, tets):
         if n == tets:
             return d
     return None
+
+
+def cpu_seconds(r):
+    """The mesher's seconds scaled by the process's CPU share (its wall seconds under no load)."""
+    if r.get("process_cpu_seconds") and r.get("process_wall_seconds"):
+        return r["seconds"] * min(1.0, r["process_cpu_seconds"] / r["process_wall_seconds"])
+    return r["seconds"]
 
 
 def nearest(pool, target, tol=0.10):
@@ -188,7 +195,8 @@ def targets(opts, by_volume, defaults, scale):
             "| volume | default tets | seconds | peak RSS MB | min Dice (label) | dihedral min / max | "
             "inverted / flat | <= 3M | in [4, 172] |", "|---|---|---|---|---|---|---|---|---|"] + lines + [""]
 
-    # 4. Cost at matched counts.
+    # 4. Cost at matched counts. The machine is shared: wall clock carries the others' load, so the
+    # verdict uses CPU-equivalent seconds = the mesher's wall seconds x (process CPU / process wall).
     lines, flags = [], []
     for v in volumes:
         runs = by_volume[v]
@@ -197,17 +205,20 @@ def targets(opts, by_volume, defaults, scale):
             a = nearest(adaptive, m["tets"])
             if a is None:
                 continue
-            speed = m["seconds"] / a["seconds"]
+            speed_wall = m["seconds"] / a["seconds"]
+            speed = cpu_seconds(m) / cpu_seconds(a)
             mem = a["peak_rss_bytes"] / m["peak_rss_bytes"]
             good = speed >= 20 and mem <= 1 / 3
             flags.append(good)
-            lines.append("| %s | %s / %s | %.1f / %.2f | %.1fx | %s / %s | %.2f | %s |" % (
-                v, fmt_tets(m["tets"]), fmt_tets(a["tets"]), m["seconds"], a["seconds"], speed,
-                mb(m["peak_rss_bytes"]), mb(a["peak_rss_bytes"]), mem, "yes" if good else "no"))
+            lines.append("| %s | %s / %s | %.1f / %.2f | %.1fx | %.1f / %.2f | %.1fx | %s / %s | %.2f | %s |" % (
+                v, fmt_tets(m["tets"]), fmt_tets(a["tets"]), cpu_seconds(m), cpu_seconds(a), speed, m["seconds"],
+                a["seconds"], speed_wall, mb(m["peak_rss_bytes"]), mb(a["peak_rss_bytes"]), mem,
+                "yes" if good else "no"))
     out += ["4. **Cost** (at least 20x faster than Mesh_3 default and at most 1/3 of its peak memory at matched "
             "counts, single-threaded, the whole meshing call): %s" % verdict(all(flags) if flags else None), "",
-            "| volume | tets Mesh_3 / ours | seconds Mesh_3 / ours | speed-up | peak MB Mesh_3 / ours | memory ratio | "
-            "met |", "|---|---|---|---|---|---|---|"] + lines + [""]
+            "| volume | tets Mesh_3 / ours | CPU-equivalent s Mesh_3 / ours | speed-up | wall s Mesh_3 / ours | "
+            "wall speed-up | peak MB Mesh_3 / ours | memory ratio | met |",
+            "|---|---|---|---|---|---|---|---|---|"] + lines + [""]
 
     # 5. Scale.
     if scale:
