@@ -1,14 +1,20 @@
 // Copyright (c) 2026 Lattice Cleaving 3 contributors.
 // SPDX-License-Identifier: MIT
 //
-// Sizing fields for graded meshing: a scalar volume of maximum cell sizes
-// (physical units), sampled by trilinear interpolation, usable as
-// CGAL::parameters::sizing_field(...).
+// Sizing fields for graded meshing:
+// - data_sizing_grid(domain, options): the cell size per voxel from the
+//   local feature size of a label-image or indicator-volume domain
+//   (doc/sizing_field.md);
+// - sizing_field_from_image(volume): a scalar volume of maximum cell sizes
+//   (physical units), sampled by trilinear interpolation, usable as the
+//   sizing_field criterion.
 
 #ifndef CGAL_LATTICE_CLEAVING_3_SIZING_FIELD_H
 #define CGAL_LATTICE_CLEAVING_3_SIZING_FIELD_H
 
 #include <CGAL/Lattice_cleaving_3/IO/Label_image.h>
+#include <CGAL/Lattice_cleaving_3/internal/feature_size.h>
+#include <CGAL/Lattice_cleaving_3/internal/sizing_grid.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,9 +22,46 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 namespace CGAL {
 namespace Lattice_cleaving_3 {
+
+/// Cell size per voxel; see internal/sizing_grid.h.
+using Sizing_grid = internal::Sizing_grid;
+/// feature_scale, min_cell_size (required), max_cell_size, grading_rate, sizing_field.
+using Sizing_grid_options = internal::Sizing_grid_options;
+
+namespace internal {
+template <class Domain, class = void>
+struct Has_voxel_material : std::false_type {};
+template <class Domain>
+struct Has_voxel_material<Domain, decltype(void(std::declval<const Domain&>().voxel_material(0, 0, 0)))>
+    : std::true_type {};
+}  // namespace internal
+
+/// Local feature size per voxel (physical units, x fastest) of a domain on
+/// a voxel grid: a label image (anything with dims(), spacing() and
+/// voxel_material(i, j, k)) or indicator volumes (value(m, i, j, k); the
+/// argmax label of each voxel is used). Linear in the voxels, independent
+/// of the number of labels; see doc/sizing_field.md.
+template <class Domain>
+std::vector<float> local_feature_size(const Domain& domain) {
+  if constexpr (internal::Has_voxel_material<Domain>::value)
+    return internal::local_feature_size(domain);
+  else
+    return internal::local_feature_size(internal::argmax_labels(domain));
+}
+
+/// The data-driven sizing field of a voxel-grid domain: per voxel
+/// clamp(min(lfs / feature_scale, sizing_field), min_cell_size,
+/// max_cell_size), limited by grading_rate (exactly Lipschitz).
+template <class Domain>
+Sizing_grid data_sizing_grid(const Domain& domain, const Sizing_grid_options& options) {
+  return Sizing_grid(local_feature_size(domain), domain.dims(), domain.spacing(), domain.origin(), options);
+}
 
 /// A sizing field from a scalar volume: the value at a point is the
 /// trilinear interpolation of the voxel values (voxel (i,j,k) at origin +

@@ -1,0 +1,95 @@
+// Copyright (c) 2026 Lattice Cleaving 3 contributors.
+// SPDX-License-Identifier: MIT
+//
+// Cost of the data-driven sizing field (issue 9): seconds and bytes of each
+// stage on label volumes, to show linear time independent of the label
+// count. Not a timed test.
+//
+//   sizing_field_benchmark [--repeat N] VOLUME...
+//
+// One line per volume and stage: name, voxels, labels, stage, median
+// seconds over N runs (default 3), ns per voxel, bytes held.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Labeled_image_cleaving_domain_3.h>
+#include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
+#include <CGAL/Lattice_cleaving_3/internal/feature_size.h>
+#include <CGAL/Lattice_cleaving_3/internal/label_pyramid.h>
+#include <CGAL/Lattice_cleaving_3/internal/sizing_grid.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Domain = CGAL::Labeled_image_cleaving_domain_3<K>;
+namespace internal = CGAL::Lattice_cleaving_3::internal;
+
+double median_seconds(int repeat, const std::function<void()>& f) {
+  std::vector<double> t;
+  for (int r = 0; r < repeat; ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    f();
+    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+std::string base_name(const std::string& path) {
+  std::string s = path.substr(path.find_last_of('/') + 1);
+  return s.substr(0, s.find('.'));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeat = 3;
+  std::vector<std::string> paths;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--repeat" && a + 1 < argc)
+      repeat = std::max(1, std::atoi(argv[++a]));
+    else
+      paths.push_back(arg);
+  }
+  if (paths.empty()) {
+    std::fprintf(stderr, "usage: sizing_field_benchmark [--repeat N] VOLUME...\n");
+    return 2;
+  }
+  std::printf("%-24s %11s %6s %-20s %9s %8s %12s\n", "volume", "voxels", "labels", "stage", "seconds",
+              "ns/voxel", "bytes");
+  for (const std::string& path : paths) {
+    const Domain domain(CGAL::Lattice_cleaving_3::read_label_image(path), 1);
+    const double n = double(domain.number_of_voxels());
+    auto report = [&](const char* stage, double seconds, double bytes) {
+      std::printf("%-24s %11.0f %6d %-20s %9.3f %8.1f %12.0f\n", base_name(path).c_str(), n,
+                  domain.number_of_materials(), stage, seconds, 1e9 * seconds / n, bytes);
+      std::fflush(stdout);
+    };
+    std::vector<float> lfs;
+    report("local_feature_size", median_seconds(repeat, [&] { lfs = internal::local_feature_size(domain); }),
+           14 * n /* peak: labels (2 B) and two face-offset arrays (6 + 6 B) */);
+    internal::Sizing_grid_options options;
+    options.min_cell_size = domain.sampling_step();
+    options.grading_rate = 0.5;
+    internal::Sizing_grid grid;
+    const double grid_seconds = median_seconds(repeat, [&] {
+      grid = internal::Sizing_grid(lfs, domain.dims(), domain.spacing(), domain.origin(), options);
+    });
+    report("Sizing_grid", grid_seconds, double(grid.memory_bytes()));
+    std::size_t bytes = 0;
+    const double pyramid_seconds = median_seconds(repeat, [&] {
+      const internal::Label_pyramid<Domain> pyramid(domain);
+      bytes = pyramid.memory_bytes();
+    });
+    report("Label_pyramid", pyramid_seconds, double(bytes));
+  }
+  return 0;
+}

@@ -1,0 +1,615 @@
+// Copyright (c) 2026 Lattice Cleaving 3 contributors.
+// SPDX-License-Identifier: MIT
+//
+// Local feature size of a label image, per voxel, in time linear in the
+// voxels and independent of the number of labels (doc/sizing_field.md).
+//
+// 1. Interface: the voxel faces between two voxels of different labels. One
+//    exact Euclidean feature transform (Felzenszwalb-Huttenlocher lower
+//    envelopes, separable, anisotropic spacing) per face orientation gives
+//    every voxel centre its nearest interface face centre. All labels at
+//    once: the interface of every region is in the one site set.
+// 2. Medial axis, three rules:
+//    - pairs: for the 13 pairs (v, u) of the 26-neighbourhood whose nearest
+//      faces A, B differ, the point m of segment vu equidistant from A and B
+//      sees the faces (as squares) under an angle; at least `medial_angle`
+//      (120 degrees), and no face around nearer to m, marks the voxel
+//      nearer to m. Opposite walls (slabs, one-voxel sheets, tubes)
+//      subtend 180 degrees; staircase corners of voxel surfaces 90.
+//    - depth maxima: a voxel at least as deep as its 26 neighbours of the
+//      same label (centres of round regions falling between voxels).
+//    - scale-axis pruning: a marked voxel whose ball, scaled by 1.5, lies in
+//      the scaled ball of a deeper voxel of its region is a voxel-scale bump
+//      on a thicker part, not a thin part; it is unmarked.
+// 3. A second exact EDT from the marked voxels: distance to the medial axis.
+// 4. lfs(v) = d_interface(v) + d_medial(v). At the interface it is the
+//    distance to the medial axis (Cleaver's definition); inside a region it
+//    is the local thickness (constant across a slab, the radius in a ball)
+//    instead of collapsing to 0 on the medial axis. By the triangle
+//    inequality it is never below the lfs of the nearest interface point.
+//
+// Memory: 14 bytes per voxel at the peak (labels 2, two face-offset arrays
+// 6 + 6), 13 after the transform; the result is 4 bytes per voxel.
+
+#ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_FEATURE_SIZE_H
+#define CGAL_LATTICE_CLEAVING_3_INTERNAL_FEATURE_SIZE_H
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Lattice_cleaving_3 {
+namespace internal {
+
+/// One material index per voxel (x fastest), with the accessors of the
+/// label-image domain that the sizing code reads: dims(), spacing(),
+/// origin(), voxel_material(i, j, k).
+class Voxel_labels {
+ public:
+  Voxel_labels(const std::array<std::size_t, 3>& dims, const std::array<double, 3>& spacing,
+               const std::array<double, 3>& origin)
+      : dims_(dims), spacing_(spacing), origin_(origin), labels_(dims[0] * dims[1] * dims[2], 0) {}
+  const std::array<std::size_t, 3>& dims() const { return dims_; }
+  const std::array<double, 3>& spacing() const { return spacing_; }
+  const std::array<double, 3>& origin() const { return origin_; }
+  int voxel_material(std::size_t i, std::size_t j, std::size_t k) const {
+    return labels_[i + dims_[0] * (j + dims_[1] * k)];
+  }
+  void set(std::size_t i, std::size_t j, std::size_t k, int m) {
+    labels_[i + dims_[0] * (j + dims_[1] * k)] = std::uint16_t(m);
+  }
+  const std::vector<std::uint16_t>& data() const { return labels_; }
+
+ private:
+  std::array<std::size_t, 3> dims_;
+  std::array<double, 3> spacing_, origin_;
+  std::vector<std::uint16_t> labels_;
+};
+
+/// Material of each voxel of an indicator-volume domain: the argmax of the
+/// values stored at the voxel, ties to the smallest index (what the
+/// domain's material_at() gives at the voxel centre).
+template <class Indicator_domain>
+Voxel_labels argmax_labels(const Indicator_domain& domain) {
+  const int n = domain.number_of_materials();
+  if (n > 65536) throw std::invalid_argument("feature size: more than 65536 indicator volumes");
+  const auto& d = domain.dims();
+  Voxel_labels labels(d, domain.spacing(), domain.origin());
+  for (std::size_t k = 0; k < d[2]; ++k)
+    for (std::size_t j = 0; j < d[1]; ++j)
+      for (std::size_t i = 0; i < d[0]; ++i) {
+        int best = 0;
+        float best_value = domain.value(0, i, j, k);
+        for (int m = 1; m < n; ++m) {
+          const float v = domain.value(m, i, j, k);
+          if (v > best_value) {
+            best = m;
+            best_value = v;
+          }
+        }
+        labels.set(i, j, k, best);
+      }
+  return labels;
+}
+
+/// Labels copied to 2 bytes per voxel (x fastest): the passes read them in
+/// every direction, and a flat array is what makes that cheap.
+template <class Labels>
+std::vector<std::uint16_t> compact_labels(const Labels& labels) {
+  const auto& d = labels.dims();
+  std::vector<std::uint16_t> out(d[0] * d[1] * d[2]);
+  std::size_t v = 0;
+  for (std::size_t k = 0; k < d[2]; ++k)
+    for (std::size_t j = 0; j < d[1]; ++j)
+      for (std::size_t i = 0; i < d[0]; ++i, ++v) {
+        const int m = labels.voxel_material(i, j, k);
+        if (m < 0 || m > 65535) throw std::invalid_argument("feature size: material index out of 0..65535");
+        out[v] = std::uint16_t(m);
+      }
+  return out;
+}
+
+/// Offset from a voxel centre to the centre of its nearest interface face,
+/// in half voxels per axis (a face centre has exactly one odd component).
+struct Face_offset {
+  static constexpr std::int16_t none = std::numeric_limits<std::int16_t>::min();
+  std::int16_t d[3] = {none, 0, 0};
+  bool empty() const { return d[0] == none; }
+};
+
+/// The voxel grid: dims, spacing, strides.
+class Voxel_grid {
+ public:
+  Voxel_grid(const std::array<std::size_t, 3>& dims, const std::array<double, 3>& spacing)
+      : dims_(dims), spacing_(spacing) {
+    n_ = dims[0] * dims[1] * dims[2];
+    if (n_ == 0) throw std::invalid_argument("feature size: empty volume");
+    for (int a = 0; a < 3; ++a) {
+      if (dims[std::size_t(a)] > 16000)
+        throw std::length_error("feature size: more than 16000 voxels along an axis (offsets are 16-bit)");
+      half2_[std::size_t(a)] = 0.25 * spacing[std::size_t(a)] * spacing[std::size_t(a)];
+    }
+    stride_ = {1, dims[0], dims[0] * dims[1]};
+  }
+  std::size_t size() const { return n_; }
+  const std::array<std::size_t, 3>& dims() const { return dims_; }
+  const std::array<double, 3>& spacing() const { return spacing_; }
+  const std::array<std::size_t, 3>& stride() const { return stride_; }
+  std::size_t index(std::size_t i, std::size_t j, std::size_t k) const {
+    return i + dims_[0] * (j + dims_[1] * k);
+  }
+
+  /// Squared physical length of an offset (+inf when empty).
+  double squared_length(const Face_offset& f) const {
+    if (f.empty()) return std::numeric_limits<double>::infinity();
+    return half2_[0] * f.d[0] * f.d[0] + half2_[1] * f.d[1] * f.d[1] + half2_[2] * f.d[2] * f.d[2];
+  }
+  /// Physical position (relative to the centre of voxel 0) of the point at
+  /// half-voxel coordinates h.
+  std::array<double, 3> position(const std::array<long, 3>& h) const {
+    return {0.5 * spacing_[0] * double(h[0]), 0.5 * spacing_[1] * double(h[1]),
+            0.5 * spacing_[2] * double(h[2])};
+  }
+
+ private:
+  std::array<std::size_t, 3> dims_, stride_;
+  std::array<double, 3> spacing_, half2_;
+  std::size_t n_ = 0;
+};
+
+/// Scratch space of the 1D lower envelopes (one row).
+struct Envelope_scratch {
+  std::vector<double> position, height, z;
+  std::vector<int> v, arg;
+  void resize(std::size_t n) {
+    position.resize(n);
+    height.resize(n);
+    z.resize(n + 1);
+    v.resize(n);
+    arg.resize(n);
+  }
+};
+
+/// Felzenszwalb-Huttenlocher: the lower envelope of the m >= 1 parabolas
+/// s2 (x - position[q])^2 + height[q] (positions strictly increasing),
+/// evaluated at x = 0 .. n-1: arg[x] = index of the lowest one. O(m + n).
+inline void lower_envelope(Envelope_scratch& e, int m, int n, double s2) {
+  const double* p = e.position.data();
+  const double* f = e.height.data();
+  int* v = e.v.data();
+  double* z = e.z.data();
+  const double inf = std::numeric_limits<double>::infinity();
+  auto meet = [&](int q, int r) {  // abscissa from which parabola q is below r (p[q] > p[r])
+    return ((f[q] + s2 * p[q] * p[q]) - (f[r] + s2 * p[r] * p[r])) / (2 * s2 * (p[q] - p[r]));
+  };
+  int k = 0;
+  v[0] = 0;
+  z[0] = -inf;
+  z[1] = inf;
+  for (int q = 1; q < m; ++q) {
+    double s = meet(q, v[k]);
+    while (s <= z[k]) s = meet(q, v[--k]);
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = inf;
+  }
+  k = 0;
+  for (int x = 0; x < n; ++x) {
+    while (z[k + 1] < double(x)) ++k;
+    e.arg[std::size_t(x)] = v[k];
+  }
+}
+
+/// Runs f(row, n) on every row of `data` along axis a, each row copied to a
+/// contiguous buffer and written back. Rows along y and z are gathered 16
+/// at a time (consecutive x), so that memory is read in cache lines.
+template <class T, class F>
+void for_each_row(const Voxel_grid& g, int a, std::vector<T>& data, F f) {
+  const std::size_t n = g.dims()[std::size_t(a)], st = g.stride()[std::size_t(a)];
+  const std::size_t block = a == 0 ? 1 : 16;
+  std::vector<T> buffer(n * block);
+  const std::size_t b_axis = a == 0 ? 1 : 0, c_axis = a == 2 ? 1 : 2;
+  const std::size_t nb = g.dims()[b_axis], nc = g.dims()[c_axis];
+  for (std::size_t c = 0; c < nc; ++c)
+    for (std::size_t b0 = 0; b0 < nb; b0 += block) {
+      const std::size_t count = std::min(block, nb - b0);
+      const std::size_t base = b0 * g.stride()[b_axis] + c * g.stride()[c_axis];
+      for (std::size_t t = 0; t < n; ++t)
+        for (std::size_t b = 0; b < count; ++b)
+          buffer[b * n + t] = data[base + b * g.stride()[b_axis] + t * st];
+      for (std::size_t b = 0; b < count; ++b) f(buffer.data() + b * n, n);
+      for (std::size_t t = 0; t < n; ++t)
+        for (std::size_t b = 0; b < count; ++b)
+          data[base + b * g.stride()[b_axis] + t * st] = buffer[b * n + t];
+    }
+}
+
+/// First pass of the feature transform of the faces normal to axis o:
+/// along o, the sites are the faces between differing neighbours.
+inline std::vector<Face_offset> face_pass(const Voxel_grid& g, const std::vector<std::uint16_t>& labels,
+                                          int o, Envelope_scratch& e) {
+  // The labels ride along in the offsets' storage: d[1] holds the label
+  // until the row is processed.
+  std::vector<Face_offset> out(g.size());
+  for (std::size_t v = 0; v < g.size(); ++v) out[v].d[1] = std::int16_t(labels[v] - 32768);
+  const double s = g.spacing()[std::size_t(o)];
+  for_each_row(g, o, out, [&](Face_offset* row, std::size_t n) {
+    int m = 0;
+    for (std::size_t t = 0; t + 1 < n; ++t)
+      if (row[t].d[1] != row[t + 1].d[1]) {
+        e.position[std::size_t(m)] = double(t) + 0.5;
+        e.height[std::size_t(m)] = 0;
+        ++m;
+      }
+    if (m > 0) lower_envelope(e, m, int(n), s * s);
+    for (std::size_t t = 0; t < n; ++t) {
+      Face_offset f;
+      if (m > 0) {
+        f.d[0] = f.d[1] = f.d[2] = 0;
+        f.d[o] = std::int16_t(2 * (e.position[std::size_t(e.arg[t])] - double(t)));
+      }
+      row[t] = f;
+    }
+  });
+  return out;
+}
+
+/// A later pass of the feature transform along axis a: each voxel takes,
+/// among the faces held by the voxels of its row, the nearest.
+inline void feature_pass(const Voxel_grid& g, std::vector<Face_offset>& ft, int a, Envelope_scratch& e) {
+  const double s = g.spacing()[std::size_t(a)];
+  std::vector<Face_offset> cand(std::max(g.dims()[0], std::max(g.dims()[1], g.dims()[2])));
+  for_each_row(g, a, ft, [&](Face_offset* row, std::size_t n) {
+    int m = 0;
+    for (std::size_t t = 0; t < n; ++t) {
+      if (row[t].empty()) continue;
+      e.position[std::size_t(m)] = double(t);
+      e.height[std::size_t(m)] = g.squared_length(row[t]);  // row[t].d[a] == 0 here
+      cand[std::size_t(m)] = row[t];
+      ++m;
+    }
+    if (m == 0) return;
+    lower_envelope(e, m, int(n), s * s);
+    for (std::size_t t = 0; t < n; ++t) {
+      const int q = e.arg[t];
+      Face_offset f = cand[std::size_t(q)];
+      f.d[a] = std::int16_t(2 * (long(e.position[std::size_t(q)]) - long(t)));
+      row[t] = f;
+    }
+  });
+}
+
+/// Exact Euclidean feature transform of the interface: for every voxel the
+/// offset to the nearest interface face centre (empty if the image has one
+/// label). Nine separable passes, three per face orientation.
+inline std::vector<Face_offset> interface_feature_transform(const Voxel_grid& g,
+                                                            const std::vector<std::uint16_t>& labels) {
+  Envelope_scratch e;
+  e.resize(std::max(g.dims()[0], std::max(g.dims()[1], g.dims()[2])));
+  std::vector<Face_offset> best;
+  for (int o = 0; o < 3; ++o) {
+    std::vector<Face_offset> ft = face_pass(g, labels, o, e);
+    feature_pass(g, ft, (o + 1) % 3, e);
+    feature_pass(g, ft, (o + 2) % 3, e);
+    if (o == 0) {
+      best = std::move(ft);
+      continue;
+    }
+    for (std::size_t v = 0; v < g.size(); ++v)
+      if (g.squared_length(ft[v]) < g.squared_length(best[v])) best[v] = ft[v];
+  }
+  return best;
+}
+
+template <class Labels>
+std::vector<Face_offset> interface_feature_transform(const Labels& labels) {
+  return interface_feature_transform(Voxel_grid(labels.dims(), labels.spacing()), compact_labels(labels));
+}
+
+/// Exact squared Euclidean distance transform in place: `values` holds 0
+/// at the sites and +inf elsewhere (any finite heights work: the result is
+/// min_u |v - u|^2 + values[u]). Three separable passes.
+inline void squared_distance_transform(const Voxel_grid& g, std::vector<float>& values) {
+  Envelope_scratch e;
+  e.resize(std::max(g.dims()[0], std::max(g.dims()[1], g.dims()[2])));
+  for (int a = 0; a < 3; ++a) {
+    const double s = g.spacing()[std::size_t(a)];
+    for_each_row(g, a, values, [&](float* row, std::size_t n) {
+      int m = 0;
+      for (std::size_t t = 0; t < n; ++t) {
+        if (!(row[t] < std::numeric_limits<float>::infinity())) continue;
+        e.position[std::size_t(m)] = double(t);
+        e.height[std::size_t(m)] = double(row[t]);
+        ++m;
+      }
+      if (m == 0) return;
+      lower_envelope(e, m, int(n), s * s);
+      for (std::size_t t = 0; t < n; ++t) {
+        const int q = e.arg[t];
+        const double dx = (double(t) - e.position[std::size_t(q)]) * s;
+        row[t] = float(dx * dx + e.height[std::size_t(q)]);
+      }
+    });
+  }
+}
+
+struct Feature_size_options {
+  /// Two nearest interface faces seen under at least this angle (degrees)
+  /// from the point between them make a medial-axis point.
+  double medial_angle = 120.0;
+  /// Scale-axis pruning: a medial voxel m of depth r(m) (distance to the
+  /// interface) is unmarked when a voxel w of its region has
+  /// scale * r(w) - d(w, m) > scale * r(m) + tolerance. 0 disables it.
+  double scale = 1.5;
+  /// Of the pruning, in units of the smallest spacing.
+  double tolerance = 0.25;
+};
+
+/// What the medial-axis rules read: labels, grid, feature transform.
+struct Medial_input {
+  const Voxel_grid& g;
+  const std::vector<std::uint16_t>& labels;
+  const std::vector<Face_offset>& ft;
+
+  std::array<long, 3> site(std::size_t i, std::size_t j, std::size_t k) const {
+    const Face_offset& f = ft[g.index(i, j, k)];
+    return {2 * long(i) + f.d[0], 2 * long(j) + f.d[1], 2 * long(k) + f.d[2]};
+  }
+  /// The point of the face (a square of the voxel grid) centred at half-voxel
+  /// coordinates h nearest to m (physical).
+  std::array<double, 3> nearest_face_point(const std::array<long, 3>& h,
+                                           const std::array<double, 3>& m) const {
+    std::array<double, 3> p = g.position(h);
+    for (std::size_t a = 0; a < 3; ++a)
+      if (h[a] % 2 == 0) {  // an axis along the face
+        const double r = 0.5 * g.spacing()[a];
+        p[a] = std::min(std::max(m[a], p[a] - r), p[a] + r);
+      }
+    return p;
+  }
+  double squared_distance_to_face(const std::array<long, 3>& h, const std::array<double, 3>& m) const {
+    const auto p = nearest_face_point(h, m);
+    return (p[0] - m[0]) * (p[0] - m[0]) + (p[1] - m[1]) * (p[1] - m[1]) + (p[2] - m[2]) * (p[2] - m[2]);
+  }
+
+  /// True if no face nearer to m than sqrt(r2) (up to rounding) is known
+  /// around the voxels of the box [lo, hi]: their interface faces and the
+  /// nearest faces of them and of their 6-neighbours. (The transform keeps
+  /// one of tied faces only, hence the faces themselves too.)
+  bool nearest_at(const std::array<std::size_t, 3>& lo, const std::array<std::size_t, 3>& hi,
+                  const std::array<double, 3>& m, double r2) const {
+    const auto& d = g.dims();
+    const double limit = r2 * (1 - 1e-9);
+    for (std::size_t k = lo[2]; k <= hi[2]; ++k)
+      for (std::size_t j = lo[1]; j <= hi[1]; ++j)
+        for (std::size_t i = lo[0]; i <= hi[0]; ++i) {
+          const std::array<std::size_t, 3> c = {i, j, k};
+          const std::size_t w = g.index(i, j, k);
+          if (!ft[w].empty() && squared_distance_to_face(site(i, j, k), m) < limit) return false;
+          for (int n = 0; n < 6; ++n) {
+            const std::size_t a = std::size_t(n / 2);
+            const bool down = n % 2 == 0;
+            if (down ? c[a] == 0 : c[a] + 1 >= d[a]) continue;
+            std::array<std::size_t, 3> cn = c;
+            cn[a] = down ? c[a] - 1 : c[a] + 1;
+            const std::size_t x = g.index(cn[0], cn[1], cn[2]);
+            if (!ft[x].empty() && squared_distance_to_face(site(cn[0], cn[1], cn[2]), m) < limit)
+              return false;
+            if (labels[x] != labels[w]) {
+              std::array<long, 3> h = {2 * long(i), 2 * long(j), 2 * long(k)};
+              h[a] += down ? -1 : 1;
+              if (squared_distance_to_face(h, m) < limit) return false;
+            }
+          }
+        }
+    return true;
+  }
+
+  /// The pair rule for v = (i, j, k) and u = v + e; marks v or u (or both).
+  void test_pair(std::size_t i, std::size_t j, std::size_t k, const std::array<int, 3>& e, double cos_limit,
+                 std::vector<std::uint8_t>& medial) const {
+    const std::array<std::size_t, 3> cv = {i, j, k};
+    const std::array<std::size_t, 3> cu = {std::size_t(long(i) + e[0]), std::size_t(long(j) + e[1]),
+                                           std::size_t(long(k) + e[2])};
+    const std::size_t v = g.index(i, j, k), u = g.index(cu[0], cu[1], cu[2]);
+    if (ft[u].empty()) return;
+    const std::array<long, 3> hA = site(i, j, k), hB = site(cu[0], cu[1], cu[2]);
+    if (hA == hB) return;
+    const auto& sp = g.spacing();
+    const auto A = g.position(hA), B = g.position(hB);
+    const std::array<double, 3> pv = {double(i) * sp[0], double(j) * sp[1], double(k) * sp[2]};
+    // Between the face centres: g(t) = |v + t D - A|^2 - |v + t D - B|^2 is
+    // linear with g(0) <= 0 <= g(1).
+    const double g0 =
+        g.squared_length(ft[v]) -
+        ((B[0] - pv[0]) * (B[0] - pv[0]) + (B[1] - pv[1]) * (B[1] - pv[1]) + (B[2] - pv[2]) * (B[2] - pv[2]));
+    double slope = 0;
+    for (std::size_t a = 0; a < 3; ++a) slope += 2 * e[a] * sp[a] * (B[a] - A[a]);
+    const double s = slope > 0 ? std::min(1.0, std::max(0.0, -g0 / slope)) : 0.5;
+    std::array<double, 3> m;
+    for (std::size_t a = 0; a < 3; ++a) m[a] = pv[a] + s * e[a] * sp[a];
+    // The faces as squares: a point of the interface between two face
+    // centres is not medial.
+    const auto PA = nearest_face_point(hA, m), PB = nearest_face_point(hB, m);
+    std::array<double, 3> mA, mB;
+    for (std::size_t a = 0; a < 3; ++a) {
+      mA[a] = PA[a] - m[a];
+      mB[a] = PB[a] - m[a];
+    }
+    const double la2 = mA[0] * mA[0] + mA[1] * mA[1] + mA[2] * mA[2];
+    const double lb2 = mB[0] * mB[0] + mB[1] * mB[1] + mB[2] * mB[2];
+    if (!(la2 > 0) || !(lb2 > 0)) return;
+    const double dot = mA[0] * mB[0] + mA[1] * mB[1] + mA[2] * mB[2];
+    if (dot > cos_limit * std::sqrt(la2 * lb2)) return;
+    // A and B must be the nearest faces of m among those around: at convex
+    // voxel corners a third face is nearer, and m is not medial.
+    std::array<std::size_t, 3> lo, hi;
+    for (std::size_t a = 0; a < 3; ++a) {
+      lo[a] = std::min(cv[a], cu[a]);
+      hi[a] = std::max(cv[a], cu[a]);
+    }
+    if (!nearest_at(lo, hi, m, std::min(la2, lb2))) return;
+    if (s <= 0.5) medial[v] = 1;
+    if (s >= 0.5) medial[u] = 1;
+  }
+};
+
+/// The pair rule over the 13 pairs of the 26-neighbourhood.
+inline void mark_medial_pairs(const Medial_input& in, const Feature_size_options& options,
+                              std::vector<std::uint8_t>& medial) {
+  const double cos_limit = std::cos(options.medial_angle * 3.14159265358979323846 / 180.0);
+  const auto& d = in.g.dims();
+  std::vector<std::array<int, 3>> steps;
+  for (int dz = 0; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (dz > 0 || dy > 0 || (dy == 0 && dx > 0)) steps.push_back({dx, dy, dz});
+  for (std::size_t k = 0; k < d[2]; ++k)
+    for (std::size_t j = 0; j < d[1]; ++j)
+      for (std::size_t i = 0; i < d[0]; ++i) {
+        if (in.ft[in.g.index(i, j, k)].empty()) continue;
+        for (const auto& e : steps) {
+          if ((e[0] < 0 && i == 0) || (e[0] > 0 && i + 1 >= d[0]) || (e[1] < 0 && j == 0) ||
+              (e[1] > 0 && j + 1 >= d[1]) || (e[2] > 0 && k + 1 >= d[2]))
+            continue;
+          in.test_pair(i, j, k, e, cos_limit, medial);
+        }
+      }
+}
+
+/// The depth-maximum rule: a voxel at least as deep as its 26 neighbours of
+/// the same label. Voxels on the image border are skipped: the border is
+/// no wall.
+inline void mark_depth_maxima(const Medial_input& in, std::vector<std::uint8_t>& medial) {
+  const auto& d = in.g.dims();
+  if (d[0] < 3 || d[1] < 3 || d[2] < 3) return;
+  std::array<std::ptrdiff_t, 26> offsets;
+  int n = 0;
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (dx || dy || dz)
+          offsets[std::size_t(n++)] = dx + std::ptrdiff_t(d[0]) * (dy + std::ptrdiff_t(d[1]) * dz);
+  for (std::size_t k = 1; k + 1 < d[2]; ++k)
+    for (std::size_t j = 1; j + 1 < d[1]; ++j)
+      for (std::size_t i = 1; i + 1 < d[0]; ++i) {
+        const std::size_t v = in.g.index(i, j, k);
+        if (medial[v] || in.ft[v].empty()) continue;
+        const double depth = in.g.squared_length(in.ft[v]);
+        bool maximum = true;
+        for (std::ptrdiff_t o : offsets) {
+          const std::size_t w = std::size_t(std::ptrdiff_t(v) + o);
+          if (in.labels[w] == in.labels[v] && in.g.squared_length(in.ft[w]) > depth) {
+            maximum = false;
+            break;
+          }
+        }
+        if (maximum) medial[v] = 1;
+      }
+}
+
+/// Scale-axis pruning (see Feature_size_options): F(v) = max over w of the
+/// region of scale * r(w) - d(w, v), d the 26-neighbour chamfer path length
+/// inside the region, by one forward and one backward raster sweep (a path
+/// turning back more than once is missed: F is then low and the voxel kept,
+/// the safe side). `scratch` is reused memory.
+inline void prune_medial_voxels(const Medial_input& in, const Feature_size_options& options,
+                                std::vector<std::uint8_t>& medial, std::vector<float>& scratch) {
+  if (!(options.scale > 0)) return;
+  const Voxel_grid& g = in.g;
+  const auto& d = g.dims();
+  const auto& sp = g.spacing();
+  const double tolerance = options.tolerance * std::min(sp[0], std::min(sp[1], sp[2]));
+  scratch.resize(g.size());
+  for (std::size_t v = 0; v < g.size(); ++v) {
+    const double r2 = g.squared_length(in.ft[v]);
+    scratch[v] = std::isinf(r2) ? 0.0f : float(options.scale * std::sqrt(r2));
+  }
+  struct Step {
+    int dx, dy, dz;
+    std::ptrdiff_t offset;
+    float length;
+  };
+  std::vector<Step> steps;  // the 13 neighbours earlier in raster order
+  for (int dz = -1; dz <= 0; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dz == 0 && (dy > 0 || (dy == 0 && dx >= 0))) continue;
+        steps.push_back(
+            {dx, dy, dz, std::ptrdiff_t(dx) + std::ptrdiff_t(d[0]) * (dy + std::ptrdiff_t(d[1]) * dz),
+             float(std::sqrt(dx * dx * sp[0] * sp[0] + dy * dy * sp[1] * sp[1] + dz * dz * sp[2] * sp[2]))});
+      }
+  const std::ptrdiff_t nx = std::ptrdiff_t(d[0]), ny = std::ptrdiff_t(d[1]), nz = std::ptrdiff_t(d[2]);
+  for (int pass = 0; pass < 2; ++pass) {
+    const int sg = pass == 0 ? 1 : -1;
+    for (std::ptrdiff_t kk = 0; kk < nz; ++kk)
+      for (std::ptrdiff_t jj = 0; jj < ny; ++jj)
+        for (std::ptrdiff_t ii = 0; ii < nx; ++ii) {
+          const std::ptrdiff_t i = pass == 0 ? ii : nx - 1 - ii, j = pass == 0 ? jj : ny - 1 - jj,
+                               k = pass == 0 ? kk : nz - 1 - kk;
+          const std::ptrdiff_t v = i + nx * (j + ny * k);
+          const bool interior = i > 0 && j > 0 && k > 0 && i + 1 < nx && j + 1 < ny && k + 1 < nz;
+          const std::uint16_t label = in.labels[std::size_t(v)];
+          float best = scratch[std::size_t(v)];
+          for (const Step& s : steps) {
+            if (!interior) {
+              const std::ptrdiff_t x = i + sg * s.dx, y = j + sg * s.dy, z = k + sg * s.dz;
+              if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) continue;
+            }
+            const std::size_t w = std::size_t(v + sg * s.offset);
+            if (in.labels[w] == label) best = std::max(best, scratch[w] - s.length);
+          }
+          scratch[std::size_t(v)] = best;
+        }
+  }
+  for (std::size_t v = 0; v < g.size(); ++v)
+    if (medial[v] && double(scratch[v]) > options.scale * std::sqrt(g.squared_length(in.ft[v])) + tolerance)
+      medial[v] = 0;
+}
+
+/// The medial voxels (1 byte each, 1 = medial) from the three rules.
+inline std::vector<std::uint8_t> medial_voxels(const Medial_input& in, const Feature_size_options& options,
+                                               std::vector<float>& scratch) {
+  std::vector<std::uint8_t> medial(in.g.size(), 0);
+  mark_medial_pairs(in, options, medial);
+  mark_depth_maxima(in, medial);
+  prune_medial_voxels(in, options, medial, scratch);
+  return medial;
+}
+
+/// Local feature size per voxel (physical units, x fastest): the distance
+/// to the interface plus the distance to the medial axis. +inf where the
+/// image has no interface or no medial axis (e.g. one flat interface).
+/// `Labels` has dims(), spacing() and voxel_material(i, j, k), e.g.
+/// Labeled_image_cleaving_domain_3 or Voxel_labels.
+template <class Labels>
+std::vector<float> local_feature_size(const Labels& labels, const Feature_size_options& options = {}) {
+  const Voxel_grid g(labels.dims(), labels.spacing());
+  std::vector<float> lfs;
+  std::vector<Face_offset> ft;
+  {
+    const std::vector<std::uint16_t> compact = compact_labels(labels);
+    ft = interface_feature_transform(g, compact);
+    const std::vector<std::uint8_t> medial = medial_voxels({g, compact, ft}, options, lfs);
+    lfs.assign(g.size(), std::numeric_limits<float>::infinity());
+    for (std::size_t v = 0; v < g.size(); ++v)
+      if (medial[v]) lfs[v] = 0.0f;
+  }
+  squared_distance_transform(g, lfs);
+  for (std::size_t v = 0; v < g.size(); ++v)
+    lfs[v] = float(std::sqrt(double(lfs[v])) + std::sqrt(g.squared_length(ft[v])));
+  return lfs;
+}
+
+}  // namespace internal
+}  // namespace Lattice_cleaving_3
+}  // namespace CGAL
+
+#endif  // CGAL_LATTICE_CLEAVING_3_INTERNAL_FEATURE_SIZE_H
