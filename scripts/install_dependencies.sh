@@ -19,6 +19,7 @@ packages=(
   libtet1.5-dev
   googletest libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib python3-meshio
+  pybind11-dev python3-pybind11 python3-pytest python3-scipy python3-dolfinx
   clang-format
 )
 packages+=("${extra[@]}")

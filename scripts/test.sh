@@ -9,6 +9,6 @@ jobs="${LC3_JOBS:-2}"
 
 # gmsh: the test suite opens our .msh and .mesh files with the real Gmsh.
 scripts/install_dependencies.sh --with-gmsh
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DLC3_BUILD_TESTS=ON
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DLC3_BUILD_TESTS=ON -DLC3_BUILD_PYTHON=ON
 cmake --build "$build_dir" -j "$jobs"
 ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
