@@ -31,14 +31,17 @@ foreach(f ${lc3_python_sources})
 endforeach()
 add_custom_target(lattice_cleaving ALL DEPENDS ${lc3_python_outputs} lattice_cleaving_core)
 
-# Installed into <prefix>/lib/python3.X/dist-packages: with Debian's python3
-# the default prefix /usr/local is on sys.path as is; for another prefix add
-# that directory to PYTHONPATH (doc/python.md).
+# Installed into <prefix>/lib/python3.X/site-packages/lattice_cleaving
+# (component "python"). With --prefix ~/.local that is the user site
+# directory, on sys.path of Debian's python3 (and of any CPython 3.X) as is;
+# for Debian's /usr/local (on its sys.path as dist-packages) configure with
+# -DLC3_PYTHON_INSTALL_DIR=lib/python3.11/dist-packages (doc/python.md).
 set(LC3_PYTHON_INSTALL_DIR
-  "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+  "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages"
   CACHE STRING "Where cmake --install puts the lattice_cleaving package (relative to the prefix)")
-install(TARGETS lattice_cleaving_core LIBRARY DESTINATION ${LC3_PYTHON_INSTALL_DIR}/lattice_cleaving)
-install(FILES ${lc3_python_sources} DESTINATION ${LC3_PYTHON_INSTALL_DIR}/lattice_cleaving)
+install(TARGETS lattice_cleaving_core LIBRARY DESTINATION ${LC3_PYTHON_INSTALL_DIR}/lattice_cleaving
+  COMPONENT python)
+install(FILES ${lc3_python_sources} DESTINATION ${LC3_PYTHON_INSTALL_DIR}/lattice_cleaving COMPONENT python)
 
 if(LC3_BUILD_TESTS)
   add_test(NAME python_lattice_cleaving

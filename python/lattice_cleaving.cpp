@@ -160,7 +160,7 @@ std::string keyword_list() {
 /// Builds the criteria from **kwargs. Unknown keywords are a TypeError (as
 /// for any Python function); bad values a ValueError with the library's
 /// message.
-CGAL::Cleaving_criteria_3<K> make_criteria(const py::kwargs& kw, py::object progress) {
+LC::Cleaving_parameters criteria_parameters(const py::kwargs& kw) {
   LC::Cleaving_parameters p;
   for (auto item : kw) {
     const std::string key = py::str(item.first);
@@ -216,7 +216,13 @@ CGAL::Cleaving_criteria_3<K> make_criteria(const py::kwargs& kw, py::object prog
       raise(PyExc_TypeError, "unknown keyword argument '" + key + "' (criteria: " + keyword_list() + ")");
     }
   }
-  p = p.progress(make_progress(std::move(progress)));
+  return p;
+}
+
+/// The criteria of **kwargs with the progress hook (Ctrl-C polling and the
+/// user's callback).
+CGAL::Cleaving_criteria_3<K> make_criteria(const py::kwargs& kw, py::object progress) {
+  const LC::Cleaving_parameters p = criteria_parameters(kw).progress(make_progress(std::move(progress)));
   return translating(PyExc_RuntimeError, [&] { return CGAL::Cleaving_criteria_3<K>(p); });
 }
 
@@ -1056,6 +1062,27 @@ LC::Mesh_check_report check(const Mesh& mesh, bool open_boundary) {
 
 }  // namespace
 
+/// The benchmark baseline (python/benchmark_overhead.py): mesh_file's work
+/// done in C++ alone (read, domain, make_cleaved_mesh_3; no progress hook,
+/// no Python object), timed with steady_clock. Returns (seconds, tetrahedra).
+py::tuple mesh_file_cpp_seconds(py::object path_object, const py::kwargs& kw) {
+  const CGAL::Cleaving_criteria_3<K> criteria(criteria_parameters(kw));
+  const std::string path = fspath(path_object);
+  double seconds = 0;
+  std::size_t tets = 0;
+  translating(PyExc_RuntimeError, [&] {
+    py::gil_scoped_release nogil;
+    const auto t0 = std::chrono::steady_clock::now();
+    {
+      const LC::Label_image image = LC::read_label_image(path);
+      const Image_domain domain(image);
+      tets = CGAL::make_cleaved_mesh_3(domain, criteria).tetrahedra.size();
+    }
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  });
+  return py::make_tuple(seconds, tets);
+}
+
 PYBIND11_MODULE(_core, m) {
   m.doc() =
       "Lattice Cleaving 3: multi-material tetrahedral meshes from label images, indicator volumes and "
@@ -1161,6 +1188,7 @@ PYBIND11_MODULE(_core, m) {
       });
 
   m.def("read_image", &read_image, py::arg("path"));
+  m.def("_mesh_file_cpp_seconds", &mesh_file_cpp_seconds, py::arg("path"));
   m.def("mesh_labels", &mesh_labels, py::arg("labels"), py::arg("spacing") = py::make_tuple(1.0, 1.0, 1.0),
         py::arg("origin") = py::make_tuple(0.0, 0.0, 0.0), py::kw_only(), py::arg("progress") = py::none());
   m.def("mesh_file", &mesh_file, py::arg("path"), py::kw_only(), py::arg("progress") = py::none());

@@ -25,8 +25,8 @@ Ctrl-C raises KeyboardInterrupt. Reference: doc/python.md.
 import json as _json
 import warnings as _warnings
 
-import numpy as _np
-
+# numpy is imported where arrays are made, so that mesh_file(...).check()
+# and .write() work in an interpreter without numpy.
 from . import _core
 from ._core import Mesh, __version__, criteria_keywords, read_image
 
@@ -45,6 +45,8 @@ __all__ = [
 def _integer_labels(labels):
     """Float arrays are accepted only when they hold integers (with a
     warning); anything else goes to the C++ checks unchanged."""
+    import numpy as _np
+
     a = _np.asanyarray(labels)
     if a.dtype.kind != "f":
         return a
@@ -113,6 +115,7 @@ def _to_meshio(self):
     """A ``meshio.Mesh`` with one "tetra" block and cell data ``material``
     (int32); the points and cells are copies (meshio keeps its own arrays)."""
     import meshio
+    import numpy as _np
 
     return meshio.Mesh(
         _np.array(self.points),
