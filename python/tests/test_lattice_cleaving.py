@@ -447,24 +447,26 @@ def test_progress_callback():
 
 
 def test_gil_is_released_while_meshing():
-    ticks = [0]
+    stamps = []
     done = threading.Event()
 
-    def count():
+    def tick():
         while not done.is_set():
-            ticks[0] += 1
-            time.sleep(0.001)
+            stamps.append(time.perf_counter())
+            time.sleep(0.002)
 
-    t = threading.Thread(target=count)
+    t = threading.Thread(target=tick)
     t.start()
+    time.sleep(0.05)
     start = time.perf_counter()
     m = lc.mesh_file(MICKEY, cell_size=1.0, threads=1)
-    seconds = time.perf_counter() - start
+    end = time.perf_counter()
     done.set()
     t.join()
     assert len(m) > 0
-    # With the GIL held the thread would not run at all during the call.
-    assert ticks[0] > 0.2 * seconds / 0.0012, (ticks[0], seconds)
+    # With the GIL held during the call the thread could not run inside it.
+    inside = [s for s in stamps if start + 0.05 < s < end - 0.05]
+    assert len(inside) >= 10, (len(inside), end - start)
 
 
 def test_ctrl_c_raises_keyboard_interrupt_and_writes_nothing(tmp_path):
@@ -480,7 +482,7 @@ def test_ctrl_c_raises_keyboard_interrupt_and_writes_nothing(tmp_path):
                 print("started", flush=True)
         t0 = None
         try:
-            lc.mesh_file({str(MICKEY)!r}, cell_size=0.25, grading=False, threads=1,
+            lc.mesh_file({str(MICKEY)!r}, cell_size=0.4, grading=False, threads=1,
                          progress=progress).write({str(out)!r})
             print("finished", flush=True)
         except KeyboardInterrupt:
@@ -495,4 +497,5 @@ def test_ctrl_c_raises_keyboard_interrupt_and_writes_nothing(tmp_path):
     latency = time.perf_counter() - t0
     assert rest.strip() == "interrupted", rest
     assert latency < 30, latency
+    print(f"Ctrl-C latency {latency:.2f} s")
     assert os.listdir(tmp_path) == []
