@@ -59,10 +59,17 @@ if(LC3_SYSTEM_PYTHON)
       corrupt_metaimage_zlib dims_disagree_vtk dims_disagree_mhd too_large_for_memory too_many_voxels
       float_labels unsupported_type nan_indicator inf_indicator mismatched_indicator_dims single_indicator
       single_label empty_volume cell_size_zero cell_size_negative cell_size_too_small
-      unknown_output_extension output_directory_missing plot_without_python plot_without_matplotlib)
+      unknown_output_extension output_directory_missing output_unwritable plot_without_python
+      plot_without_matplotlib)
     add_test(NAME cleave3_error_${case}
       COMMAND ${LC3_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_errors.py
               $<TARGET_FILE:cleave3> ${CMAKE_CURRENT_BINARY_DIR}/cli_errors ${case})
     set_tests_properties(cleave3_error_${case} PROPERTIES TIMEOUT 60)
   endforeach()
+
+  # SIGINT, SIGTERM, SIGHUP mid-write and a failing write() leave no file.
+  add_test(NAME cleave3_signals
+    COMMAND ${LC3_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_signals.py
+            $<TARGET_FILE:cleave3> ${CMAKE_SOURCE_DIR}/test/data/cleaver_mickey.nrrd ${CMAKE_CURRENT_BINARY_DIR}/signals)
+  set_tests_properties(cleave3_signals PROPERTIES TIMEOUT 240)
 endif()

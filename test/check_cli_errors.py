@@ -154,6 +154,10 @@ def case_setup(name, d):
         return [good, "-o", p("out.stl")], r"unknown output format '.*out.stl'", p("out.stl"), env
     if name == "output_directory_missing":
         return [good, "-o", p("nodir/out.mesh")], r"directory '.*nodir' does not exist", p("nodir/out.mesh"), env
+    if name == "output_unwritable":
+        # access() says yes to root here; only creating a file tells.
+        return [good, "-o", "/proc/lc3-out.mesh"], r"cannot write output '/proc/lc3-out.mesh': ", \
+            "/proc/lc3-out.mesh", env
     if name == "plot_without_python":
         env = dict(os.environ, CLEAVE3_PYTHON=p("no-such-python3"))
         return [good, "--plot", p("out.png")], r"--plot .*cannot run the Python interpreter", p("out.png"), env
@@ -173,7 +177,10 @@ CASES = ["missing_file", "directory", "unknown_extension", "truncated_nrrd", "co
          "too_many_voxels", "float_labels", "unsupported_type", "nan_indicator", "inf_indicator",
          "mismatched_indicator_dims", "single_indicator", "single_label", "empty_volume", "cell_size_zero",
          "cell_size_negative", "cell_size_too_small", "unknown_output_extension", "output_directory_missing",
-         "plot_without_python", "plot_without_matplotlib"]
+         "output_unwritable", "plot_without_python", "plot_without_matplotlib"]
+# Errors found before the input is even read: not a single progress line.
+BEFORE_READING = {"unknown_output_extension", "output_directory_missing", "output_unwritable",
+                  "plot_without_python", "plot_without_matplotlib"}
 
 
 def check(name):
@@ -207,6 +214,8 @@ def check(name):
             problems.append(f"[{tag}] stderr has {len(lines)} lines with --quiet, expected 1:\n" + r.stderr)
         if lines and errors and lines[-1] != errors[-1]:
             problems.append(f"[{tag}] the error is not the last line of stderr")
+        if name in BEFORE_READING and len(lines) != 1:
+            problems.append(f"[{tag}] work done before the error (it must come before reading):\n" + r.stderr)
         if r.stdout:
             problems.append(f"[{tag}] unexpected output on stdout:\n{r.stdout}")
         left = sorted(set(os.listdir(d)) - before)

@@ -15,7 +15,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -28,6 +30,12 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -712,6 +720,101 @@ TEST_F(Atomic_file, RenameOntoDirectoryFailsCleanly) {
       CGAL::Lattice_cleaving_3::IO::write_file_atomically(path.string(), [](std::ostream& os) { os << "x"; }),
       std::runtime_error);
   EXPECT_EQ(files_in_dir(), 1u);  // only the directory, no temporary
+}
+
+TEST_F(Atomic_file, WriteErrorNamesTheSystemError) {
+  // /dev/full fails every write with ENOSPC, like a full disk.
+  const int fd = ::open("/dev/full", O_WRONLY | O_CLOEXEC);
+  ASSERT_GE(fd, 0);
+  CGAL::Lattice_cleaving_3::IO::internal::Fd_streambuf buffer(fd);
+  std::ostream out(&buffer);
+  out << std::string(3 << 20, 'x');
+  out.flush();
+  ::close(fd);
+  EXPECT_FALSE(out);
+  EXPECT_EQ(buffer.error(), ENOSPC);
+}
+
+TEST_F(Atomic_file, FileTooLargeIsReportedAndTemporaryRemoved) {
+  // RLIMIT_FSIZE makes write() fail with EFBIG (SIGXFSZ ignored) once the
+  // file reaches the limit: the error names it, no file is left.
+  rlimit old{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = old;
+  small.rlim_cur = 1 << 20;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  const auto path = (dir_ / "big.mesh").string();
+  std::string what;
+  try {
+    CGAL::Lattice_cleaving_3::IO::write_file_atomically(path, [](std::ostream& os) {
+      os << std::string(3 << 20, 'x');
+      if (!os) throw std::runtime_error("writer failed");
+    });
+  } catch (const std::runtime_error& e) {
+    what = e.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_EQ(what, "cannot write '" + path + "': " + std::strerror(EFBIG));
+  EXPECT_EQ(files_in_dir(), 0u);
+}
+
+TEST_F(Atomic_file, TemporaryFileIsRemovedUnlessCommitted) {
+  using CGAL::Lattice_cleaving_3::IO::Temporary_file;
+  const auto path = (dir_ / "out.png").string();
+  std::string name;
+  {
+    Temporary_file t(path);
+    name = t.path();
+    EXPECT_TRUE(std::filesystem::exists(name));
+  }
+  EXPECT_FALSE(std::filesystem::exists(name));
+  {
+    Temporary_file t(path);
+    std::ofstream(t.path()) << "png";
+    t.commit();
+  }
+  EXPECT_EQ(read(path), "png");
+  EXPECT_EQ(files_in_dir(), 1u);
+}
+
+// The handler removes the temporaries being written and dies of the signal
+// (run in a child process); an ignored signal stays ignored.
+TEST_F(Atomic_file, SignalRemovesTemporariesAndReraises) {
+  namespace LIO = CGAL::Lattice_cleaving_3::IO;
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    const auto path = (dir_ / "out.mesh").string();
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      std::signal(sig, SIG_DFL);
+      LIO::remove_temporary_files_on_signals();
+      try {
+        LIO::write_file_atomically(path, [&](std::ostream& os) {
+          os << std::string(2 << 20, 'x');  // data on disk, then the signal
+          ::raise(sig);
+        });
+      } catch (...) {
+      }
+      ::_exit(0);  // not reached: the signal kills the child
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "signal " << sig << ", status " << status;
+    EXPECT_EQ(files_in_dir(), 0u) << "signal " << sig;
+  }
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::signal(SIGHUP, SIG_IGN);  // as under nohup
+    LIO::remove_temporary_files_on_signals();
+    ::raise(SIGHUP);
+    ::_exit(7);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 7) << status;
 }
 
 // ---------------------------------------------------------------- data

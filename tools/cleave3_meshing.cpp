@@ -14,18 +14,21 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <new>
 #include <string>
 #include <vector>
 
 int run_meshing(const Cleave3_options& options) {
   using namespace cleave3;
+  // Ctrl-C, kill or a closed terminal must not leave *.tmp-XXXXXX files.
+  CGAL::Lattice_cleaving_3::IO::remove_temporary_files_on_signals();
   const auto start = std::chrono::steady_clock::now();
   Progress_printer progress(options.quiet);
   // Errors from the library are prefixed with this (the readers name the
   // file themselves; meshing errors need the input's name).
   std::string context;
-  std::string plot_temp;
+  std::unique_ptr<CGAL::Lattice_cleaving_3::IO::Temporary_file> plot;
   try {
     // Everything that can be checked before reading is checked first.
     check_outputs_writable(options);
@@ -37,15 +40,15 @@ int run_meshing(const Cleave3_options& options) {
 
     if (!options.plot.empty()) {
       progress("plotting the histogram", 0);
-      plot_temp = render_plot(options.plot, checked.report.histogram,
-                              std::filesystem::path(options.input_name()).filename().string());
+      plot = render_plot(options.plot, checked.report.histogram,
+                         std::filesystem::path(options.input_name()).filename().string());
     }
     progress("writing the mesh", 0);
     const std::vector<std::string> surfaces = write_mesh_outputs(options, mesh);
     progress.finish();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const Run_summary run{checked.report, stats, seconds, peak_rss_bytes(), checked.valid};
-    write_run_files(options, run, &plot_temp);
+    write_run_files(options, run, plot.get());
     if (!options.quiet) print_summary(options, run, surfaces);
     if (!checked.valid) {
       std::cerr
@@ -54,13 +57,11 @@ int run_meshing(const Cleave3_options& options) {
     }
     return exit_valid;
   } catch (const std::bad_alloc&) {
-    if (!plot_temp.empty()) std::remove(plot_temp.c_str());
     progress.finish();
     std::cerr << "cleave3: " << (context.empty() ? options.input_name() : context)
               << ": out of memory (try a larger --cell-size)\n";
     return exit_usage;
   } catch (const std::exception& e) {
-    if (!plot_temp.empty()) std::remove(plot_temp.c_str());
     progress.finish();
     std::cerr << "cleave3: " << (context.empty() ? std::string() : context + ": ") << one_line(e.what())
               << "\n";

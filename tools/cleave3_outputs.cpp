@@ -43,8 +43,13 @@ void check_writable(const std::string& what, const std::string& path) {
   if (!dir.empty() && !fs::is_directory(dir, ec))
     throw Error("cannot write " + what + " '" + path + "': the directory '" + dir.string() +
                 "' does not exist");
-  if (::access(dir.empty() ? "." : dir.c_str(), W_OK) != 0)
-    throw Error("cannot write " + what + " '" + path + "': " + std::strerror(errno));
+  // The real test: create (and remove) a temporary where the file will go,
+  // as the writer will (access() says yes to root on /proc, for instance).
+  try {
+    CGAL::Lattice_cleaving_3::IO::Temporary_file probe(path);
+  } catch (const std::system_error& e) {
+    throw Error("cannot write " + what + " '" + path + "': " + std::strerror(e.code().value()));
+  }
 }
 
 void write_meshing_report(std::ostream& os, const Cleave3_options& o, const Run_summary& run) {
@@ -161,18 +166,15 @@ std::vector<std::string> write_mesh_outputs(const Cleave3_options& o, const Mesh
   return CGAL::IO::write_interface_surfaces(o.surfaces, mesh);
 }
 
-void write_run_files(const Cleave3_options& o, const Run_summary& run, std::string* plot_temp) {
+void write_run_files(const Cleave3_options& o, const Run_summary& run,
+                     CGAL::Lattice_cleaving_3::IO::Temporary_file* plot) {
   namespace LC = CGAL::Lattice_cleaving_3;
   if (!o.report.empty())
     LC::IO::write_file_atomically(o.report, [&](std::ostream& os) { write_meshing_report(os, o, run); });
   if (!o.histogram.empty())
     LC::IO::write_file_atomically(o.histogram,
                                   [&](std::ostream& os) { write_histogram_csv(os, run.report.histogram); });
-  if (!plot_temp->empty()) {
-    if (std::rename(plot_temp->c_str(), o.plot.c_str()) != 0)
-      throw Error("cannot rename the temporary file to '" + o.plot + "': " + std::strerror(errno));
-    plot_temp->clear();
-  }
+  if (plot) plot->commit();
 }
 
 void print_summary(const Cleave3_options& o, const Run_summary& run,

@@ -12,6 +12,7 @@
 #include "cleave3_options.h"
 
 #include <CGAL/Lattice_cleaving_3/Cleaving_statistics.h>
+#include <CGAL/Lattice_cleaving_3/IO/atomic_file.h>
 #include <CGAL/Lattice_cleaving_3/check_mesh.h>
 
 #include <cstddef>
@@ -41,9 +42,10 @@ struct Run_summary {
 /// Writes the -o mesh files and the --surfaces; returns the surface files.
 std::vector<std::string> write_mesh_outputs(const Cleave3_options& o, const Mesh& mesh);
 
-/// Writes --report and --histogram, and renames the rendered plot
-/// `plot_temp` (if any) over --plot.
-void write_run_files(const Cleave3_options& o, const Run_summary& run, std::string* plot_temp);
+/// Writes --report and --histogram, and commits the rendered plot (if any)
+/// over --plot.
+void write_run_files(const Cleave3_options& o, const Run_summary& run,
+                     CGAL::Lattice_cleaving_3::IO::Temporary_file* plot);
 
 /// The quality summary on stdout (not with --quiet).
 void print_summary(const Cleave3_options& o, const Run_summary& run,

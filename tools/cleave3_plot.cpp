@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <locale>
+#include <memory>
 #include <system_error>
 #include <vector>
 
@@ -125,26 +126,20 @@ void check_plotting_works(const std::string& plot) {
   (void)script;
 }
 
-std::string render_plot(const std::string& plot, const CGAL::Lattice_cleaving_3::Dihedral_angle_histogram& h,
-                        const std::string& title) {
-  const std::string csv = CGAL::Lattice_cleaving_3::IO::internal::create_temporary_file(plot + ".csv");
-  const std::string png = CGAL::Lattice_cleaving_3::IO::internal::create_temporary_file(plot);
+std::unique_ptr<CGAL::Lattice_cleaving_3::IO::Temporary_file> render_plot(
+    const std::string& plot, const CGAL::Lattice_cleaving_3::Dihedral_angle_histogram& h,
+    const std::string& title) {
+  using CGAL::Lattice_cleaving_3::IO::Temporary_file;
+  const Temporary_file csv(plot + ".csv");
+  auto png = std::make_unique<Temporary_file>(plot);
   {
-    std::ofstream out(csv);
+    std::ofstream out(csv.path());
     write_histogram_csv(out, h);
-    if (!out) {
-      std::remove(csv.c_str());
-      std::remove(png.c_str());
-      throw Error("--plot: cannot write the temporary file '" + csv + "'");
-    }
+    if (!out) throw Error("--plot: cannot write the temporary file '" + csv.path() + "'");
   }
   std::string line;
-  const int rc = run_python({plot_script(), csv, png, title}, &line);
-  std::remove(csv.c_str());
-  if (rc != 0) {
-    std::remove(png.c_str());
-    throw Error("--plot " + plot + ": the plotting script failed: " + line);
-  }
+  const int rc = run_python({plot_script(), csv.path(), png->path(), title}, &line);
+  if (rc != 0) throw Error("--plot " + plot + ": the plotting script failed: " + line);
   return png;
 }
 

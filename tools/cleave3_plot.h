@@ -7,8 +7,10 @@
 #ifndef LC3_TOOLS_CLEAVE3_PLOT_H
 #define LC3_TOOLS_CLEAVE3_PLOT_H
 
+#include <CGAL/Lattice_cleaving_3/IO/atomic_file.h>
 #include <CGAL/Lattice_cleaving_3/quality.h>
 
+#include <memory>
 #include <ostream>
 #include <string>
 
@@ -20,10 +22,11 @@ void write_histogram_csv(std::ostream& os, const CGAL::Lattice_cleaving_3::Dihed
 /// Before any work: python3 runs and has matplotlib; throws Error otherwise.
 void check_plotting_works(const std::string& plot);
 
-/// Renders the histogram into a temporary next to `plot`; returns its name
-/// (renamed over `plot` once every other output is written).
-std::string render_plot(const std::string& plot, const CGAL::Lattice_cleaving_3::Dihedral_angle_histogram& h,
-                        const std::string& title);
+/// Renders the histogram into a temporary next to `plot`, committed over
+/// `plot` once every other output is written (removed if the run fails).
+std::unique_ptr<CGAL::Lattice_cleaving_3::IO::Temporary_file> render_plot(
+    const std::string& plot, const CGAL::Lattice_cleaving_3::Dihedral_angle_histogram& h,
+    const std::string& title);
 
 }  // namespace cleave3
 
