@@ -114,6 +114,21 @@ def mesh_once(opts, curve, volume, param, value, command_for, parse):
     rec = cached(opts, key)
     if rec is not None and not ("failed" in rec and not rec["failed"].startswith("timeout")):
         return rec  # a cached mesh, or a timeout (not worth repeating); other failures are retried
+    # Several drivers may run at once (one per core): a lock per run keeps them off each other's runs.
+    os.makedirs(os.path.join(opts.results, "runs"), exist_ok=True)
+    lock = os.path.join(opts.results, "runs", key + ".lock")
+    try:
+        os.close(os.open(lock, os.O_CREAT | os.O_EXCL))
+    except FileExistsError:
+        log(key, "is being run by another driver (remove %s if not)" % lock)
+        return None
+    try:
+        return run_unlocked(opts, key, curve, volume, param, value, command_for, parse)
+    finally:
+        os.remove(lock)
+
+
+def run_unlocked(opts, key, curve, volume, param, value, command_for, parse):
     image = image_path(opts, volume)
     os.makedirs(opts.work, exist_ok=True)
     mesh = os.path.join(opts.work, key + ".mesh")
