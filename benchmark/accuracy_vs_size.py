@@ -98,7 +98,7 @@ def store(opts, key, record):
 
 
 def measure(opts, mesh, image):
-    out = subprocess.run([opts.accuracy_bin, "--mesh", mesh, "--image", image, "--min-voxels", str(MIN_VOXELS)],
+    out = subprocess.run(nice() + [opts.accuracy_bin, "--mesh", mesh, "--image", image, "--min-voxels", str(MIN_VOXELS)],
                          check=True, stdout=subprocess.PIPE, text=True).stdout
     return json.loads(out)
 
