@@ -7,8 +7,9 @@
 //
 //   sizing_field_benchmark [--repeat N] VOLUME...
 //
-// One line per volume and stage: name, voxels, labels, stage, median
-// seconds over N runs (default 3), ns per voxel, bytes held.
+// One line per volume and stage: name, voxels, labels, stage, median wall
+// and CPU seconds over N runs (default 3), CPU ns per voxel, bytes held.
+// (The machine is shared: CPU seconds are the comparable number.)
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Labeled_image_cleaving_domain_3.h>
@@ -21,6 +22,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <functional>
 #include <string>
 #include <vector>
@@ -31,15 +33,22 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Domain = CGAL::Labeled_image_cleaving_domain_3<K>;
 namespace internal = CGAL::Lattice_cleaving_3::internal;
 
-double median_seconds(int repeat, const std::function<void()>& f) {
-  std::vector<double> t;
+struct Seconds {
+  double wall, cpu;
+};
+
+Seconds median_seconds(int repeat, const std::function<void()>& f) {
+  std::vector<double> wall, cpu;
   for (int r = 0; r < repeat; ++r) {
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     f();
-    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    cpu.push_back(double(std::clock() - c0) / CLOCKS_PER_SEC);
+    wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
 }
 
 std::string base_name(const std::string& path) {
@@ -63,14 +72,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: sizing_field_benchmark [--repeat N] VOLUME...\n");
     return 2;
   }
-  std::printf("%-24s %11s %6s %-20s %9s %8s %12s\n", "volume", "voxels", "labels", "stage", "seconds",
-              "ns/voxel", "bytes");
+  std::printf("%-24s %11s %6s %-20s %8s %8s %8s %12s\n", "volume", "voxels", "labels", "stage", "wall_s",
+              "cpu_s", "ns/voxel", "bytes");
   for (const std::string& path : paths) {
     const Domain domain(CGAL::Lattice_cleaving_3::read_label_image(path), 1);
     const double n = double(domain.number_of_voxels());
-    auto report = [&](const char* stage, double seconds, double bytes) {
-      std::printf("%-24s %11.0f %6d %-20s %9.3f %8.1f %12.0f\n", base_name(path).c_str(), n,
-                  domain.number_of_materials(), stage, seconds, 1e9 * seconds / n, bytes);
+    auto report = [&](const char* stage, Seconds seconds, double bytes) {
+      std::printf("%-24s %11.0f %6d %-20s %8.3f %8.3f %8.1f %12.0f\n", base_name(path).c_str(), n,
+                  domain.number_of_materials(), stage, seconds.wall, seconds.cpu, 1e9 * seconds.cpu / n,
+                  bytes);
       std::fflush(stdout);
     };
     std::vector<float> lfs;
@@ -80,12 +90,12 @@ int main(int argc, char** argv) {
     options.min_cell_size = domain.sampling_step();
     options.grading_rate = 0.5;
     internal::Sizing_grid grid;
-    const double grid_seconds = median_seconds(repeat, [&] {
+    const Seconds grid_seconds = median_seconds(repeat, [&] {
       grid = internal::Sizing_grid(lfs, domain.dims(), domain.spacing(), domain.origin(), options);
     });
     report("Sizing_grid", grid_seconds, double(grid.memory_bytes()));
     std::size_t bytes = 0;
-    const double pyramid_seconds = median_seconds(repeat, [&] {
+    const Seconds pyramid_seconds = median_seconds(repeat, [&] {
       const internal::Label_pyramid<Domain> pyramid(domain);
       bytes = pyramid.memory_bytes();
     });

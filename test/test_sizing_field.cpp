@@ -93,7 +93,7 @@ TEST(FeatureSize, InterfaceTransformMatchesBruteForceOnRandomVolumes) {
       if (u(rng) < p_change) current = int(rng() % unsigned(n_labels));
       return current;
     });
-    const std::vector<Face_offset> ft = interface_feature_transform(labels);
+    const Face_offsets ft = interface_feature_transform(labels);
     const std::vector<double> expected = brute_force_interface_distance(labels);
     const Voxel_grid g(d, s);
     for (std::size_t v = 0; v < g.size(); ++v) {

@@ -10,8 +10,8 @@
 //    every voxel centre its nearest interface face centre. All labels at
 //    once: the interface of every region is in the one site set.
 // 2. Medial axis, three rules:
-//    - pairs: for the 13 pairs (v, u) of the 26-neighbourhood whose nearest
-//      faces A, B differ, the point m of segment vu equidistant from A and B
+//    - pairs: for the pairs (v, u) of 6-neighbours whose nearest faces A, B
+//      differ, the point m of segment vu equidistant from A and B
 //      sees the faces (as squares) under an angle; at least `medial_angle`
 //      (120 degrees), and no face around nearer to m, marks the voxel
 //      nearer to m. Opposite walls (slabs, one-voxel sheets, tubes)
@@ -40,7 +40,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -117,11 +119,36 @@ std::vector<std::uint16_t> compact_labels(const Labels& labels) {
 
 /// Offset from a voxel centre to the centre of its nearest interface face,
 /// in half voxels per axis (a face centre has exactly one odd component).
+/// Trivial, so that big arrays of it are allocated without a constructor pass.
 struct Face_offset {
   static constexpr std::int16_t none = std::numeric_limits<std::int16_t>::min();
-  std::int16_t d[3] = {none, 0, 0};
+  std::int16_t d[3];
   bool empty() const { return d[0] == none; }
+  static Face_offset nothing() { return {{none, 0, 0}}; }
 };
+
+/// Leaves elements uninitialised on resize: the passes write every element
+/// before reading it, and zeroing 100 MB is not free.
+template <class T>
+struct Default_init_allocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = Default_init_allocator<U>;
+  };
+  Default_init_allocator() = default;
+  template <class U>
+  Default_init_allocator(const Default_init_allocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+};
+
+using Face_offsets = std::vector<Face_offset, Default_init_allocator<Face_offset>>;
 
 /// The voxel grid: dims, spacing, strides.
 class Voxel_grid {
@@ -165,11 +192,12 @@ class Voxel_grid {
 
 /// Scratch space of the 1D lower envelopes (one row).
 struct Envelope_scratch {
-  std::vector<double> position, height, z;
+  std::vector<double> position, height, key, z;
   std::vector<int> v, arg;
   void resize(std::size_t n) {
     position.resize(n);
     height.resize(n);
+    key.resize(n);
     z.resize(n + 1);
     v.resize(n);
     arg.resize(n);
@@ -181,12 +209,14 @@ struct Envelope_scratch {
 /// evaluated at x = 0 .. n-1: arg[x] = index of the lowest one. O(m + n).
 inline void lower_envelope(Envelope_scratch& e, int m, int n, double s2) {
   const double* p = e.position.data();
-  const double* f = e.height.data();
+  double* key = e.key.data();
+  for (int q = 0; q < m; ++q) key[q] = e.height[std::size_t(q)] + s2 * p[q] * p[q];
   int* v = e.v.data();
   double* z = e.z.data();
   const double inf = std::numeric_limits<double>::infinity();
+  const double s2_2 = 2 * s2;
   auto meet = [&](int q, int r) {  // abscissa from which parabola q is below r (p[q] > p[r])
-    return ((f[q] + s2 * p[q] * p[q]) - (f[r] + s2 * p[r] * p[r])) / (2 * s2 * (p[q] - p[r]));
+    return (key[q] - key[r]) / (s2_2 * (p[q] - p[r]));
   };
   int k = 0;
   v[0] = 0;
@@ -210,11 +240,11 @@ inline void lower_envelope(Envelope_scratch& e, int m, int n, double s2) {
 /// Runs f(row, n) on every row of `data` along axis a, each row copied to a
 /// contiguous buffer and written back. Rows along y and z are gathered 16
 /// at a time (consecutive x), so that memory is read in cache lines.
-template <class T, class F>
-void for_each_row(const Voxel_grid& g, int a, std::vector<T>& data, F f) {
+template <class Array, class F>
+void for_each_row(const Voxel_grid& g, int a, Array& data, F f) {
   const std::size_t n = g.dims()[std::size_t(a)], st = g.stride()[std::size_t(a)];
   const std::size_t block = a == 0 ? 1 : 16;
-  std::vector<T> buffer(n * block);
+  Array buffer(n * block);
   const std::size_t b_axis = a == 0 ? 1 : 0, c_axis = a == 2 ? 1 : 2;
   const std::size_t nb = g.dims()[b_axis], nc = g.dims()[c_axis];
   for (std::size_t c = 0; c < nc; ++c)
@@ -233,12 +263,12 @@ void for_each_row(const Voxel_grid& g, int a, std::vector<T>& data, F f) {
 
 /// First pass of the feature transform of the faces normal to axis o:
 /// along o, the sites are the faces between differing neighbours.
-inline std::vector<Face_offset> face_pass(const Voxel_grid& g, const std::vector<std::uint16_t>& labels,
-                                          int o, Envelope_scratch& e) {
+inline void face_pass(const Voxel_grid& g, const std::vector<std::uint16_t>& labels, int o,
+                      Envelope_scratch& e, Face_offsets& out) {
   // The labels ride along in the offsets' storage: d[1] holds the label
   // until the row is processed.
-  std::vector<Face_offset> out(g.size());
-  for (std::size_t v = 0; v < g.size(); ++v) out[v].d[1] = std::int16_t(labels[v] - 32768);
+  out.resize(g.size());
+  for (std::size_t v = 0; v < g.size(); ++v) out[v].d[1] = std::int16_t(int(labels[v]) - 32768);
   const double s = g.spacing()[std::size_t(o)];
   for_each_row(g, o, out, [&](Face_offset* row, std::size_t n) {
     int m = 0;
@@ -250,7 +280,7 @@ inline std::vector<Face_offset> face_pass(const Voxel_grid& g, const std::vector
       }
     if (m > 0) lower_envelope(e, m, int(n), s * s);
     for (std::size_t t = 0; t < n; ++t) {
-      Face_offset f;
+      Face_offset f = Face_offset::nothing();
       if (m > 0) {
         f.d[0] = f.d[1] = f.d[2] = 0;
         f.d[o] = std::int16_t(2 * (e.position[std::size_t(e.arg[t])] - double(t)));
@@ -258,14 +288,13 @@ inline std::vector<Face_offset> face_pass(const Voxel_grid& g, const std::vector
       row[t] = f;
     }
   });
-  return out;
 }
 
 /// A later pass of the feature transform along axis a: each voxel takes,
 /// among the faces held by the voxels of its row, the nearest.
-inline void feature_pass(const Voxel_grid& g, std::vector<Face_offset>& ft, int a, Envelope_scratch& e) {
+inline void feature_pass(const Voxel_grid& g, Face_offsets& ft, int a, Envelope_scratch& e) {
   const double s = g.spacing()[std::size_t(a)];
-  std::vector<Face_offset> cand(std::max(g.dims()[0], std::max(g.dims()[1], g.dims()[2])));
+  Face_offsets cand(std::max(g.dims()[0], std::max(g.dims()[1], g.dims()[2])));
   for_each_row(g, a, ft, [&](Face_offset* row, std::size_t n) {
     int m = 0;
     for (std::size_t t = 0; t < n; ++t) {
@@ -289,27 +318,25 @@ inline void feature_pass(const Voxel_grid& g, std::vector<Face_offset>& ft, int 
 /// Exact Euclidean feature transform of the interface: for every voxel the
 /// offset to the nearest interface face centre (empty if the image has one
 /// label). Nine separable passes, three per face orientation.
-inline std::vector<Face_offset> interface_feature_transform(const Voxel_grid& g,
-                                                            const std::vector<std::uint16_t>& labels) {
+inline Face_offsets interface_feature_transform(const Voxel_grid& g,
+                                                const std::vector<std::uint16_t>& labels) {
   Envelope_scratch e;
   e.resize(std::max(g.dims()[0], std::max(g.dims()[1], g.dims()[2])));
-  std::vector<Face_offset> best;
+  Face_offsets best, ft;
   for (int o = 0; o < 3; ++o) {
-    std::vector<Face_offset> ft = face_pass(g, labels, o, e);
-    feature_pass(g, ft, (o + 1) % 3, e);
-    feature_pass(g, ft, (o + 2) % 3, e);
-    if (o == 0) {
-      best = std::move(ft);
-      continue;
-    }
+    Face_offsets& out = o == 0 ? best : ft;
+    face_pass(g, labels, o, e, out);
+    feature_pass(g, out, (o + 1) % 3, e);
+    feature_pass(g, out, (o + 2) % 3, e);
+    if (o == 0) continue;
     for (std::size_t v = 0; v < g.size(); ++v)
-      if (g.squared_length(ft[v]) < g.squared_length(best[v])) best[v] = ft[v];
+      if (!ft[v].empty() && g.squared_length(ft[v]) < g.squared_length(best[v])) best[v] = ft[v];
   }
   return best;
 }
 
 template <class Labels>
-std::vector<Face_offset> interface_feature_transform(const Labels& labels) {
+Face_offsets interface_feature_transform(const Labels& labels) {
   return interface_feature_transform(Voxel_grid(labels.dims(), labels.spacing()), compact_labels(labels));
 }
 
@@ -354,9 +381,19 @@ struct Feature_size_options {
 
 /// What the medial-axis rules read: labels, grid, feature transform.
 struct Medial_input {
+  Medial_input(const Voxel_grid& grid, const std::vector<std::uint16_t>& l, const Face_offsets& f,
+               const Feature_size_options& options)
+      : g(grid), labels(l), ft(f) {
+    std::array<double, 3> s = g.spacing();
+    std::sort(s.begin(), s.end());
+    face_radius = 0.5 * std::sqrt(s[1] * s[1] + s[2] * s[2]);
+    cos_limit = std::cos(options.medial_angle * 3.14159265358979323846 / 180.0);
+    separation = std::sqrt(2 * (1 - cos_limit));
+  }
   const Voxel_grid& g;
   const std::vector<std::uint16_t>& labels;
-  const std::vector<Face_offset>& ft;
+  const Face_offsets& ft;
+  double face_radius, cos_limit, separation;
 
   std::array<long, 3> site(std::size_t i, std::size_t j, std::size_t k) const {
     const Face_offset& f = ft[g.index(i, j, k)];
@@ -413,7 +450,7 @@ struct Medial_input {
   }
 
   /// The pair rule for v = (i, j, k) and u = v + e; marks v or u (or both).
-  void test_pair(std::size_t i, std::size_t j, std::size_t k, const std::array<int, 3>& e, double cos_limit,
+  void test_pair(std::size_t i, std::size_t j, std::size_t k, const std::array<int, 3>& e,
                  std::vector<std::uint8_t>& medial) const {
     const std::array<std::size_t, 3> cv = {i, j, k};
     const std::array<std::size_t, 3> cu = {std::size_t(long(i) + e[0]), std::size_t(long(j) + e[1]),
@@ -423,6 +460,19 @@ struct Medial_input {
     const std::array<long, 3> hA = site(i, j, k), hB = site(cu[0], cu[1], cu[2]);
     if (hA == hB) return;
     const auto& sp = g.spacing();
+    // Cheap necessary condition first: seen from m at distance >= rho under
+    // an angle >= theta, the faces are >= sqrt(2 (1 - cos theta)) rho apart;
+    // rho >= depth(v) - |vu| - r with r the faces' half diagonal.
+    {
+      double ab2 = 0, step2 = 0;
+      for (std::size_t a = 0; a < 3; ++a) {
+        const double x = 0.5 * sp[a] * double(hA[a] - hB[a]);
+        ab2 += x * x;
+        step2 += e[a] * e[a] * sp[a] * sp[a];
+      }
+      const double rho = std::sqrt(g.squared_length(ft[v])) - std::sqrt(step2) - face_radius;
+      if (rho > 0 && std::sqrt(ab2) + 2 * face_radius < separation * rho) return;
+    }
     const auto A = g.position(hA), B = g.position(hB);
     const std::array<double, 3> pv = {double(i) * sp[0], double(j) * sp[1], double(k) * sp[2]};
     // Between the face centres: g(t) = |v + t D - A|^2 - |v + t D - B|^2 is
@@ -461,16 +511,12 @@ struct Medial_input {
   }
 };
 
-/// The pair rule over the 13 pairs of the 26-neighbourhood.
-inline void mark_medial_pairs(const Medial_input& in, const Feature_size_options& options,
-                              std::vector<std::uint8_t>& medial) {
-  const double cos_limit = std::cos(options.medial_angle * 3.14159265358979323846 / 180.0);
+/// The pair rule over the pairs of 6-neighbours.
+inline void mark_medial_pairs(const Medial_input& in, std::vector<std::uint8_t>& medial) {
   const auto& d = in.g.dims();
-  std::vector<std::array<int, 3>> steps;
-  for (int dz = 0; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx)
-        if (dz > 0 || dy > 0 || (dy == 0 && dx > 0)) steps.push_back({dx, dy, dz});
+  // The three axis pairs: diagonal pairs cost four times as much and mostly
+  // add voxel-scale noise; centres between voxels are depth maxima.
+  const std::array<std::array<int, 3>, 3> steps = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
   for (std::size_t k = 0; k < d[2]; ++k)
     for (std::size_t j = 0; j < d[1]; ++j)
       for (std::size_t i = 0; i < d[0]; ++i) {
@@ -479,7 +525,7 @@ inline void mark_medial_pairs(const Medial_input& in, const Feature_size_options
           if ((e[0] < 0 && i == 0) || (e[0] > 0 && i + 1 >= d[0]) || (e[1] < 0 && j == 0) ||
               (e[1] > 0 && j + 1 >= d[1]) || (e[2] > 0 && k + 1 >= d[2]))
             continue;
-          in.test_pair(i, j, k, e, cos_limit, medial);
+          in.test_pair(i, j, k, e, medial);
         }
       }
 }
@@ -578,7 +624,7 @@ inline void prune_medial_voxels(const Medial_input& in, const Feature_size_optio
 inline std::vector<std::uint8_t> medial_voxels(const Medial_input& in, const Feature_size_options& options,
                                                std::vector<float>& scratch) {
   std::vector<std::uint8_t> medial(in.g.size(), 0);
-  mark_medial_pairs(in, options, medial);
+  mark_medial_pairs(in, medial);
   mark_depth_maxima(in, medial);
   prune_medial_voxels(in, options, medial, scratch);
   return medial;
@@ -593,11 +639,12 @@ template <class Labels>
 std::vector<float> local_feature_size(const Labels& labels, const Feature_size_options& options = {}) {
   const Voxel_grid g(labels.dims(), labels.spacing());
   std::vector<float> lfs;
-  std::vector<Face_offset> ft;
+  Face_offsets ft;
   {
     const std::vector<std::uint16_t> compact = compact_labels(labels);
     ft = interface_feature_transform(g, compact);
-    const std::vector<std::uint8_t> medial = medial_voxels({g, compact, ft}, options, lfs);
+    const std::vector<std::uint8_t> medial =
+        medial_voxels(Medial_input(g, compact, ft, options), options, lfs);
     lfs.assign(g.size(), std::numeric_limits<float>::infinity());
     for (std::size_t v = 0; v < g.size(); ++v)
       if (medial[v]) lfs[v] = 0.0f;

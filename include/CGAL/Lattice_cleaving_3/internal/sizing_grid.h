@@ -246,20 +246,27 @@ class Sizing_grid {
   void sweep(const Steps& steps, int direction) {
     const std::ptrdiff_t nx = std::ptrdiff_t(dims_[0]), ny = std::ptrdiff_t(dims_[1]),
                          nz = std::ptrdiff_t(dims_[2]);
-    const std::ptrdiff_t n = nx * ny * nz;
-    for (std::ptrdiff_t t = 0; t < n; ++t) {
-      const std::ptrdiff_t v = direction > 0 ? t : n - 1 - t;
-      const std::ptrdiff_t i = v % nx, j = (v / nx) % ny, k = v / (nx * ny);
-      const bool interior = i > 0 && j > 0 && k > 0 && i + 1 < nx && j + 1 < ny && k + 1 < nz;
-      std::uint64_t best = size_[std::size_t(v)];
-      for (const auto& s : steps) {
-        if (!interior && (i + s.dx < 0 || i + s.dx >= nx || j + s.dy < 0 || j + s.dy >= ny || k + s.dz < 0 ||
-                          k + s.dz >= nz))
-          continue;
-        best = std::min(best, std::uint64_t(size_[std::size_t(v + s.offset)]) + s.weight);
+    std::uint32_t* size = size_.data();
+    for (std::ptrdiff_t kk = 0; kk < nz; ++kk)
+      for (std::ptrdiff_t jj = 0; jj < ny; ++jj) {
+        const std::ptrdiff_t k = direction > 0 ? kk : nz - 1 - kk, j = direction > 0 ? jj : ny - 1 - jj;
+        const bool inner_row = j > 0 && k > 0 && j + 1 < ny && k + 1 < nz;
+        for (std::ptrdiff_t ii = 0; ii < nx; ++ii) {
+          const std::ptrdiff_t i = direction > 0 ? ii : nx - 1 - ii;
+          const std::ptrdiff_t v = i + nx * (j + ny * k);
+          std::uint64_t best = size[v];
+          if (inner_row && i > 0 && i + 1 < nx) {  // all 13 neighbours exist
+            for (const auto& s : steps) best = std::min(best, std::uint64_t(size[v + s.offset]) + s.weight);
+          } else {
+            for (const auto& s : steps) {
+              const std::ptrdiff_t x = i + s.dx, y = j + s.dy, z = k + s.dz;
+              if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) continue;
+              best = std::min(best, std::uint64_t(size[v + s.offset]) + s.weight);
+            }
+          }
+          size[v] = std::uint32_t(best);
+        }
       }
-      size_[std::size_t(v)] = std::uint32_t(best);
-    }
   }
 
   void build_pyramid() {
