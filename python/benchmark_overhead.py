@@ -4,7 +4,9 @@
 """Python overhead of lattice_cleaving.mesh_file over the same work in C++
 (read_label_image + Labeled_image_cleaving_domain_3 + make_cleaved_mesh_3,
 timed inside the module with no Python callback: _core._mesh_file_cpp_seconds).
-Runs alternate between the two, in one process; prints medians and ratio.
+Runs alternate between the two, in one process; prints the medians of wall
+time and of process CPU time (the shared machine's load moves wall times by
++-20%; CPU time of one thread does not see other processes) and their ratios.
 
     /usr/bin/python3 python/benchmark_overhead.py [--build build] [--repeat 7] [--threads 0] [INPUT]
 
@@ -22,32 +24,44 @@ parser = argparse.ArgumentParser()
 parser.add_argument("input", nargs="?", default=str(root / "test" / "data" / "totalseg_abdomen_small.nrrd"))
 parser.add_argument("--build", default=str(root / "build"))
 parser.add_argument("--repeat", type=int, default=7)
-parser.add_argument("--threads", type=int, default=0)
+parser.add_argument("--threads", type=int, default=1, help="0: library default (all hardware threads)")
 args = parser.parse_args()
 sys.path.insert(0, str(Path(args.build) / "python"))
 import lattice_cleaving as lc  # noqa: E402
 
-kw = {"threads": args.threads} if args.threads else {}
-cpp, py = [], []
+kw = {"threads": args.threads}
+cpp, py, cpp_cpu, py_cpu = [], [], [], []
 lc.mesh_file(args.input, **kw)  # warm-up (page cache, allocator)
 for i in range(args.repeat):
     order = (0, 1) if i % 2 == 0 else (1, 0)
     for which in order:
+        c0 = time.process_time()
         if which == 0:
             seconds, tets_cpp = lc._core._mesh_file_cpp_seconds(args.input, **kw)
             cpp.append(seconds)
+            cpp_cpu.append(time.process_time() - c0)
         else:
             t0 = time.perf_counter()
             m = lc.mesh_file(args.input, **kw)
-            py.append(time.perf_counter() - t0)
             tets_py = len(m)
             del m
+            py.append(time.perf_counter() - t0)
+            py_cpu.append(time.process_time() - c0)
 assert tets_cpp == tets_py, (tets_cpp, tets_py)
-mc, mp = statistics.median(cpp), statistics.median(py)
+
+
+def show(name, xs):
+    return f"{name} median {statistics.median(xs):.4f} s  [{', '.join(f'{x:.3f}' for x in xs)}]"
+
+
 print(f"input: {args.input} ({tets_py} tetrahedra), threads: {args.threads or 'default'}, runs: {args.repeat} each")
-print(f"C++ (read + domain + make_cleaved_mesh_3): median {mc:.4f} s  [{', '.join(f'{x:.4f}' for x in cpp)}]")
-print(f"Python lc.mesh_file:                       median {mp:.4f} s  [{', '.join(f'{x:.4f}' for x in py)}]")
-print(f"overhead: {100 * (mp / mc - 1):+.2f}% (target <= 5%)")
+print(show("C++ (read + domain + make_cleaved_mesh_3), wall:", cpp))
+print(show("Python lc.mesh_file,                       wall:", py))
+print(show("C++,    CPU:", cpp_cpu))
+print(show("Python, CPU:", py_cpu))
+mc, mp = statistics.median(cpp), statistics.median(py)
+cc, cp = statistics.median(cpp_cpu), statistics.median(py_cpu)
+print(f"overhead: wall {100 * (mp / mc - 1):+.2f}%, CPU {100 * (cp / cc - 1):+.2f}% (target <= 5%)")
 
 # ---- mesh_implicit: where the time goes (cost per point of the callables)
 import numpy as np  # noqa: E402
