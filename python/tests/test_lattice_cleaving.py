@@ -435,7 +435,9 @@ def test_progress_callback():
     lc.mesh_labels(small_labels(), progress=lambda stage, f: seen.append((stage, f)))
     assert seen[-1] == ("done", 1.0)
     assert all(0.0 <= f <= 1.0 for _, f in seen)
-    assert "labelling lattice vertices" in {s for s, _ in seen}
+    # (the labelling stage reports per chunk of the calling thread: on a small
+    # lattice another thread may take the only chunk)
+    assert {"placing interface points", "snapping and warping", "writing tetrahedra"} <= {s for s, _ in seen}
 
     def stop(stage, f):
         raise RuntimeError("stop here")
