@@ -38,6 +38,13 @@
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
 using Domain = CGAL::Labeled_image_cleaving_domain_3<K>;
+using Indicators = CGAL::Lattice_cleaving_3::Label_indicators;
+namespace kw = CGAL::parameters;
+
+// Every indicator construction; the loops of the property tests run over it.
+const Indicators all_indicators[] = {Indicators::faithful, Indicators::bspline1, Indicators::bspline2,
+                                     Indicators::bspline3};
+const char* name_of(Indicators i) { return CGAL::Lattice_cleaving_3::to_string(i); }
 using CGAL::Lattice_cleaving_3::Label_image;
 using CGAL::Lattice_cleaving_3::read_label_image;
 using CGAL::Lattice_cleaving_3::read_scalar_image;
@@ -481,7 +488,7 @@ TEST(ReadLabelImage, Image3Conversion) {
   expect_small_geometry(im);
   expect_small_labels(im, 2);
   EXPECT_EQ(im.voxel_type, "uint16");
-  const Domain dom = CGAL::make_labeled_image_cleaving_domain_3<K>(image, 1);
+  const Domain dom = CGAL::make_labeled_image_cleaving_domain_3<K>(image, kw::indicators = Indicators::bspline1);
   EXPECT_EQ(dom.number_of_materials(), 11);
   EXPECT_EQ(dom.material_label(0), 0);
   EXPECT_DOUBLE_EQ(dom.bbox().xmin(), 0.75);
@@ -711,7 +718,7 @@ TEST(LabeledImageDomain, ArbitraryLabelsRoundTrip) {
 }
 
 TEST(LabeledImageDomain, FromLabelImageAndRawArrays) {
-  const Domain d(mickey(), 2);
+  const Domain d(mickey());
   ASSERT_EQ(d.number_of_materials(), 5);
   for (int m = 0; m < 5; ++m) EXPECT_EQ(d.material_label(m), m + 1);
   EXPECT_EQ(d.voxel_count(4), 27u);
@@ -722,9 +729,9 @@ TEST(LabeledImageDomain, FromLabelImageAndRawArrays) {
   std::vector<std::uint8_t> u8(mickey().labels.begin(), mickey().labels.end());
   std::vector<std::uint16_t> u16(mickey().labels.begin(), mickey().labels.end());
   std::vector<std::int16_t> i16(mickey().labels.begin(), mickey().labels.end());
-  const Domain a(u8, mickey().dims, mickey().spacing, mickey().origin, 2);
-  const Domain b(u16.data(), mickey().dims, mickey().spacing, mickey().origin, 2);
-  const Domain c(i16, mickey().dims, mickey().spacing, mickey().origin, 2);
+  const Domain a(u8, mickey().dims, mickey().spacing, mickey().origin);
+  const Domain b(u16.data(), mickey().dims, mickey().spacing, mickey().origin);
+  const Domain c(i16, mickey().dims, mickey().spacing, mickey().origin);
   std::mt19937 rng(7);
   for (int t = 0; t < 2000; ++t) {
     const Point p = random_point(d, rng);
@@ -738,7 +745,7 @@ TEST(LabeledImageDomain, FromLabelImageAndRawArrays) {
 TEST(LabeledImageDomain, BoxIsPhysicalExtent) {
   std::vector<std::uint8_t> labels(4 * 5 * 6, 0);
   labels[3] = 1;
-  const Domain d(labels, {{4, 5, 6}}, {{0.5, 1.0, 2.0}}, {{1.0, 2.0, 3.0}}, 1);
+  const Domain d(labels, {{4, 5, 6}}, {{0.5, 1.0, 2.0}}, {{1.0, 2.0, 3.0}});
   EXPECT_DOUBLE_EQ(d.bbox().xmin(), 0.75);
   EXPECT_DOUBLE_EQ(d.bbox().xmax(), 1.0 + 3.5 * 0.5);
   EXPECT_DOUBLE_EQ(d.bbox().ymin(), 1.5);
@@ -757,9 +764,9 @@ TEST(LabeledImageDomain, BoxIsPhysicalExtent) {
 }
 
 TEST(LabeledImageDomain, PartitionOfUnityAndRange) {
-  for (int deg = 1; deg <= 3; ++deg) {
-    const Domain d(abdomen(), deg);
-    std::mt19937 rng(static_cast<std::uint32_t>(deg));
+  for (Indicators ind : all_indicators) {
+    const Domain d(abdomen(), kw::indicators = ind);
+    std::mt19937 rng(static_cast<std::uint32_t>(ind));
     std::vector<double> vals;
     for (int t = 0; t < 3000; ++t) {
       const Point p = random_point(d, rng, 2.0);
@@ -770,18 +777,18 @@ TEST(LabeledImageDomain, PartitionOfUnityAndRange) {
         EXPECT_LE(v, 1.0 + 1e-12);
         sum += v;
       }
-      ASSERT_NEAR(sum, 1.0, 1e-12) << "degree " << deg;
+      ASSERT_NEAR(sum, 1.0, 1e-12) << name_of(ind);
     }
   }
 }
 
 TEST(LabeledImageDomain, MaterialAtIsArgmaxOfIndicators) {
-  for (int deg = 1; deg <= 3; ++deg) {
-    const Domain d(abdomen(), deg);
-    std::mt19937 rng(100u + std::uint32_t(deg));
+  for (Indicators ind : all_indicators) {
+    const Domain d(abdomen(), kw::indicators = ind);
+    std::mt19937 rng(100u + std::uint32_t(ind));
     std::vector<double> vals;
     int mismatches = 0, nonuniform = 0;
-    const int n = deg == 1 ? 100000 : 40000;
+    const int n = d.smoothing_degree() == 1 ? 100000 : 40000;
     for (int t = 0; t < n; ++t) {
       Point p = random_point(d, rng, 1.0);
       if (t % 4 == 1) {  // snap to voxel centres / faces / corners: zero weights and exact ties
@@ -800,44 +807,47 @@ TEST(LabeledImageDomain, MaterialAtIsArgmaxOfIndicators) {
         }
       }
     }
-    EXPECT_EQ(mismatches, 0) << "degree " << deg;
+    EXPECT_EQ(mismatches, 0) << name_of(ind);
     EXPECT_GT(nonuniform, 100) << "the random points should hit interfaces";
   }
 }
 
 TEST(LabeledImageDomain, TiesGoToTheSmallestMaterial) {
   // Two voxels: labels 9 | 4. Midway (x = 0.5) both indicators are 0.5
-  // (exactly for degree 1; up to the rounding of the sums for degrees 2, 3).
+  // (exactly for faithful and degree 1; up to the rounding of the sums for
+  // degrees 2, 3).
   const std::vector<std::int32_t> labels{9, 4};
-  for (int deg = 1; deg <= 3; ++deg) {
-    const Domain d(labels, {{2, 1, 1}}, {{1, 1, 1}}, {{0, 0, 0}}, deg);
+  for (Indicators ind : all_indicators) {
+    const Domain d(labels, {{2, 1, 1}}, {{1, 1, 1}}, {{0, 0, 0}}, kw::indicators = ind);
     const Point mid(0.5, 0.0, 0.0);
     const double f0 = d.indicator(0, mid), f1 = d.indicator(1, mid);
     EXPECT_NEAR(f0, 0.5, 1e-15);
     EXPECT_NEAR(f1, 0.5, 1e-15);
-    if (deg == 1) {
+    if (d.smoothing_degree() == 1) {
       EXPECT_EQ(f0, f1);
     }
     EXPECT_EQ(d.material_at(mid), f1 > f0 ? 1 : 0);  // material 0 = label 4
     EXPECT_EQ(d.material_at(Point(0.49, 0, 0)), 1);
     EXPECT_EQ(d.material_at(Point(0.51, 0, 0)), 0);
   }
-  // An exact tie between three materials (degree 1, point at the common corner
-  // of a 2x2x1 block with labels 8 8 / 3 6): f = 0.5, 0.25, 0.25.
+  // An exact tie between three materials (faithful and degree 1, point at the
+  // common corner of a 2x2x1 block with labels 8 8 / 3 6): f = 0.5, 0.25, 0.25.
   const std::vector<std::int32_t> block{3, 6, 8, 8};
-  const Domain t(block, {{2, 2, 1}}, {{1, 1, 1}}, {{0, 0, 0}}, 1);
+  for (Indicators ind : {Indicators::faithful, Indicators::bspline1}) {
+  const Domain t(block, {{2, 2, 1}}, {{1, 1, 1}}, {{0, 0, 0}}, kw::indicators = ind);
   const Point corner(0.5, 0.5, 0.0);
   EXPECT_EQ(t.indicator(0, corner), t.indicator(1, corner));
   EXPECT_EQ(t.material_at(corner), 2);
   const Point edge(0.5, 0.0, 0.0);  // 3 | 6 tie: the smaller material index (label 3)
   EXPECT_EQ(t.indicator(0, edge), t.indicator(1, edge));
   EXPECT_EQ(t.material_at(edge), 0);
+  }
 }
 
 TEST(LabeledImageDomain, Continuity) {
-  for (int deg = 1; deg <= 3; ++deg) {
-    const Domain d(mickey(), deg);
-    std::mt19937 rng(55u + std::uint32_t(deg));
+  for (Indicators ind : all_indicators) {
+    const Domain d(mickey(), kw::indicators = ind);
+    std::mt19937 rng(55u + std::uint32_t(ind));
     std::normal_distribution<double> g(0.0, 1.0);
     double worst = 0;
     for (int t = 0; t < 3000; ++t) {
@@ -848,15 +858,16 @@ TEST(LabeledImageDomain, Continuity) {
       for (int m = 0; m < d.number_of_materials(); ++m)
         worst = std::max(worst, std::abs(d.indicator(m, p) - d.indicator(m, q)) / dist);
     }
-    // Lipschitz constant of the B-spline indicators is at most ~sqrt(3) per voxel.
-    EXPECT_LT(worst, 3.0) << "degree " << deg;
+    // Lipschitz constant of the B-spline indicators is at most ~sqrt(3) per
+    // voxel; the sharpened tent's 1D slopes are multiplied by the sharpness.
+    EXPECT_LT(worst, 3.0 * d.indicator_sharpness()) << name_of(ind);
   }
 }
 
 TEST(LabeledImageDomain, VoxelCentresInUniformRegions) {
   const Label_image& im = mickey();
-  for (int deg = 1; deg <= 3; ++deg) {
-    const Domain d(im, deg);
+  for (Indicators ind : all_indicators) {
+    const Domain d(im, kw::indicators = ind);
     std::size_t tested = 0;
     for (std::size_t k = 2; k + 2 < 63; k += 3)
       for (std::size_t j = 2; j + 2 < 63; ++j)
@@ -874,8 +885,8 @@ TEST(LabeledImageDomain, VoxelCentresInUniformRegions) {
           ASSERT_NEAR(d.indicator(d.material_at(p), p), 1.0, 1e-12);
         }
     EXPECT_GT(tested, 10000u);
-    // Degree 1 interpolates: every voxel centre has its own voxel's material.
-    if (deg == 1) {
+    // Degree 1 and faithful interpolate: every voxel centre has its own voxel's material.
+    if (d.smoothing_degree() == 1) {
       for (std::size_t k = 0; k < 63; k += 5)
         for (std::size_t j = 0; j < 63; ++j)
           for (std::size_t i = 0; i < 63; ++i) {
@@ -901,8 +912,8 @@ TEST(LabeledImageDomain, RasterizedBallIsSubVoxelAccurate) {
           const double dx = double(i) - ctr[0], dy = double(j) - ctr[1], dz = double(k) - ctr[2];
           labels[i + n * (j + n * k)] = (dx * dx + dy * dy + dz * dz <= R * R) ? 5 : -1;
         }
-    for (int deg = 1; deg <= 3; ++deg) {
-      const Domain d(labels, {{n, n, n}}, {{1, 1, 1}}, {{0, 0, 0}}, deg);
+    for (Indicators ind : all_indicators) {
+      const Domain d(labels, {{n, n, n}}, {{1, 1, 1}}, {{0, 0, 0}}, kw::indicators = ind);
       ASSERT_EQ(d.material_label(1), 5);
       double worst = 0;
       for (int r = 0; r < 300; ++r) {
@@ -935,11 +946,19 @@ TEST(LabeledImageDomain, RasterizedBallIsSubVoxelAccurate) {
       // Half a voxel is the rasterization limit: with the centre on a voxel
       // centre, the voxel at distance exactly 10 on each axis is inside and its
       // neighbour at 11 outside, so the axis crossing is at 10.5 for degree 1.
-      EXPECT_LE(worst, 0.5 + 1e-9) << "degree " << deg << " centre " << ctr[0];
-      if (ctr[0] != 20.0) {
-        EXPECT_LT(worst, 0.45) << "degree " << deg << " centre " << ctr[0];
+      // The faithful indicators keep the voxel cubes, whose union reaches up
+      // to sqrt(3)/2 voxel past the sphere (a cube corner of a voxel centre
+      // just inside it).
+      if (ind == Indicators::faithful) {
+        EXPECT_LE(worst, std::sqrt(3.0) / 2 + 1e-9) << name_of(ind) << " centre " << ctr[0];
+      } else {
+        EXPECT_LE(worst, 0.5 + 1e-9) << name_of(ind) << " centre " << ctr[0];
+        if (ctr[0] != 20.0) {
+          EXPECT_LT(worst, 0.45) << name_of(ind) << " centre " << ctr[0];
+        }
       }
-      std::printf("ball centre (%.2f, %.2f, %.2f), degree %d: max |r - 10| = %.3f voxel\n", ctr[0], ctr[1], ctr[2], deg, worst);
+      std::printf("ball centre (%.2f, %.2f, %.2f), %s: max |r - 10| = %.3f voxel\n", ctr[0], ctr[1], ctr[2],
+                  name_of(ind), worst);
     }
   }
 }
@@ -948,7 +967,7 @@ TEST(LabeledImageDomain, ManyLabelsUseTwoBytesPerVoxel) {
   const std::array<std::size_t, 3> dims{{20, 20, 20}};
   std::vector<std::int32_t> labels(8000);
   for (std::size_t v = 0; v < labels.size(); ++v) labels[v] = std::int32_t((v / 7) % 300) * 3 - 50;
-  const Domain d(labels, dims, {{1, 1, 1}}, {{0, 0, 0}}, 2);
+  const Domain d(labels, dims, {{1, 1, 1}}, {{0, 0, 0}});
   EXPECT_EQ(d.number_of_materials(), 300);
   EXPECT_EQ(d.storage_bytes(), 2u * 8000u);
   EXPECT_EQ(d.material_label(299), 299 * 3 - 50);
@@ -972,24 +991,25 @@ TEST(LabeledImageDomain, SingleLabelIsOneMaterial) {
 TEST(LabeledImageDomain, BadInput) {
   const std::vector<std::uint8_t> labels(24, 1);
   const std::array<std::size_t, 3> dims{{4, 3, 2}};
-  auto bad = [&](std::array<std::size_t, 3> dd, std::array<double, 3> sp, int deg, std::size_t size,
+  auto bad = [&](std::array<std::size_t, 3> dd, std::array<double, 3> sp, double sharpness, std::size_t size,
                  const std::string& what) {
     std::vector<std::uint8_t> l(size, 1);
     try {
-      Domain d(l, dd, sp, {{0, 0, 0}}, deg);
+      Domain d(l, dd, sp, {{0, 0, 0}}, kw::indicator_sharpness = sharpness);
       ADD_FAILURE() << "no exception for " << what;
     } catch (const std::invalid_argument& e) {
       EXPECT_TRUE(contains(e.what(), what)) << e.what();
     }
   };
-  bad({{4, 0, 2}}, {{1, 1, 1}}, 2, 0, "empty volume");
-  bad(dims, {{1, 0, 1}}, 2, 24, "spacing");
-  bad(dims, {{1, -1, 1}}, 2, 24, "spacing");
-  bad(dims, {{1, std::nan(""), 1}}, 2, 24, "spacing");
-  bad(dims, {{1, HUGE_VAL, 1}}, 2, 24, "spacing");
-  bad(dims, {{1, 1, 1}}, 0, 24, "smoothing_degree");
-  bad(dims, {{1, 1, 1}}, 4, 24, "smoothing_degree");
-  bad(dims, {{1, 1, 1}}, 2, 23, "need 24");
+  bad({{4, 0, 2}}, {{1, 1, 1}}, 4, 0, "empty volume");
+  bad(dims, {{1, 0, 1}}, 4, 24, "spacing");
+  bad(dims, {{1, -1, 1}}, 4, 24, "spacing");
+  bad(dims, {{1, std::nan(""), 1}}, 4, 24, "spacing");
+  bad(dims, {{1, HUGE_VAL, 1}}, 4, 24, "spacing");
+  bad(dims, {{1, 1, 1}}, 0.5, 24, "indicator_sharpness");
+  bad(dims, {{1, 1, 1}}, 65, 24, "indicator_sharpness");
+  bad(dims, {{1, 1, 1}}, std::nan(""), 24, "indicator_sharpness");
+  bad(dims, {{1, 1, 1}}, 4, 23, "need 24");
   EXPECT_THROW(Domain(static_cast<const std::uint8_t*>(nullptr), dims, {{1, 1, 1}}, {{0, 0, 0}}), std::invalid_argument);
   EXPECT_THROW(Domain(labels, dims, {{1, 1, 1}}, {{0, HUGE_VAL, 0}}), std::invalid_argument);
   EXPECT_THROW(Domain(Label_image{}), std::invalid_argument);
@@ -1009,11 +1029,12 @@ TEST(LabeledImageDomain, ThinStructuresVersusSmoothingDegree) {
         }
     return l;
   };
-  // survives[kind][degree-1]: is the structure's own voxel centre labelled 1?
-  const bool survives[3][3] = {{true, false, false}, {true, true, false}, {true, true, true}};
+  // survives[kind][indicators]: is the structure's own voxel centre labelled 1?
+  // (faithful, bspline1, bspline2, bspline3)
+  const bool survives[3][4] = {{true, true, false, false}, {true, true, true, false}, {true, true, true, true}};
   for (int kind = 0; kind < 3; ++kind)
-    for (int deg = 1; deg <= 3; ++deg) {
-      const Domain d(make(kind), {{n, n, n}}, {{1, 1, 1}}, {{0, 0, 0}}, deg);
-      EXPECT_EQ(d.material_at(Point(4, 4, 4)) == 1, survives[kind][deg - 1]) << "kind " << kind << " degree " << deg;
+    for (int i = 0; i < 4; ++i) {
+      const Domain d(make(kind), {{n, n, n}}, {{1, 1, 1}}, {{0, 0, 0}}, kw::indicators = all_indicators[i]);
+      EXPECT_EQ(d.material_at(Point(4, 4, 4)) == 1, survives[kind][i]) << "kind " << kind << " " << name_of(all_indicators[i]);
     }
 }

@@ -9,7 +9,11 @@
 #define CGAL_LABELED_IMAGE_CLEAVING_DOMAIN_3_H
 
 #include <CGAL/Lattice_cleaving_3/IO/Label_image.h>
+#include <CGAL/boost/parameter.h>
 #include <CGAL/number_utils.h>
+
+#include <boost/parameter/compose.hpp>
+#include <boost/parameter/name.hpp>
 
 #include <algorithm>
 #include <array>
@@ -33,6 +37,50 @@
 #endif
 
 namespace CGAL {
+namespace Lattice_cleaving_3 {
+
+/// How `Labeled_image_cleaving_domain_3` turns the labels into indicator
+/// functions (doc/label_images.md compares them).
+enum class Label_indicators {
+  /// Sharpened tent (default): the tent kernel's 1D weights pushed towards
+  /// 0/1 with slope `indicator_sharpness`, so each voxel owns its cube up to
+  /// a band of half-width 1/(2 sharpness) voxel around its faces. Interfaces
+  /// lie on the voxel faces; sheets and lines one voxel thick keep their
+  /// thickness; corners round off by at most 0.51/sharpness voxel.
+  faithful,
+  bspline1,  ///< B-spline of degree 1 (trilinear interpolation of the one-hot masks)
+  bspline2,  ///< quadratic B-spline smoothing (the default before issue 10)
+  bspline3   ///< cubic B-spline smoothing
+};
+
+/// The name used by cleave3 and the docs: "faithful", "bspline1", ...
+inline const char* to_string(Label_indicators i) {
+  switch (i) {
+    case Label_indicators::faithful: return "faithful";
+    case Label_indicators::bspline1: return "bspline1";
+    case Label_indicators::bspline2: return "bspline2";
+    default: return "bspline3";
+  }
+}
+
+/// Parses a name of to_string(); throws std::invalid_argument naming the choices.
+inline Label_indicators label_indicators_from_string(const std::string& name) {
+  for (Label_indicators i : {Label_indicators::faithful, Label_indicators::bspline1, Label_indicators::bspline2,
+                             Label_indicators::bspline3})
+    if (name == to_string(i)) return i;
+  throw std::invalid_argument("unknown indicators '" + name + "' (expected faithful, bspline1, bspline2 or bspline3)");
+}
+
+}  // namespace Lattice_cleaving_3
+
+namespace parameters {
+CGAL_PRAGMA_DIAG_PUSH
+CGAL_IGNORE_BOOST_PARAMETER_NAME_WARNINGS
+// Keywords of Labeled_image_cleaving_domain_3.
+BOOST_PARAMETER_NAME((indicators, tag) indicators_)
+BOOST_PARAMETER_NAME((indicator_sharpness, tag) indicator_sharpness_)
+CGAL_PRAGMA_DIAG_POP
+}  // namespace parameters
 
 /// Multi-material domain defined by a 3D label image.
 ///
@@ -41,17 +89,26 @@ namespace CGAL {
 /// `[origin - s/2, origin + (dims - 1/2) s]` per axis.
 ///
 /// Materials: the distinct label values, in ascending order, are materials
-/// `0 .. K-1`; `material_label(m)` gives the label value back. Voxels are
+/// `0 .. K-1`; `material_label(m)` gives the value back. Voxels are
 /// stored as compact material indices (1 byte each when K <= 256, else 2),
 /// so memory is O(voxels), independent of K.
 ///
 /// Indicator functions: `f_m(x) = sum_v w(x - c_v) [label(v) == m]`, with
-/// `w` the tensor product of centred 1D B-spline kernels of degree
-/// `smoothing_degree` (1: tent / trilinear, 2: quadratic, 3: cubic) in voxel
-/// units. Each `f_m` is a smoothed one-hot mask in [0,1]; the `f_m` sum to 1
-/// (partition of unity); degree d is C^(d-1) and approximates a Gaussian blur
-/// of sigma = sqrt((d+1)/12) voxels. Outside the image the voxel indices are
-/// clamped to the border (replicate), so the functions are defined everywhere.
+/// `w` a tensor product of 1D kernels in voxel units whose integer translates
+/// sum to one, chosen by the named parameter `indicators`
+/// (Lattice_cleaving_3::Label_indicators):
+/// - `faithful` (default): the sharpened tent. Between voxel centres `c` and
+///   `c+1` the weight of `c+1` is `clamp(k (t - 1/2) + 1/2, 0, 1)` at
+///   `u = c + t`, `k = indicator_sharpness` (default 4). Each voxel's label
+///   is the whole indicator inside its cube except within 1/(2k) voxel of
+///   its faces, so the argmax reproduces the voxel cubes up to the rounding
+///   of edges and corners (<= 0.51/k voxel); `k = 1` is the tent.
+/// - `bspline1`, `bspline2`, `bspline3`: centred B-splines of degree 1..3
+///   (smoothed one-hot masks, C^(d-1), a Gaussian blur of sigma =
+///   sqrt((d+1)/12) voxels).
+/// Each `f_m` lies in [0,1] and the `f_m` sum to 1. Outside the image the
+/// voxel indices are clamped to the border (replicate), so the functions are
+/// defined everywhere.
 ///
 /// `material_at(p)` is the argmax of the `f_m(p)` (ties to the smallest
 /// material index), computed with exactly the same arithmetic as
@@ -64,30 +121,39 @@ class Labeled_image_cleaving_domain_3 {
   using Point_3 = typename K::Point_3;
   using Iso_cuboid_3 = typename K::Iso_cuboid_3;
   using Label_image = Lattice_cleaving_3::Label_image;
+  using Indicators = Lattice_cleaving_3::Label_indicators;
 
   /// Largest number of voxels in the smoothing window ((3+1)^3).
   static constexpr int max_window = 64;
   /// Largest number of distinct labels.
   static constexpr int max_materials = 65536;
+  /// Default and range of `indicator_sharpness` (faithful indicators).
+  static constexpr double default_sharpness = 4.0;
+  static constexpr double max_sharpness = 64.0;
 
   /// From a label image (e.g. `Lattice_cleaving_3::read_label_image(path)`).
-  explicit Labeled_image_cleaving_domain_3(const Label_image& image, int smoothing_degree = 2)
-      : Labeled_image_cleaving_domain_3(image.labels, image.dims, image.spacing, image.origin, smoothing_degree) {}
+  /// Named parameters: `CGAL::parameters::indicators = Label_indicators::...`
+  /// (default `faithful`), `CGAL::parameters::indicator_sharpness = k`
+  /// (faithful only, 1 <= k <= 64, default 4).
+  template <class... NamedParameters>
+  explicit Labeled_image_cleaving_domain_3(const Label_image& image, const NamedParameters&... np)
+      : Labeled_image_cleaving_domain_3(image.labels, image.dims, image.spacing, image.origin, np...) {}
 
   /// From a raw label array, x fastest: `labels[i + dims[0]*(j + dims[1]*k)]`.
   /// `T` is any integer type of at most 32 bits (int32, uint8, uint16, int16, ...).
-  template <class T>
+  template <class T, class... NamedParameters>
   Labeled_image_cleaving_domain_3(const T* labels, const std::array<std::size_t, 3>& dims,
                                   const std::array<double, 3>& spacing, const std::array<double, 3>& origin,
-                                  int smoothing_degree = 2) {
-    init(labels, checked_voxel_count(dims), dims, spacing, origin, smoothing_degree);
+                                  const NamedParameters&... np) {
+    read_parameters(np...);
+    init(labels, checked_voxel_count(dims), dims, spacing, origin);
   }
 
   /// From a label vector; its size must be dims[0]*dims[1]*dims[2].
-  template <class T>
+  template <class T, class... NamedParameters>
   Labeled_image_cleaving_domain_3(const std::vector<T>& labels, const std::array<std::size_t, 3>& dims,
                                   const std::array<double, 3>& spacing, const std::array<double, 3>& origin,
-                                  int smoothing_degree = 2) {
+                                  const NamedParameters&... np) {
     const std::size_t n = checked_voxel_count(dims);
     if (labels.size() != n) {
       std::ostringstream s;
@@ -95,7 +161,8 @@ class Labeled_image_cleaving_domain_3 {
         << dims[0] << "x" << dims[1] << "x" << dims[2] << " need " << n;
       throw std::invalid_argument(s.str());
     }
-    init(labels.data(), n, dims, spacing, origin, smoothing_degree);
+    read_parameters(np...);
+    init(labels.data(), n, dims, spacing, origin);
   }
 
   // ------------------------------------------------------------ concept
@@ -153,7 +220,17 @@ class Labeled_image_cleaving_domain_3 {
   const std::array<std::size_t, 3>& dims() const { return dims_; }
   const std::array<double, 3>& spacing() const { return spacing_; }
   const std::array<double, 3>& origin() const { return origin_; }
+  /// The indicator construction (named parameter `indicators`).
+  Indicators indicator_kind() const { return kind_; }
+  /// `indicator_sharpness` of faithful indicators (1 for the B-splines: they are not sharpened).
+  double indicator_sharpness() const { return kind_ == Indicators::faithful ? sharpness_ : 1.0; }
+  /// B-spline degree: 1..3; faithful indicators are a sharpened degree 1.
   int smoothing_degree() const { return degree_; }
+  /// The material at a point depends only on the voxels within this
+  /// Chebyshev distance (in voxels) of the voxel containing it: 1, except 2
+  /// for the cubic B-spline, whose 4-voxel window reaches two voxels past
+  /// the containing one on one side.
+  int indicator_support_voxels() const { return degree_ == 3 ? 2 : 1; }
   std::size_t number_of_voxels() const { return dims_[0] * dims_[1] * dims_[2]; }
   /// Material index stored at voxel (i,j,k).
   int voxel_material(std::size_t i, std::size_t j, std::size_t k) const {
@@ -196,15 +273,44 @@ class Labeled_image_cleaving_domain_3 {
     return n;
   }
 
+  template <class... NamedParameters>
+  void read_parameters(const NamedParameters&... np) {
+    if constexpr (sizeof...(NamedParameters) > 0) {
+      const auto args = boost::parameter::compose(np...);
+      set_indicators(args[parameters::indicators | Indicators::faithful],
+                     args[parameters::indicator_sharpness | default_sharpness]);
+    } else {
+      set_indicators(Indicators::faithful, default_sharpness);
+    }
+  }
+
+  template <class I, class S>
+  void set_indicators(const I& kind, const S& sharpness) {
+    static_assert(std::is_same<I, Indicators>::value,
+                  "Labeled_image_cleaving_domain_3: indicators takes a CGAL::Lattice_cleaving_3::Label_indicators");
+    static_assert(std::is_arithmetic<S>::value && !std::is_same<S, bool>::value,
+                  "Labeled_image_cleaving_domain_3: indicator_sharpness takes a number");
+    const double k = double(sharpness);
+    if (!(k >= 1.0 && k <= max_sharpness))
+      throw std::invalid_argument("Labeled_image_cleaving_domain_3: indicator_sharpness must be in [1, 64] (got " +
+                                  std::to_string(k) + ")");
+    kind_ = kind;
+    sharpness_ = k;
+    switch (kind) {
+      case Indicators::faithful: degree_ = 1; break;
+      case Indicators::bspline1: degree_ = 1; break;
+      case Indicators::bspline2: degree_ = 2; break;
+      case Indicators::bspline3: degree_ = 3; break;
+      default: throw std::invalid_argument("Labeled_image_cleaving_domain_3: unknown indicators value");
+    }
+  }
+
   template <class T>
   void init(const T* labels, std::size_t n, const std::array<std::size_t, 3>& dims,
-            const std::array<double, 3>& spacing, const std::array<double, 3>& origin, int degree) {
+            const std::array<double, 3>& spacing, const std::array<double, 3>& origin) {
     static_assert(std::is_integral<T>::value && sizeof(T) <= 4,
                   "Labeled_image_cleaving_domain_3: labels must be integers of at most 32 bits");
     if (labels == nullptr) throw std::invalid_argument("Labeled_image_cleaving_domain_3: null label array");
-    if (degree < 1 || degree > 3)
-      throw std::invalid_argument("Labeled_image_cleaving_domain_3: smoothing_degree must be 1, 2 or 3 (got " +
-                                  std::to_string(degree) + ")");
     for (int a = 0; a < 3; ++a) {
       if (!std::isfinite(spacing[std::size_t(a)]) || !(spacing[std::size_t(a)] > 0.0))
         throw std::invalid_argument("Labeled_image_cleaving_domain_3: voxel spacing must be positive and finite");
@@ -214,7 +320,6 @@ class Labeled_image_cleaving_domain_3 {
     dims_ = dims;
     spacing_ = spacing;
     origin_ = origin;
-    degree_ = degree;
     for (int a = 0; a < 3; ++a) inv_spacing_[std::size_t(a)] = 1.0 / spacing[std::size_t(a)];
     stride_y_ = dims[0];
     stride_z_ = dims[0] * dims[1];
@@ -326,19 +431,56 @@ class Labeled_image_cleaving_domain_3 {
     }
   }
 
+  // Sharpened tent along one axis: the weight of voxel c+1 at u = c + t is
+  // clamp(k (t - 1/2) + 1/2, 0, 1), that of c its complement, so the two
+  // sum to one and a point is owned by its own voxel alone until it comes
+  // within 1/(2k) of a face. A voxel of weight 0 is replaced by the other
+  // one (weight 1 + 0), so that windows away from faces are uniform and
+  // material_at() answers from one voxel.
+  static void faithful_axis_window(double u, double k, std::size_t n_vox, std::size_t stride, std::size_t* off,
+                                   double* w) {
+    const double lim = double(n_vox) + 8.0;
+    if (!(u >= -8.0)) u = -8.0;  // also maps NaN
+    if (!(u <= lim)) u = lim;
+    const double r = std::floor(u);
+    const double t = u - r;  // [0, 1), exact
+    double w1 = k * (t - 0.5) + 0.5;
+    w1 = w1 < 0.0 ? 0.0 : (w1 > 1.0 ? 1.0 : w1);
+    w[0] = 1.0 - w1;
+    w[1] = w1;
+    const long last = long(n_vox) - 1;
+    long i0 = long(r), i1 = long(r) + 1;
+    i0 = i0 < 0 ? 0 : (i0 > last ? last : i0);
+    i1 = i1 < 0 ? 0 : (i1 > last ? last : i1);
+    if (w1 == 0.0) i1 = i0;
+    else if (w1 == 1.0) i0 = i1;
+    off[0] = std::size_t(i0) * stride;
+    off[1] = std::size_t(i1) * stride;
+  }
+
   template <int D, class S>
   void gather_impl(const S* data, const Point_3& p, Window& w) const {
     std::size_t ox[4], oy[4], oz[4];
-    axis_window<D>((CGAL::to_double(p.x()) - origin_[0]) * inv_spacing_[0], dims_[0], 1, ox, w.wx);
-    axis_window<D>((CGAL::to_double(p.y()) - origin_[1]) * inv_spacing_[1], dims_[1], stride_y_, oy, w.wy);
-    axis_window<D>((CGAL::to_double(p.z()) - origin_[2]) * inv_spacing_[2], dims_[2], stride_z_, oz, w.wz);
+    const double ux = (CGAL::to_double(p.x()) - origin_[0]) * inv_spacing_[0];
+    const double uy = (CGAL::to_double(p.y()) - origin_[1]) * inv_spacing_[1];
+    const double uz = (CGAL::to_double(p.z()) - origin_[2]) * inv_spacing_[2];
+    if (D == 0) {
+      faithful_axis_window(ux, sharpness_, dims_[0], 1, ox, w.wx);
+      faithful_axis_window(uy, sharpness_, dims_[1], stride_y_, oy, w.wy);
+      faithful_axis_window(uz, sharpness_, dims_[2], stride_z_, oz, w.wz);
+    } else {
+      axis_window<D>(ux, dims_[0], 1, ox, w.wx);
+      axis_window<D>(uy, dims_[1], stride_y_, oy, w.wy);
+      axis_window<D>(uz, dims_[2], stride_z_, oz, w.wz);
+    }
+    constexpr int W = D == 0 ? 2 : D + 1;  // voxels per axis
     int q = 0;
     int diff = 0;
     const int first = int(data[ox[0] + oy[0] + oz[0]]);
-    for (int c = 0; c <= D; ++c)
-      for (int b = 0; b <= D; ++b) {
+    for (int c = 0; c < W; ++c)
+      for (int b = 0; b < W; ++b) {
         const S* row = data + oy[b] + oz[c];
-        for (int a = 0; a <= D; ++a) {
+        for (int a = 0; a < W; ++a) {
           const int m = int(row[ox[a]]);
           w.mat[q++] = m;
           diff |= m ^ first;
@@ -349,6 +491,11 @@ class Labeled_image_cleaving_domain_3 {
   }
 
   void gather(const Point_3& p, Window& w) const {
+    if (kind_ == Indicators::faithful) {
+      if (wide_) gather_impl<0>(data16_.data(), p, w);
+      else gather_impl<0>(data8_.data(), p, w);
+      return;
+    }
     if (wide_) {
       switch (degree_) {
         case 1: gather_impl<1>(data16_.data(), p, w); return;
@@ -399,7 +546,9 @@ class Labeled_image_cleaving_domain_3 {
   std::array<std::size_t, 3> dims_{{0, 0, 0}};
   std::array<double, 3> spacing_{{1, 1, 1}}, origin_{{0, 0, 0}}, inv_spacing_{{1, 1, 1}};
   std::size_t stride_y_ = 0, stride_z_ = 0;
-  int degree_ = 2;
+  Indicators kind_ = Indicators::faithful;
+  double sharpness_ = default_sharpness;
+  int degree_ = 1;  // kernel width - 1 (faithful: a sharpened degree 1)
   bool wide_ = false;
   std::vector<std::uint8_t> data8_;
   std::vector<std::uint16_t> data16_;

@@ -15,11 +15,12 @@
 namespace CGAL {
 
 /// Domain of a scalar integer CGAL::Image_3: voxel (i,j,k) centred at
-/// (i*vx + tx, j*vy + ty, k*vz + tz). See Labeled_image_cleaving_domain_3.
-template <class K>
+/// (i*vx + tx, j*vy + ty, k*vz + tz). Takes the named parameters of
+/// Labeled_image_cleaving_domain_3 (`CGAL::parameters::indicators = ...`).
+template <class K, class... NamedParameters>
 Labeled_image_cleaving_domain_3<K> make_labeled_image_cleaving_domain_3(const CGAL::Image_3& image,
-                                                                        int smoothing_degree = 2) {
-  return Labeled_image_cleaving_domain_3<K>(Lattice_cleaving_3::label_image_from_Image_3(image), smoothing_degree);
+                                                                        const NamedParameters&... np) {
+  return Labeled_image_cleaving_domain_3<K>(Lattice_cleaving_3::label_image_from_Image_3(image), np...);
 }
 
 }  // namespace CGAL
