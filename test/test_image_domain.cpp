@@ -823,25 +823,32 @@ TEST(LabeledImageDomain, TiesGoToTheSmallestMaterial) {
     const double f0 = d.indicator(0, mid), f1 = d.indicator(1, mid);
     EXPECT_NEAR(f0, 0.5, 1e-15);
     EXPECT_NEAR(f1, 0.5, 1e-15);
-    if (d.smoothing_degree() == 1) {
+    if (ind == Indicators::bspline1) {
       EXPECT_EQ(f0, f1);
+    }
+    if (ind == Indicators::faithful) {  // a face belongs to the voxel on its + side
+      EXPECT_GT(f0, f1);
     }
     EXPECT_EQ(d.material_at(mid), f1 > f0 ? 1 : 0);  // material 0 = label 4
     EXPECT_EQ(d.material_at(Point(0.49, 0, 0)), 1);
     EXPECT_EQ(d.material_at(Point(0.51, 0, 0)), 0);
   }
-  // An exact tie between three materials (faithful and degree 1, point at the
-  // common corner of a 2x2x1 block with labels 8 8 / 3 6): f = 0.5, 0.25, 0.25.
+  // An exact tie between three materials (degree 1, point at the common corner
+  // of a 2x2x1 block with labels 8 8 / 3 6): f = 0.5, 0.25, 0.25.
   const std::vector<std::int32_t> block{3, 6, 8, 8};
-  for (Indicators ind : {Indicators::faithful, Indicators::bspline1}) {
-  const Domain t(block, {{2, 2, 1}}, {{1, 1, 1}}, {{0, 0, 0}}, kw::indicators = ind);
+  const Domain t(block, {{2, 2, 1}}, {{1, 1, 1}}, {{0, 0, 0}}, kw::indicators = Indicators::bspline1);
   const Point corner(0.5, 0.5, 0.0);
   EXPECT_EQ(t.indicator(0, corner), t.indicator(1, corner));
   EXPECT_EQ(t.material_at(corner), 2);
   const Point edge(0.5, 0.0, 0.0);  // 3 | 6 tie: the smaller material index (label 3)
   EXPECT_EQ(t.indicator(0, edge), t.indicator(1, edge));
   EXPECT_EQ(t.material_at(edge), 0);
-  }
+  // Faithful: no tie on a face, the voxel on its + side owns it (label 6);
+  // at the corner the majority (label 8) still wins.
+  const Domain f(block, {{2, 2, 1}}, {{1, 1, 1}}, {{0, 0, 0}});
+  EXPECT_EQ(f.material_at(corner), 2);
+  EXPECT_GT(f.indicator(1, edge), f.indicator(0, edge));
+  EXPECT_EQ(f.material_at(edge), 1);
 }
 
 TEST(LabeledImageDomain, Continuity) {

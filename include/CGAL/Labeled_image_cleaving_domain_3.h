@@ -99,7 +99,7 @@ CGAL_PRAGMA_DIAG_POP
 /// (Lattice_cleaving_3::Label_indicators):
 /// - `faithful` (default): the sharpened tent. Between voxel centres `c` and
 ///   `c+1` the weight of `c+1` is `clamp(k (t - 1/2) + 1/2, 0, 1)` at
-///   `u = c + t`, `k = indicator_sharpness` (default 4). Each voxel's label
+///   `u = c + t`, `k = indicator_sharpness` (default 16). Each voxel's label
 ///   is the whole indicator inside its cube except within 1/(2k) voxel of
 ///   its faces, so the argmax reproduces the voxel cubes up to the rounding
 ///   of edges and corners (<= 0.51/k voxel); `k = 1` is the tent.
@@ -128,13 +128,13 @@ class Labeled_image_cleaving_domain_3 {
   /// Largest number of distinct labels.
   static constexpr int max_materials = 65536;
   /// Default and range of `indicator_sharpness` (faithful indicators).
-  static constexpr double default_sharpness = 4.0;
+  static constexpr double default_sharpness = 16.0;
   static constexpr double max_sharpness = 64.0;
 
   /// From a label image (e.g. `Lattice_cleaving_3::read_label_image(path)`).
   /// Named parameters: `CGAL::parameters::indicators = Label_indicators::...`
   /// (default `faithful`), `CGAL::parameters::indicator_sharpness = k`
-  /// (faithful only, 1 <= k <= 64, default 4).
+  /// (faithful only, 1 <= k <= 64, default 16).
   template <class... NamedParameters>
   explicit Labeled_image_cleaving_domain_3(const Label_image& image, const NamedParameters&... np)
       : Labeled_image_cleaving_domain_3(image.labels, image.dims, image.spacing, image.origin, np...) {}
@@ -432,19 +432,23 @@ class Labeled_image_cleaving_domain_3 {
   }
 
   // Sharpened tent along one axis: the weight of voxel c+1 at u = c + t is
-  // clamp(k (t - 1/2) + 1/2, 0, 1), that of c its complement, so the two
-  // sum to one and a point is owned by its own voxel alone until it comes
-  // within 1/(2k) of a face. A voxel of weight 0 is replaced by the other
-  // one (weight 1 + 0), so that windows away from faces are uniform and
-  // material_at() answers from one voxel.
+  // clamp(k (t - 1/2) + 1/2 + face_bias, 0, 1), that of c its complement, so
+  // the two sum to one and a point is owned by its own voxel alone until it
+  // comes within 1/(2k) of a face. face_bias makes a point on a face belong
+  // to the voxel on its positive side (half-open voxels, as floor(u + 1/2)
+  // assigns them) instead of an exact tie: lattices aligned with the voxels
+  // put whole planes of vertices on faces, and an exact tie would hand all
+  // of them to the smaller material index, erasing one-voxel sheets at 2x
+  // cells. It moves interfaces by face_bias / k voxel (< 2e-5).
   static void faithful_axis_window(double u, double k, std::size_t n_vox, std::size_t stride, std::size_t* off,
                                    double* w) {
+    constexpr double face_bias = 1.0 / 65536.0;
     const double lim = double(n_vox) + 8.0;
     if (!(u >= -8.0)) u = -8.0;  // also maps NaN
     if (!(u <= lim)) u = lim;
     const double r = std::floor(u);
     const double t = u - r;  // [0, 1), exact
-    double w1 = k * (t - 0.5) + 0.5;
+    double w1 = k * (t - 0.5) + (0.5 + face_bias);
     w1 = w1 < 0.0 ? 0.0 : (w1 > 1.0 ? 1.0 : w1);
     w[0] = 1.0 - w1;
     w[1] = w1;
