@@ -8,7 +8,8 @@
 // material_at: a regular lattice over the whole box, spacing chosen so that
 // 2^24 points cover it, traversed x fastest (the mesher's lattice-vertex
 // query pattern). indicators(): two materials at scattered points (the
-// root-finding pattern). Arguments: smoothing degree 1..3.
+// root-finding pattern). Argument: the indicators, 0 = faithful (the
+// default), 1..3 = B-spline of that degree (bspline1..3).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Labeled_image_cleaving_domain_3.h>
@@ -32,6 +33,12 @@ namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Domain = CGAL::Labeled_image_cleaving_domain_3<K>;
+using Indicators = CGAL::Lattice_cleaving_3::Label_indicators;
+
+Indicators indicators_of(long arg) {
+  const Indicators all[] = {Indicators::faithful, Indicators::bspline1, Indicators::bspline2, Indicators::bspline3};
+  return all[arg];
+}
 
 const CGAL::Lattice_cleaving_3::Label_image& volume() {
   static const CGAL::Lattice_cleaving_3::Label_image img = [] {
@@ -43,7 +50,8 @@ const CGAL::Lattice_cleaving_3::Label_image& volume() {
 }
 
 void BM_material_at(benchmark::State& state) {
-  const Domain dom(volume(), int(state.range(0)));
+  const Domain dom(volume(), CGAL::parameters::indicators = indicators_of(state.range(0)));
+  state.SetLabel(CGAL::Lattice_cleaving_3::to_string(dom.indicator_kind()));
   const auto& box = dom.bbox();
   const double calls = double(1 << 24);
   const double vol = (box.xmax() - box.xmin()) * (box.ymax() - box.ymin()) * (box.zmax() - box.zmin());
@@ -66,7 +74,8 @@ void BM_material_at(benchmark::State& state) {
 }
 
 void BM_indicators_2(benchmark::State& state) {
-  const Domain dom(volume(), int(state.range(0)));
+  const Domain dom(volume(), CGAL::parameters::indicators = indicators_of(state.range(0)));
+  state.SetLabel(CGAL::Lattice_cleaving_3::to_string(dom.indicator_kind()));
   const auto& box = dom.bbox();
   const int mats[2] = {0, 1};
   double out[2];
@@ -87,7 +96,7 @@ void BM_indicators_2(benchmark::State& state) {
 
 void BM_build(benchmark::State& state) {
   for (auto _ : state) {
-    std::unique_ptr<Domain> d(new Domain(volume(), 2));
+    std::unique_ptr<Domain> d(new Domain(volume()));
     benchmark::DoNotOptimize(d->number_of_materials());
   }
   state.SetItemsProcessed(long(state.iterations()) * long(volume().number_of_voxels()));
@@ -95,7 +104,7 @@ void BM_build(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_material_at)->DenseRange(1, 3)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_indicators_2)->DenseRange(1, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_material_at)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_indicators_2)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_build)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -821,8 +821,10 @@ TEST(LabeledImageDomain, TiesGoToTheSmallestMaterial) {
     const Domain d(labels, {{2, 1, 1}}, {{1, 1, 1}}, {{0, 0, 0}}, kw::indicators = ind);
     const Point mid(0.5, 0.0, 0.0);
     const double f0 = d.indicator(0, mid), f1 = d.indicator(1, mid);
-    EXPECT_NEAR(f0, 0.5, 1e-15);
-    EXPECT_NEAR(f1, 0.5, 1e-15);
+    // faithful: off by the face bias (2^-16), which gives the face to voxel 1
+    const double tolerance = ind == Indicators::faithful ? 1.0 / 65536 : 1e-15;
+    EXPECT_NEAR(f0, 0.5, tolerance);
+    EXPECT_NEAR(f1, 0.5, tolerance);
     if (ind == Indicators::bspline1) {
       EXPECT_EQ(f0, f1);
     }

@@ -120,7 +120,8 @@ std::map<std::string, std::string> current_hashes() {
   std::map<std::string, std::string> hashes;
   for (const char* name : {"cleaver_mickey", "totalseg_abdomen_small"}) {
     const LC::Label_image image = LC::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/" + name + ".nrrd");
-    CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
+    // The hashes were pinned with the quadratic B-spline, the default before issue 10.
+    CGAL::Labeled_image_cleaving_domain_3<K> domain(image, CGAL::parameters::indicators = LC::Label_indicators::bspline2);
     const double voxel = std::min({image.spacing[0], image.spacing[1], image.spacing[2]});
     hashes[std::string(name) + "@1x"] = uniform_medit_hash(domain, voxel);
     hashes[std::string(name) + "@2x"] = uniform_medit_hash(domain, 2 * voxel);
