@@ -96,6 +96,25 @@ expect(0 "graded \\(octree levels: 1\\)" ${mickey} -o ${WORK_DIR}/capped.mesh --
 expect(2 "option --grading-rate: -1 must be positive" ${mickey} -o ${WORK_DIR}/x.mesh --grading-rate -1)
 expect(2 "option --max-cell-size: 0 must be positive" ${mickey} -o ${WORK_DIR}/x.mesh --max-cell-size 0)
 expect(2 "nowhere.nrrd" ${mickey} -o ${WORK_DIR}/x.mesh --sizing-field ${WORK_DIR}/nowhere.nrrd)
+# Label indicators (issue 10): faithful by default, the B-splines on request
+# (recorded in the report); a bad name or -I with the flag is a usage error.
+expect(0 "valid: yes" ${mickey} -o ${WORK_DIR}/bspline2.mesh --cell-size 2 --label-indicators bspline2
+       --report ${WORK_DIR}/bspline2.json)
+file(READ ${WORK_DIR}/bspline2.json bspline2_report)
+if(NOT bspline2_report MATCHES "\"label_indicators\": \"bspline2\"")
+  message(SEND_ERROR "report of --label-indicators bspline2 does not say so")
+endif()
+expect(0 "valid: yes" ${mickey} -o ${WORK_DIR}/faithful.mesh --cell-size 2 --label-indicators faithful)
+file(SHA256 ${WORK_DIR}/graded.mesh default_hash)
+file(SHA256 ${WORK_DIR}/faithful.mesh faithful_hash)
+file(SHA256 ${WORK_DIR}/bspline2.mesh bspline2_hash)
+if(NOT default_hash STREQUAL faithful_hash OR default_hash STREQUAL bspline2_hash)
+  message(SEND_ERROR "the default mesh must be the faithful one and differ from bspline2")
+endif()
+expect(2 "option --label-indicators: unknown indicators 'gauss' \\(expected faithful, bspline1, bspline2 or bspline3\\)"
+       ${mickey} -o ${WORK_DIR}/x.mesh --label-indicators gauss)
+expect(2 "--label-indicators applies to label volumes" -I ${mickey} ${mickey} -o ${WORK_DIR}/x.mesh
+       --label-indicators bspline1)
 file(SIZE ${WORK_DIR}/graded.mesh graded_bytes)
 file(SIZE ${WORK_DIR}/uniform.mesh uniform_bytes)
 math(EXPR graded_times_3 "${graded_bytes} * 3")

@@ -18,6 +18,7 @@
 #include "cleave3_options.h"
 #include "cleave3_outputs.h"
 
+#include <CGAL/Labeled_image_cleaving_domain_3.h>
 #include <CGAL/Lattice_cleaving_3/version.h>
 
 #include <algorithm>
@@ -61,6 +62,10 @@ const char* const usage_text =
     "  --cell-size H       lattice cell size in the input's physical units (e.g. mm);\n"
     "                      default: the smallest voxel spacing\n"
     "  --uniform           no grading: the whole box at the finest cell size\n"
+    "  --label-indicators K  label volumes: how labels become indicator functions:\n"
+    "                      faithful (default: the mesh keeps the voxels' volume and place,\n"
+    "                      one-voxel sheets included), bspline1, bspline2 (the former\n"
+    "                      default: smoother interfaces, thin structures shrink), bspline3\n"
     "  --max-cell-size S   graded meshes: the coarsest cell (physical units); default: no cap\n"
     "  --grading-rate R    graded meshes: cells may grow as cell_size + R x distance to the\n"
     "                      nearest interface cell (default 1)\n"
@@ -256,6 +261,14 @@ int main(int argc, char** argv) {
     } else if (a == "--uniform") {
       options.uniform = true;
       meshing_flags = true;
+    } else if (a == "--label-indicators") {
+      if (!value(&options.label_indicators)) return exit_usage;
+      try {
+        CGAL::Lattice_cleaving_3::label_indicators_from_string(options.label_indicators);
+      } catch (const std::invalid_argument& e) {
+        return usage_error(std::string("option --label-indicators: ") + e.what());
+      }
+      meshing_flags = true;
     } else if (a == "--max-cell-size") {
       if (!number(&options.max_cell_size, false)) return exit_usage;
     } else if (a == "--grading-rate") {
@@ -284,6 +297,8 @@ int main(int argc, char** argv) {
     if (!have_indicators && positional.empty()) return usage_error("--info needs an input file");
     return run_info(have_indicators ? options.indicators : positional, have_indicators);
   }
+  if (have_indicators && !options.label_indicators.empty())
+    return usage_error("--label-indicators applies to label volumes, not to indicator volumes given with -I");
   if (have_indicators && !positional.empty())
     return usage_error("give either a label volume INPUT or indicator volumes with -I, not both ('" +
                        positional[0] + "')");

@@ -47,7 +47,10 @@ Mesh mesh_label_volume(const Cleave3_options& o, const Criteria& criteria, Progr
     progress.message(s.str());
   }
   *context = o.input;
-  CGAL::Labeled_image_cleaving_domain_3<Kernel> domain(image);
+  const LC::Label_indicators indicators = o.label_indicators.empty()
+                                             ? LC::Label_indicators::faithful
+                                             : LC::label_indicators_from_string(o.label_indicators);
+  CGAL::Labeled_image_cleaving_domain_3<Kernel> domain(image, CGAL::parameters::indicators = indicators);
   image.labels.clear();
   image.labels.shrink_to_fit();
   return CGAL::make_cleaved_mesh_3(domain, criteria, stats);

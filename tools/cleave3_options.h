@@ -30,6 +30,7 @@ struct Cleave3_options {
   std::vector<std::int32_t> strip;      ///< --strip labels
   unsigned threads = 0;                 ///< --threads; 0: library default (all hardware threads, <= 8)
   bool uniform = false;                 ///< --uniform: no octree grading
+  std::string label_indicators;         ///< --label-indicators NAME (Label_indicators); empty: faithful
   std::optional<double> max_cell_size;  ///< --max-cell-size, > 0; unset: no cap
   std::optional<double> grading_rate;   ///< --grading-rate, > 0; unset: library default (1)
   std::string sizing_field;             ///< --sizing-field VOLUME (max cell size per voxel), empty if none

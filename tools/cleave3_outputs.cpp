@@ -95,6 +95,9 @@ void write_meshing_report(std::ostream& os, const Cleave3_options& o, const Run_
   os << "  \"cut_lattice_tetrahedra\": " << s.cut_tetrahedra << ",\n";
   os << "  \"warps\": " << s.warps << ",\n";
   os << "  \"graded\": " << (o.uniform ? "false" : "true") << ",\n";
+  if (o.indicators.empty())
+    os << "  \"label_indicators\": \"" << (o.label_indicators.empty() ? "faithful" : o.label_indicators)
+       << "\",\n";
   os << "  \"octree_levels\": " << s.octree_levels << ",\n";
   CGAL::Lattice_cleaving_3::internal::write_materials_json(os, r.materials);
   os << "  \"histogram\": [";
