@@ -8,6 +8,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Indicator_volumes_cleaving_domain_3.h>
 #include <CGAL/Labeled_image_cleaving_domain_3.h>
+#include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
 #include <CGAL/Lattice_cleaving_3/internal/feature_size.h>
 #include <CGAL/Lattice_cleaving_3/internal/label_pyramid.h>
 #include <CGAL/Lattice_cleaving_3/internal/sizing_grid.h>
@@ -23,6 +24,10 @@
 #include <limits>
 #include <random>
 #include <vector>
+
+#ifndef LC3_TEST_DATA_DIR
+#define LC3_TEST_DATA_DIR "test/data"
+#endif
 
 namespace {
 
@@ -534,6 +539,89 @@ TEST(SizingField, DataSizingGridOfTheImageDomain) {
   EXPECT_DOUBLE_EQ(grid.min_in_box({0, 0, 0}, {19, 19, 19}), 0.75);
   EXPECT_GT(grid.at(0, 5, 5), 0.75);
   EXPECT_LE(grid.at(0, 5, 5), 0.75 + 0.5 * 8 + grid.quantum());
+}
+
+// The real volumes of test/data (Cleaver's mickey, 5 labels; the TotalSegmentator abdomen, 42 labels at
+// 3 mm): the feature size is at least half a voxel and finite at every interface voxel; the graded
+// grid is exactly Lipschitz between all 26-neighbours; min_in_box and the label pyramid agree with
+// brute force on random boxes.
+TEST(SizingField, RealVolumes) {
+  using Domain = CGAL::Labeled_image_cleaving_domain_3<K>;
+  for (const char* name : {"cleaver_mickey.nrrd", "totalseg_abdomen_small.nrrd"}) {
+    const Domain domain(
+        CGAL::Lattice_cleaving_3::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/" + name), 1);
+    const Dims d = domain.dims();
+    const Spacing s = domain.spacing();
+    const double h = std::min(s[0], std::min(s[1], s[2]));
+    const std::vector<float> lfs = CGAL::Lattice_cleaving_3::local_feature_size(domain);
+    std::size_t interface_voxels = 0;
+    for (std::size_t k = 0; k < d[2]; ++k)
+      for (std::size_t j = 0; j < d[1]; ++j)
+        for (std::size_t i = 0; i < d[0]; ++i) {
+          const float f = lfs[index(d, i, j, k)];
+          ASSERT_GE(f, 0.5 * h - 1e-6) << name;
+          const bool interface =
+              (i + 1 < d[0] && domain.voxel_material(i + 1, j, k) != domain.voxel_material(i, j, k)) ||
+              (j + 1 < d[1] && domain.voxel_material(i, j + 1, k) != domain.voxel_material(i, j, k)) ||
+              (k + 1 < d[2] && domain.voxel_material(i, j, k + 1) != domain.voxel_material(i, j, k));
+          if (interface) {
+            ++interface_voxels;
+            ASSERT_TRUE(std::isfinite(f)) << name << " " << i << " " << j << " " << k;
+          }
+        }
+    EXPECT_GT(interface_voxels, 1000u) << name;
+
+    CGAL::Lattice_cleaving_3::Sizing_grid_options o;
+    o.min_cell_size = h;
+    o.max_cell_size = 16 * h;
+    o.grading_rate = 0.3;
+    const CGAL::Lattice_cleaving_3::Sizing_grid grid(lfs, d, s, domain.origin(), o);
+    for (std::size_t k = 0; k < d[2]; ++k)
+      for (std::size_t j = 0; j < d[1]; ++j)
+        for (std::size_t i = 0; i < d[0]; ++i)
+          for (int n = 0; n < 27; ++n) {
+            const std::size_t x = i + std::size_t(n % 3) - 1, y = j + std::size_t((n / 3) % 3) - 1,
+                              z = k + std::size_t(n / 9) - 1;
+            if (x >= d[0] || y >= d[1] || z >= d[2]) continue;  // (wraps below 0)
+            const double e = std::sqrt(std::pow((double(x) - double(i)) * s[0], 2) +
+                                       std::pow((double(y) - double(j)) * s[1], 2) +
+                                       std::pow((double(z) - double(k)) * s[2], 2));
+            ASSERT_LE(grid.voxel_size(i, j, k), grid.voxel_size(x, y, z) + o.grading_rate * e) << name;
+          }
+    std::mt19937 rng(17);
+    const Label_pyramid<Domain> pyramid(domain);
+    for (int q = 0; q < 200; ++q) {
+      std::array<std::int64_t, 3> lo, hi;
+      Vec3 plo, phi;
+      for (int a = 0; a < 3; ++a) {
+        lo[std::size_t(a)] = std::int64_t(rng() % d[std::size_t(a)]);
+        hi[std::size_t(a)] = std::min<std::int64_t>(std::int64_t(d[std::size_t(a)]) - 1,
+                                                    lo[std::size_t(a)] + std::int64_t(rng() % 12));
+        plo[std::size_t(a)] =
+            domain.origin()[std::size_t(a)] + double(lo[std::size_t(a)]) * s[std::size_t(a)];
+        phi[std::size_t(a)] =
+            domain.origin()[std::size_t(a)] + double(hi[std::size_t(a)]) * s[std::size_t(a)];
+      }
+      double expected = std::numeric_limits<double>::infinity();
+      bool uniform = true;
+      const int first = domain.voxel_material(std::size_t(lo[0]), std::size_t(lo[1]), std::size_t(lo[2]));
+      for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
+        for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+          for (std::int64_t i = lo[0]; i <= hi[0]; ++i) {
+            expected = std::min(expected, grid.voxel_size(std::size_t(i), std::size_t(j), std::size_t(k)));
+            uniform &= domain.voxel_material(std::size_t(i), std::size_t(j), std::size_t(k)) == first;
+          }
+      // Box corners at voxel centres: exactly the voxels of the index box meet it... and their
+      // neighbours touch it (closed extents), so shrink it by a quarter voxel.
+      for (int a = 0; a < 3; ++a) {
+        plo[std::size_t(a)] += 0.25 * s[std::size_t(a)];
+        phi[std::size_t(a)] -= 0.25 * s[std::size_t(a)];
+        if (phi[std::size_t(a)] < plo[std::size_t(a)]) phi[std::size_t(a)] = plo[std::size_t(a)];
+      }
+      ASSERT_EQ(grid.min_in_box(plo, phi), expected) << name << " query " << q;
+      ASSERT_EQ(pyramid.is_uniform(lo, hi), uniform) << name << " query " << q;
+    }
+  }
 }
 
 }  // namespace
