@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
   std::printf("%-24s %11s %6s %-20s %8s %8s %8s %12s\n", "volume", "voxels", "labels", "stage", "wall_s",
               "cpu_s", "ns/voxel", "bytes");
   for (const std::string& path : paths) {
-    const Domain domain(CGAL::Lattice_cleaving_3::read_label_image(path), 1);
+    const Domain domain(CGAL::Lattice_cleaving_3::read_label_image(path));
     const double n = double(domain.number_of_voxels());
     auto report = [&](const char* stage, Seconds seconds, double bytes) {
       std::printf("%-24s %11.0f %6d %-20s %8.3f %8.3f %8.1f %12.0f\n", base_name(path).c_str(), n,

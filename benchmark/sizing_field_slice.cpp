@@ -28,8 +28,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  const CGAL::Labeled_image_cleaving_domain_3<K> domain(CGAL::Lattice_cleaving_3::read_label_image(argv[1]),
-                                                        1);
+  const CGAL::Labeled_image_cleaving_domain_3<K> domain(CGAL::Lattice_cleaving_3::read_label_image(argv[1]));
   const int axis = std::atoi(argv[2]);
   const auto& d = domain.dims();
   const std::size_t index = std::size_t(std::atol(argv[3]));

@@ -549,7 +549,7 @@ TEST(SizingField, RealVolumes) {
   using Domain = CGAL::Labeled_image_cleaving_domain_3<K>;
   for (const char* name : {"cleaver_mickey.nrrd", "totalseg_abdomen_small.nrrd"}) {
     const Domain domain(
-        CGAL::Lattice_cleaving_3::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/" + name), 1);
+        CGAL::Lattice_cleaving_3::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/" + name));
     const Dims d = domain.dims();
     const Spacing s = domain.spacing();
     const double h = std::min(s[0], std::min(s[1], s[2]));
