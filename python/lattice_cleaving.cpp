@@ -531,27 +531,52 @@ std::array<double, 3> triple(py::handle v, const char* what) {
 
 using Image_domain = CGAL::Labeled_image_cleaving_domain_3<K>;
 
+/// The label domain's own options (not criteria): `label_indicators` as
+/// cleave3 --label-indicators (default faithful) and `indicator_sharpness`.
+struct Image_options {
+  LC::Label_indicators indicators = LC::Label_indicators::faithful;
+  double sharpness = 0;  // 0: the domain's default
+};
+
+Image_options image_options(py::object label_indicators, py::object sharpness) {
+  Image_options o;
+  if (!label_indicators.is_none()) {
+    if (!py::isinstance<py::str>(label_indicators))
+      raise(PyExc_TypeError, "label_indicators must be a string (faithful, bspline1, bspline2 or bspline3)");
+    const std::string name = label_indicators.cast<std::string>();
+    o.indicators = translating(PyExc_RuntimeError, [&] { return LC::label_indicators_from_string(name); });
+  }
+  if (!sharpness.is_none()) o.sharpness = as_double("indicator_sharpness", sharpness);
+  return o;
+}
+
+template <class T>
+std::unique_ptr<Image_domain> make_image_domain(const T* data, const std::array<std::size_t, 3>& dims,
+                                                const std::array<double, 3>& spacing,
+                                                const std::array<double, 3>& origin, const Image_options& o) {
+  namespace P = CGAL::parameters;
+  if (o.sharpness != 0)
+    return std::make_unique<Image_domain>(data, dims, spacing, origin, P::indicators = o.indicators,
+                                          P::indicator_sharpness = o.sharpness);
+  return std::make_unique<Image_domain>(data, dims, spacing, origin, P::indicators = o.indicators);
+}
+
 std::unique_ptr<Image_domain> image_domain(const Label_source& src, const std::array<std::size_t, 3>& dims,
                                            const std::array<double, 3>& spacing,
-                                           const std::array<double, 3>& origin) {
+                                           const std::array<double, 3>& origin, const Image_options& o) {
   switch (src.kind) {
     case 'b':
-      return std::make_unique<Image_domain>(static_cast<const std::int8_t*>(src.data), dims, spacing, origin);
+      return make_image_domain(static_cast<const std::int8_t*>(src.data), dims, spacing, origin, o);
     case 'B':
-      return std::make_unique<Image_domain>(static_cast<const std::uint8_t*>(src.data), dims, spacing,
-                                            origin);
+      return make_image_domain(static_cast<const std::uint8_t*>(src.data), dims, spacing, origin, o);
     case 'h':
-      return std::make_unique<Image_domain>(static_cast<const std::int16_t*>(src.data), dims, spacing,
-                                            origin);
+      return make_image_domain(static_cast<const std::int16_t*>(src.data), dims, spacing, origin, o);
     case 'H':
-      return std::make_unique<Image_domain>(static_cast<const std::uint16_t*>(src.data), dims, spacing,
-                                            origin);
+      return make_image_domain(static_cast<const std::uint16_t*>(src.data), dims, spacing, origin, o);
     case 'I':
-      return std::make_unique<Image_domain>(static_cast<const std::uint32_t*>(src.data), dims, spacing,
-                                            origin);
+      return make_image_domain(static_cast<const std::uint32_t*>(src.data), dims, spacing, origin, o);
     default:
-      return std::make_unique<Image_domain>(static_cast<const std::int32_t*>(src.data), dims, spacing,
-                                            origin);
+      return make_image_domain(static_cast<const std::int32_t*>(src.data), dims, spacing, origin, o);
   }
 }
 
@@ -580,15 +605,17 @@ std::shared_ptr<Py_mesh> run_mesher(const Domain& domain, const CGAL::Cleaving_c
 }
 
 std::shared_ptr<Py_mesh> mesh_labels(py::array labels, py::object spacing, py::object origin,
+                                     py::object label_indicators, py::object indicator_sharpness,
                                      py::object progress, const py::kwargs& kw) {
   const auto criteria = make_criteria(kw, std::move(progress));
+  const Image_options options = image_options(label_indicators, indicator_sharpness);
   const auto sp = triple(spacing, "spacing"), org = triple(origin, "origin");
   std::array<std::size_t, 3> dims{};
   const Label_source src = label_source(labels, dims);
   std::unique_ptr<Image_domain> domain;
   translating(PyExc_RuntimeError, [&] {
     py::gil_scoped_release nogil;
-    domain = image_domain(src, dims, sp, org);
+    domain = image_domain(src, dims, sp, org, options);
   });
   if (domain->number_of_materials() < 2)
     raise(PyExc_ValueError, "labels: a single label (" + std::to_string(domain->material_label(0)) +
@@ -621,8 +648,11 @@ py::tuple read_image(py::object path_object) {
   return py::make_tuple(a, spacing, origin);
 }
 
-std::shared_ptr<Py_mesh> mesh_file(py::object path_object, py::object progress, const py::kwargs& kw) {
+std::shared_ptr<Py_mesh> mesh_file(py::object path_object, py::object label_indicators,
+                                   py::object indicator_sharpness, py::object progress,
+                                   const py::kwargs& kw) {
   const auto criteria = make_criteria(kw, std::move(progress));
+  const Image_options options = image_options(label_indicators, indicator_sharpness);
   const std::string path = fspath(path_object);
   auto image = std::make_unique<LC::Label_image>();
   translating(PyExc_OSError, [&] {
@@ -636,7 +666,7 @@ std::shared_ptr<Py_mesh> mesh_file(py::object path_object, py::object progress, 
   std::unique_ptr<Image_domain> domain;
   translating(PyExc_RuntimeError, [&] {
     py::gil_scoped_release nogil;
-    domain = std::make_unique<Image_domain>(*image);
+    domain = make_image_domain(image->labels.data(), image->dims, image->spacing, image->origin, options);
     image.reset();
   });
   if (domain->number_of_materials() < 2)
@@ -1190,8 +1220,11 @@ PYBIND11_MODULE(_core, m) {
   m.def("read_image", &read_image, py::arg("path"));
   m.def("_mesh_file_cpp_seconds", &mesh_file_cpp_seconds, py::arg("path"));
   m.def("mesh_labels", &mesh_labels, py::arg("labels"), py::arg("spacing") = py::make_tuple(1.0, 1.0, 1.0),
-        py::arg("origin") = py::make_tuple(0.0, 0.0, 0.0), py::kw_only(), py::arg("progress") = py::none());
-  m.def("mesh_file", &mesh_file, py::arg("path"), py::kw_only(), py::arg("progress") = py::none());
+        py::arg("origin") = py::make_tuple(0.0, 0.0, 0.0), py::kw_only(),
+        py::arg("label_indicators") = py::none(), py::arg("indicator_sharpness") = py::none(),
+        py::arg("progress") = py::none());
+  m.def("mesh_file", &mesh_file, py::arg("path"), py::kw_only(), py::arg("label_indicators") = py::none(),
+        py::arg("indicator_sharpness") = py::none(), py::arg("progress") = py::none());
   m.def("mesh_indicators", &mesh_indicators, py::arg("arrays"),
         py::arg("spacing") = py::make_tuple(1.0, 1.0, 1.0), py::arg("origin") = py::make_tuple(0.0, 0.0, 0.0),
         py::kw_only(), py::arg("labels") = py::none(), py::arg("progress") = py::none());

@@ -54,13 +54,15 @@ def fem_compare_conductance(mesh, conduction):
 def test_numpy_reference_on_a_layered_slab():
     """Sanity of the reference itself: two layers normal to x in series
     (labels 1 and 2: conductivities 8 and 5) have conductance
-    A / (l1/s1 + l2/s2) exactly for P1 on a mesh with the interface plane."""
+    A / (l1/s1 + l2/s2), exact for P1 on a mesh with the interface plane."""
     conduction = load_example()
     a = np.ones((8, 4, 4), dtype=np.uint8)
     a[4:] = 2
     m = lc.mesh_labels(a, cell_size=0.5, grading=False)
     g, _ = fem_compare_conductance(m, conduction)
-    assert g == pytest.approx(4 * 4 / (4 / 8.0 + 4 / 5.0), rel=1e-9)
+    # (to the root search's tolerance: interface points are placed to 1e-7
+    # of the lattice edge)
+    assert g == pytest.approx(4 * 4 / (4 / 8.0 + 4 / 5.0), rel=1e-6)
 
 
 def test_dolfinx_conductance_agrees_with_fem_compare():

@@ -175,6 +175,7 @@ def test_same_bytes_as_cleave3_from_numpy_and_with_criteria(tmp_path, cleave3):
     cases = [
         (["--cell-size", "6", "--grading-rate", "0.5"], dict(cell_size=6.0, grading_rate=0.5)),
         (["--uniform", "--cell-size", "5", "--alpha-short", "0.3"], dict(grading=False, cell_size=5, alpha_short=0.3)),
+        (["--cell-size", "6", "--label-indicators", "bspline2"], dict(cell_size=6.0, label_indicators="bspline2")),
     ]
     for i, (flags, kw) in enumerate(cases):
         out_c, out_p = tmp_path / f"c{i}.mesh", tmp_path / f"p{i}.mesh"
@@ -399,6 +400,10 @@ def test_error_types_carry_the_cpp_message(tmp_path):
         lc.mesh_labels(a, cell_size=1e-3)
     with pytest.raises(MemoryError, match="too small for memory"):
         lc.mesh_labels(a, max_lattice_vertices=1000)
+    with pytest.raises(ValueError, match="unknown indicators 'cubic'"):
+        lc.mesh_labels(a, label_indicators="cubic")
+    with pytest.raises(ValueError, match="indicator_sharpness must be in"):
+        lc.mesh_labels(a, indicator_sharpness=100)
     with pytest.raises(ValueError, match="a single label"):
         lc.mesh_labels(np.ones((4, 4, 4), dtype=np.uint8))
     with pytest.raises(OSError, match="no such file"):
