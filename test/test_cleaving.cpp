@@ -337,11 +337,15 @@ TEST(Cleaving, SingleMaterialGradedIsCoarse) {
   Result r = mesh_functions({[](const P&) { return 1.0; }}, 2.0 / 32);
   expect_valid(r);
   EXPECT_GE(r.stats.octree_levels, 4u);
-  EXPECT_LT(r.mesh.tetrahedra.size(), r.stats.lattice_tetrahedra / 100);
+  const LC::internal::BCC_lattice_3 fine(LC::internal::Vec3{-1, -1, -1}, LC::internal::Vec3{1, 1, 1},
+                                         2.0 / 32);
+  EXPECT_LT(r.mesh.tetrahedra.size(), fine.number_of_tetrahedra() / 100);
 }
 
-// Graded and uniform meshes share the fine region, so the interfaces, the
-// material volumes and the angle bounds must agree; the graded one must be
+// Adaptive and uniform meshes cleave the interface at the same finest cell
+// (no sizing field: interfaces at min_cell_size), so the material volumes
+// and the interface must agree closely (the adaptive band also holds
+// transition tetrahedra, so not to the last bit); the adaptive one must be
 // much smaller and crack-free at every level transition.
 TEST(Cleaving, GradedMatchesUniform) {
   const double R = 0.5, h = 0.04;
@@ -356,19 +360,22 @@ TEST(Cleaving, GradedMatchesUniform) {
   EXPECT_GE(graded.stats.octree_levels, 2u);
   EXPECT_LT(graded.mesh.tetrahedra.size() * 2, uniform.mesh.tetrahedra.size());
   for (int m = 0; m < 2; ++m)
-    EXPECT_NEAR(material_volume(graded, m), material_volume(uniform, m), 1e-9 * material_volume(uniform, m));
+    EXPECT_NEAR(material_volume(graded, m), material_volume(uniform, m), 1e-4 * material_volume(uniform, m));
   const Surface_topology t = interface_topology(graded.mesh, 0, 1);
   EXPECT_TRUE(t.closed_manifold);
   EXPECT_EQ(t.euler(), 2);
-  // Same interface: same number of interface triangles.
-  EXPECT_EQ(interface_topology(graded.mesh, 0, 1).faces, interface_topology(uniform.mesh, 0, 1).faces);
+  // Same interface resolution: about the same number of interface triangles.
+  const double fg = double(interface_topology(graded.mesh, 0, 1).faces),
+               fu = double(interface_topology(uniform.mesh, 0, 1).faces);
+  EXPECT_NEAR(fg, fu, 0.02 * fu);
 }
 
 TEST(Cleaving, GradedManyMaterialsAndSizingField) {
   const auto f = wavy_fields(5, 3);
   Result a = mesh_functions(f, 0.05);
   expect_valid(a);
-  // A user sizing field capping cells at 0.1 (two fine cells) everywhere.
+  // A user sizing field of 0.1 (two fine cells) everywhere: for an
+  // implicit domain it is the cell size on the interfaces too.
   CGAL::Implicit_functions_cleaving_domain_3<K> domain(f, kBox);
   CGAL::Cleaving_criteria_3<K> criteria(
       CGAL::parameters::cell_size(0.05).sizing_field([](double, double, double) { return 0.1; }));
@@ -379,7 +386,9 @@ TEST(Cleaving, GradedManyMaterialsAndSizingField) {
   b.report = LC::check_mesh(b.mesh, options);
   expect_valid(b);
   EXPECT_LE(b.stats.octree_levels, 1u);
-  EXPECT_GE(b.mesh.tetrahedra.size(), a.mesh.tetrahedra.size());
+  EXPECT_EQ(b.stats.octree_levels, 1u);
+  EXPECT_EQ(b.stats.fine_cells, 0u);
+  EXPECT_LT(b.mesh.tetrahedra.size(), a.mesh.tetrahedra.size());
   // Max cell size caps the octree depth too.
   Result c = mesh_functions({[](const P&) { return 1.0; }}, 2.0 / 32);
   CGAL::Implicit_functions_cleaving_domain_3<K> one(std::vector<Function>{[](const P&) { return 1.0; }},

@@ -99,6 +99,16 @@ void write_meshing_report(std::ostream& os, const Cleave3_options& o, const Run_
     os << "  \"label_indicators\": \"" << (o.label_indicators.empty() ? "faithful" : o.label_indicators)
        << "\",\n";
   os << "  \"octree_levels\": " << s.octree_levels << ",\n";
+  // The background mesh that was cleaved (uniform: all at level 0).
+  os << "  \"background_vertices\": " << s.lattice_vertices << ",\n";
+  os << "  \"background_tetrahedra\": " << s.lattice_tetrahedra << ",\n";
+  for (const auto& [key, counts] :
+       {std::make_pair("background_tetrahedra_per_level", &s.background_tetrahedra_per_level),
+        std::make_pair("background_leaves_per_level", &s.background_leaves_per_level)}) {
+    os << "  \"" << key << "\": [";
+    for (unsigned l = 0; l <= s.octree_levels && l < counts->size(); ++l) os << (l ? ", " : "") << (*counts)[l];
+    os << "],\n";
+  }
   CGAL::Lattice_cleaving_3::internal::write_materials_json(os, r.materials);
   os << "  \"histogram\": [";
   for (std::size_t b = 0; b < CGAL::Lattice_cleaving_3::Dihedral_angle_histogram::number_of_bins; ++b)
@@ -195,7 +205,7 @@ void print_summary(const Cleave3_options& o, const Run_summary& run,
             << stats.lattice_cells[2] << " cells of " << stats.lattice_spacing[0] << " x "
             << stats.lattice_spacing[1] << " x " << stats.lattice_spacing[2]
             << (o.uniform ? ", uniform"
-                          : ", graded (octree levels: " + std::to_string(stats.octree_levels) + ")")
+                          : ", adaptive (octree levels: " + std::to_string(stats.octree_levels) + ")")
             << "\n";
   std::cout << "  mesh: " << report.vertices << " vertices, " << report.tetrahedra << " tetrahedra, "
             << report.triangles << " interface/boundary triangles";

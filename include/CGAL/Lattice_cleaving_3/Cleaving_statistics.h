@@ -31,7 +31,10 @@ struct Cleaving_statistics {
   std::uint64_t unresolved_tetrahedra = 0;  // lattice tets output with a non-positive tet (should be 0)
   std::size_t band_bytes = 0;               // peak bytes of the explicit band
   unsigned octree_levels = 0;               // coarsest octree level used (0: uniform)
-  std::uint64_t fine_cells = 0;             // lattice cells kept at the finest level (graded meshes)
+  std::uint64_t fine_cells = 0;             // octree leaves at the finest level (adaptive meshes)
+  // Background mesh per octree level (index = level; uniform: all at 0).
+  std::array<std::uint64_t, 16> background_tetrahedra_per_level{};
+  std::array<std::uint64_t, 16> background_leaves_per_level{};
   double seconds_labels = 0, seconds_band = 0, seconds_interfaces = 0, seconds_snap_warp = 0,
          seconds_grading = 0, seconds_stencil = 0, seconds_total = 0;
 

@@ -11,9 +11,12 @@
 // ends of one of the face's four edges. So a tetrahedron is indexed by
 // (square face, edge of the face) and everything is arithmetic: no vertex,
 // edge or tetrahedron is stored. The clipped lattice fills the box exactly.
+// A model of BackgroundMesh_3 (doc/concepts/BackgroundMesh_3.md).
 
 #ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_BCC_LATTICE_3_H
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_BCC_LATTICE_3_H
+
+#include <CGAL/Lattice_cleaving_3/internal/background_mesh.h>
 
 #include <algorithm>
 #include <array>
@@ -27,19 +30,6 @@
 namespace CGAL {
 namespace Lattice_cleaving_3 {
 namespace internal {
-
-using Vec3 = std::array<double, 3>;
-using Vertex_id = std::uint64_t;
-using Tet_id = std::uint64_t;
-
-inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline Vec3 operator*(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
-inline double vdot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline Vec3 vcross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-inline double squared_length(const Vec3& a) { return vdot(a, a); }
 
 class BCC_lattice_3 {
  public:
@@ -178,6 +168,38 @@ class BCC_lattice_3 {
   /// the axis-parallel "long" edges of length h. Diagonals are "short".
   bool is_long_edge(Vertex_id a, Vertex_id b) const {
     return (kind(a) == Kind::PRIMAL) == (kind(b) == Kind::PRIMAL);
+  }
+
+  /// Direction class of a lattice edge, from the vertex kinds alone.
+  Edge_class edge_class(Vertex_id a, Vertex_id b) const {
+    if (is_long_edge(a, b)) return Edge_class::AXIS;
+    return kind(a) == Kind::BOUNDARY_CENTRE || kind(b) == Kind::BOUNDARY_CENTRE ? Edge_class::FACE_DIAGONAL
+                                                                                : Edge_class::BODY_DIAGONAL;
+  }
+
+  /// Local face (opposite vertex) of tetrahedron (t, lv) lying on the box, or
+  /// no_box_face: a boundary-face centre replaces the dual point outside.
+  int box_face(Tet_id, const std::array<Vertex_id, 4>& lv) const {
+    int f = no_box_face;
+    if (kind(lv[0]) == Kind::BOUNDARY_CENTRE) f = 1;
+    if (kind(lv[1]) == Kind::BOUNDARY_CENTRE) f = 0;
+    return f;
+  }
+
+  /// Calls f(t, vertices) for every lattice tetrahedron in increasing id
+  /// (lattice order: axis, cell rows, plane index, edge; no division per
+  /// tetrahedron). `progress(fraction)` is called once per row.
+  template <class F, class Progress>
+  void for_each_tetrahedron(F&& f, Progress&& progress) const {
+    for (int a = 0; a < 3; ++a) {
+      const int u = (a + 1) % 3, w = (a + 2) % 3;
+      for (std::uint64_t iv = 0; iv < n_[std::size_t(w)]; ++iv) {
+        progress(double(std::uint64_t(a) * n_[std::size_t(w)] + iv) / double(3 * n_[std::size_t(w)]));
+        for (std::uint64_t iu = 0; iu < n_[std::size_t(u)]; ++iu)
+          for (std::uint64_t ca = 0; ca <= n_[std::size_t(a)]; ++ca)
+            for (int e = 0; e < 4; ++e) f(tet_id(a, ca, iu, iv, e), tetrahedron(a, ca, iu, iv, e));
+      }
+    }
   }
 
   /// Square face and edge of lattice tetrahedron t: the face is normal to

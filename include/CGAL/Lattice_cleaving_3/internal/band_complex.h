@@ -7,7 +7,8 @@
 // tetrahedra) are stored, with their vertices, the edges that carry a cut
 // (ends with different labels) and the faces that carry a triple (three
 // labels), plus the interface points (cuts, triples, quadruples).
-// Everything else stays implicit in BCC_lattice_3: an uncut edge's virtual
+// Everything else stays in the background mesh (implicit for the BCC
+// lattice, explicit for the octree lattice): an uncut edge's virtual
 // cut and a face's virtual triple are derived from the tetrahedron when the
 // stencil needs them. Records are flat arrays indexed by 32-bit integers;
 // adjacency is in CSR arrays.
@@ -20,7 +21,7 @@
 #ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_BAND_COMPLEX_H
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_BAND_COMPLEX_H
 
-#include <CGAL/Lattice_cleaving_3/internal/BCC_lattice_3.h>
+#include <CGAL/Lattice_cleaving_3/internal/background_mesh.h>
 
 #include <algorithm>
 #include <array>
@@ -142,22 +143,18 @@ struct Band_complex {
 /// Edges and faces are numbered by sorting their keys (pairs and triples of
 /// band vertex indices): deterministic, and several times faster than
 /// hashing the millions of entries of a large band.
-inline void build_band(const BCC_lattice_3& lattice, const std::vector<Label>& labels, double alpha_short,
-                       double alpha_long, Band_complex& band) {
-  const auto& n = lattice.cells();
+template <class Background_mesh>
+void build_band(const Background_mesh& lattice, const std::vector<Label>& labels,
+                const Violation_alphas& alphas, Band_complex& band) {
   std::vector<Tet_id> cut_tets;
-  for (int a = 0; a < 3; ++a) {
-    const int u = (a + 1) % 3, w = (a + 2) % 3;
-    for (std::uint64_t iv = 0; iv < n[w]; ++iv)
-      for (std::uint64_t iu = 0; iu < n[u]; ++iu)
-        for (std::uint64_t ca = 0; ca <= n[a]; ++ca)
-          for (int e = 0; e < 4; ++e) {
-            const auto t = lattice.tetrahedron(a, ca, iu, iv, e);
-            const Label l0 = labels[t[0]];
-            if (labels[t[1]] != l0 || labels[t[2]] != l0 || labels[t[3]] != l0)
-              cut_tets.push_back(lattice.tet_id(a, ca, iu, iv, e));
-          }
-  }
+  lattice.for_each_tetrahedron(
+      [&](Tet_id t, const std::array<Vertex_id, 4>& tv) {
+        const Label l0 = labels[std::size_t(tv[0])];
+        if (labels[std::size_t(tv[1])] != l0 || labels[std::size_t(tv[2])] != l0 ||
+            labels[std::size_t(tv[3])] != l0)
+          cut_tets.push_back(t);
+      },
+      [](double) {});
   std::sort(cut_tets.begin(), cut_tets.end());
 
   // Band vertices, sorted by lattice id.
@@ -214,9 +211,7 @@ inline void build_band(const BCC_lattice_3& lattice, const std::vector<Label>& l
         Band_edge e;
         e.v[0] = std::uint32_t(slots[i].key >> 32);
         e.v[1] = std::uint32_t(slots[i].key & 0xffffffffu);
-        e.alpha =
-            float(lattice.is_long_edge(band.vertices[e.v[0]].id, band.vertices[e.v[1]].id) ? alpha_long
-                                                                                           : alpha_short);
+        e.alpha = float(alphas.of(lattice.edge_class(band.vertices[e.v[0]].id, band.vertices[e.v[1]].id)));
         band.edges.push_back(e);
       }
       band.tets[slots[i].slot / 6].e[slots[i].slot % 6] = std::uint32_t(band.edges.size() - 1);

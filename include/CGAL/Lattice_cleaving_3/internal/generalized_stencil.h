@@ -33,10 +33,9 @@
 #ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_GENERALIZED_STENCIL_H
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_GENERALIZED_STENCIL_H
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Lattice_cleaving_3/Cleaving_statistics.h>
 #include <CGAL/Lattice_cleaving_3/internal/band_complex.h>
-#include <CGAL/Lattice_cleaving_3/internal/snap_and_warp.h>
+#include <CGAL/Lattice_cleaving_3/internal/geometry.h>
 
 #include <algorithm>
 #include <array>
@@ -205,12 +204,7 @@ class Generalized_stencil {
       for (int side = 1; side <= 2; ++side) {
         const std::int32_t x = std::int32_t(f.v[(m + side) % 3]);
         if (x == c || c == T || x == T) continue;
-        const Vec3* p[3] = {&band_.position(x), &band_.position(c), &pt};
-        for (int k = 0; k < 3; ++k) {
-          const Vec3 a = *p[(k + 1) % 3] - *p[k], b = *p[(k + 2) % 3] - *p[k];
-          const double den = squared_length(a) * squared_length(b);
-          worst = std::min(worst, den > 0 ? squared_length(vcross(a, b)) / den : 0.0);
-        }
+        worst = std::min(worst, min_sin2_angle(band_.position(x), band_.position(c), pt));
       }
     }
     return worst;
@@ -324,16 +318,6 @@ class Generalized_stencil {
   }
 
  private:
-  /// Exact 2D orientation of three points projected along the dominant axis
-  /// of the face normal.
-  static CGAL::Orientation orientation_2(const Vec3& a, const Vec3& b, const Vec3& c, int drop) {
-    const int u = (drop + 1) % 3, w = (drop + 2) % 3;
-    using P2 = Exact_kernel::Point_2;
-    return CGAL::orientation(P2(a[std::size_t(u)], a[std::size_t(w)]),
-                             P2(b[std::size_t(u)], b[std::size_t(w)]),
-                             P2(c[std::size_t(u)], c[std::size_t(w)]));
-  }
-
   /// Carrier of resolved point p on the simplex with band vertices v[0..n):
   /// bit i is set when p lies on a face of the simplex containing v[i]
   /// (from its barycentric coordinates, so a point clamped onto an edge
@@ -434,14 +418,6 @@ class Generalized_stencil {
       }
     }
     return true;
-  }
-
-  static double sin2_of_degrees(double deg) {
-    const double s = std::sin(deg * 3.14159265358979323846 / 180);
-    return s * s;
-  }
-  static double degrees_of_sin2(double s2) {
-    return std::asin(std::sqrt(std::min(1.0, std::max(0.0, s2)))) * 180 / 3.14159265358979323846;
   }
 
   /// Worst stencil tetrahedron of the cone from q, as min sin^2 of its

@@ -15,7 +15,7 @@
 #ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_INTERFACE_POINTS_H
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_INTERFACE_POINTS_H
 
-#include <CGAL/Lattice_cleaving_3/internal/BCC_lattice_3.h>
+#include <CGAL/Lattice_cleaving_3/internal/geometry.h>
 
 #include <array>
 #include <cmath>

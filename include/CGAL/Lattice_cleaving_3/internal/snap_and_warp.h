@@ -26,10 +26,10 @@
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_SNAP_AND_WARP_H
 
 #include <CGAL/Cleaving_criteria_3.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Lattice_cleaving_3/Cleaving_statistics.h>
-#include <CGAL/Lattice_cleaving_3/internal/BCC_lattice_3.h>
+#include <CGAL/Lattice_cleaving_3/internal/background_mesh.h>
 #include <CGAL/Lattice_cleaving_3/internal/band_complex.h>
+#include <CGAL/Lattice_cleaving_3/internal/geometry.h>
 #include <CGAL/Lattice_cleaving_3/internal/interface_points.h>
 #include <CGAL/Lattice_cleaving_3/internal/violations.h>
 #include <CGAL/Lattice_cleaving_3/quality.h>
@@ -43,36 +43,10 @@ namespace CGAL {
 namespace Lattice_cleaving_3 {
 namespace internal {
 
-using Exact_kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-inline Exact_kernel::Point_3 exact_point(const Vec3& p) { return Exact_kernel::Point_3(p[0], p[1], p[2]); }
-
-inline CGAL::Orientation orientation_3(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  return CGAL::orientation(exact_point(a), exact_point(b), exact_point(c), exact_point(d));
-}
-
-/// Smallest sin^2 of the six dihedral angles of a tetrahedron:
-/// min(theta, 180 - theta) is monotone in |sin theta|, so this ranks
-/// tetrahedra by their worst dihedral angle without atan2 or sqrt.
-inline double min_sin2_dihedral(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3) {
-  const Vec3* p[4] = {&p0, &p1, &p2, &p3};
-  static const int edges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
-                                  {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
-  double worst = 1;
-  for (const auto& e : edges) {
-    const Vec3 d = *p[e[1]] - *p[e[0]];
-    const Vec3 nk = vcross(d, *p[e[2]] - *p[e[0]]), nl = vcross(d, *p[e[3]] - *p[e[0]]);
-    const double den = squared_length(nk) * squared_length(nl);
-    const double s2 = den > 0 ? squared_length(vcross(nk, nl)) / den : 0.0;
-    worst = std::min(worst, s2);
-  }
-  return worst;
-}
-
-template <class Domain>
+template <class Domain, class Background_mesh>
 class Snap_and_warp {
  public:
-  Snap_and_warp(const BCC_lattice_3& lattice, Band_complex& band, const Interface_oracle<Domain>& oracle,
+  Snap_and_warp(const Background_mesh& lattice, Band_complex& band, const Interface_oracle<Domain>& oracle,
                 const Cleaving_parameters& params, Cleaving_statistics& stats)
       : lattice_(lattice), band_(band), oracle_(oracle), params_(params), stats_(stats) {}
 
@@ -366,8 +340,8 @@ class Snap_and_warp {
     return lattice_.position(v);
   }
 
-  /// Every lattice tetrahedron around u stays positively oriented, with a
-  /// minimum dihedral angle above the guard, when u moves to x.
+  /// Every background tetrahedron around u stays positively oriented, with
+  /// a minimum dihedral angle above the guard, when u moves to x.
   bool warp_is_safe(std::uint32_t u, const Vec3& x) {
     incident_.clear();
     const Vertex_id uid = band_.vertices[u].id;
@@ -383,7 +357,7 @@ class Snap_and_warp {
     return true;
   }
 
-  const BCC_lattice_3& lattice_;
+  const Background_mesh& lattice_;
   Band_complex& band_;
   const Interface_oracle<Domain>& oracle_;
   const Cleaving_parameters& params_;

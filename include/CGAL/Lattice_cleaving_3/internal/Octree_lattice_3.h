@@ -1,0 +1,535 @@
+// Copyright (c) 2026 Lattice Cleaving 3 contributors.
+// SPDX-License-Identifier: MIT
+//
+// The adaptive background mesh: a strongly balanced octree over the cell
+// index space of the fine BCC lattice (cell = the finest cell size),
+// tetrahedralised with the BCC tetrahedra of every leaf level and the
+// bisected, quadrisected and pyramid transition tetrahedra between levels
+// (Isosurface Stuffing, Labelle and Shewchuk 2007, which the paper adopts
+// in section 3.7). A model of BackgroundMesh_3.
+//
+// Construction, all sparse (nothing is allocated per fine cell or per fine
+// vertex; the cost follows the number of leaves):
+//  1. top-down: blocks of 2^L fine cells tile the box; a block is split
+//     while it sticks out of the box or the refinement predicate asks for
+//     it (sizing field, homogeneity: octree_refinement.h);
+//  2. 2:1 strong balance: leaves sharing a face, an edge or a corner differ
+//     by at most one level (a ripple over a work list: only splits);
+//  3. tetrahedra per leaf B of level l with centre c, face by face:
+//     - neighbour leaf of the same level with centre c': BCC tetrahedra
+//       (c, c', P, Q) for each edge PQ of the face, bisected at the edge
+//       midpoint when a finer leaf touches that edge;
+//     - four finer neighbours: quadrisected tetrahedra (c, f, P, m) for
+//       each half edge Pm (f: the face centre);
+//     - a coarser neighbour: the face, a quarter of the neighbour's face,
+//       split by its diagonal through the neighbour's face centre (two
+//       tetrahedra from c; they match the neighbour's quadrisected ones);
+//     - the box: the box-clipped tetrahedra (c, f, P, Q) (or half edges).
+//     At level 0 this is exactly the clipped BCC lattice of BCC_lattice_3.
+//  4. vertices: the integer half-cell coordinates of the used points,
+//     sorted and made unique (z, then y, then x): deterministic dense ids.
+
+#ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_OCTREE_LATTICE_3_H
+#define CGAL_LATTICE_CLEAVING_3_INTERNAL_OCTREE_LATTICE_3_H
+
+#include <CGAL/Lattice_cleaving_3/internal/background_mesh.h>
+#include <CGAL/Lattice_cleaving_3/internal/geometry.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Lattice_cleaving_3 {
+namespace internal {
+
+/// Open-addressing hash map from nonzero-free 64-bit keys to 32-bit values
+/// (linear probing, erase by backward shift): the octree's leaf index,
+/// queried a few dozen times per leaf, several times faster than
+/// std::unordered_map. Keys are never ~0.
+class Leaf_hash {
+ public:
+  static constexpr std::uint64_t empty = ~std::uint64_t(0);
+  static constexpr std::uint32_t missing = 0xffffffffu;
+
+  void reserve(std::size_t n) {
+    std::size_t cap = 16;
+    while (cap < 2 * n) cap *= 2;
+    if (cap > keys_.size()) rehash(cap);
+  }
+  std::size_t size() const { return size_; }
+  void clear() {
+    std::fill(keys_.begin(), keys_.end(), empty);
+    size_ = 0;
+  }
+  std::uint32_t find(std::uint64_t key) const {
+    if (keys_.empty()) return missing;
+    for (std::size_t i = slot(key);; i = (i + 1) & mask_) {
+      if (keys_[i] == key) return values_[i];
+      if (keys_[i] == empty) return missing;
+    }
+  }
+  void insert(std::uint64_t key, std::uint32_t value) {
+    if (2 * (size_ + 1) > keys_.size()) rehash(std::max<std::size_t>(16, 2 * keys_.size()));
+    std::size_t i = slot(key);
+    while (keys_[i] != empty && keys_[i] != key) i = (i + 1) & mask_;
+    if (keys_[i] == empty) ++size_;
+    keys_[i] = key;
+    values_[i] = value;
+  }
+  void erase(std::uint64_t key) {
+    if (keys_.empty()) return;
+    std::size_t i = slot(key);
+    while (keys_[i] != key) {
+      if (keys_[i] == empty) return;
+      i = (i + 1) & mask_;
+    }
+    // Backward-shift deletion keeps every probe chain unbroken.
+    for (std::size_t j = (i + 1) & mask_; keys_[j] != empty; j = (j + 1) & mask_) {
+      const std::size_t home = slot(keys_[j]);
+      if (((j - home) & mask_) >= ((j - i) & mask_)) {
+        keys_[i] = keys_[j];
+        values_[i] = values_[j];
+        i = j;
+      }
+    }
+    keys_[i] = empty;
+    --size_;
+  }
+
+ private:
+  std::size_t slot(std::uint64_t key) const {
+    key ^= key >> 31;
+    key *= 0x9e3779b97f4a7c15ull;
+    key ^= key >> 29;
+    return std::size_t(key) & mask_;
+  }
+  void rehash(std::size_t cap) {
+    std::vector<std::uint64_t> old_keys(cap, empty);
+    std::vector<std::uint32_t> old_values(cap);
+    old_keys.swap(keys_);
+    old_values.swap(values_);
+    mask_ = cap - 1;
+    size_ = 0;
+    for (std::size_t i = 0; i < old_keys.size(); ++i)
+      if (old_keys[i] != empty) insert(old_keys[i], old_values[i]);
+  }
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::uint32_t> values_;
+  std::size_t mask_ = 0, size_ = 0;
+};
+
+/// An aligned block of 2^level fine cells per axis, low corner (i, j, k).
+struct Octree_block {
+  std::uint32_t i, j, k;
+  int level;
+};
+
+class Octree_lattice_3 {
+ public:
+  using Key = std::uint64_t;  // half-cell coordinates, 21 bits each: x | y << 21 | z << 42
+  static constexpr int coordinate_bits = 21;
+  static constexpr int max_levels = 15;  // block keys hold the level in 4 bits
+
+  Octree_lattice_3() = default;
+
+  /// The fine lattice is that of BCC_lattice_3(lo, hi, h). `split(block)`
+  /// is asked for every block inside the box of level >= 1, top-down; the
+  /// coarsest level is max_level (capped by the box). Throws
+  /// std::length_error when the fine lattice has 2^20 cells or more on an
+  /// axis.
+  template <class Split>
+  Octree_lattice_3(const Vec3& lo, const Vec3& hi, double h, int max_level, Split&& split)
+      : lo_(lo), hi_(hi) {
+    for (int a = 0; a < 3; ++a) {
+      const double extent = hi[std::size_t(a)] - lo[std::size_t(a)];
+      if (!(extent > 0)) throw std::invalid_argument("octree lattice: empty box");
+      const double cells = std::ceil(extent / h * (1 - 1e-12));
+      if (!(cells < double(1u << (coordinate_bits - 1))))
+        throw std::length_error("octree lattice: more than 2^20 fine cells along one axis");
+      n_[std::size_t(a)] = std::max<std::uint32_t>(1, std::uint32_t(cells));
+      h_[std::size_t(a)] = extent / double(n_[std::size_t(a)]);
+    }
+    max_level_ = std::max(0, std::min(max_level, max_levels));
+    while (max_level_ > 0 && (std::uint32_t(1) << max_level_) > std::max({n_[0], n_[1], n_[2]})) --max_level_;
+    refine(split);
+    balance();
+    collect_leaves();
+    tetrahedralise();
+  }
+
+  // ------------------------------------------------ BackgroundMesh_3
+  std::uint64_t number_of_vertices() const { return keys_.size(); }
+  std::uint64_t number_of_tetrahedra() const { return tets_.size(); }
+  const Vec3& lo() const { return lo_; }
+  const Vec3& hi() const { return hi_; }
+
+  std::array<std::int64_t, 3> half_coordinates(Vertex_id v) const { return decode(keys_[std::size_t(v)]); }
+
+  Vec3 position(Vertex_id v) const {
+    const auto c = half_coordinates(v);
+    Vec3 p;
+    for (std::size_t a = 0; a < 3; ++a)
+      p[a] = c[a] == 2 * std::int64_t(n_[a]) ? hi_[a] : lo_[a] + 0.5 * double(c[a]) * h_[a];
+    return p;
+  }
+
+  unsigned fixed_axes(Vertex_id v) const {
+    const auto c = half_coordinates(v);
+    unsigned m = 0;
+    for (std::size_t a = 0; a < 3; ++a)
+      if (c[a] == 0 || c[a] == 2 * std::int64_t(n_[a])) m |= 1u << a;
+    return m;
+  }
+
+  std::array<Vertex_id, 4> tetrahedron(Tet_id t) const {
+    const auto& x = tets_[std::size_t(t)];
+    return {x[0], x[1], x[2], x[3]};
+  }
+
+  template <class F, class Progress>
+  void for_each_tetrahedron(F&& f, Progress&& progress) const {
+    const std::size_t n = tets_.size(), step = std::max<std::size_t>(1, n / 64);
+    for (std::size_t t = 0; t < n; ++t) {
+      if (t % step == 0) progress(double(t) / double(n));
+      f(Tet_id(t), tetrahedron(Tet_id(t)));
+    }
+  }
+
+  void incident_tetrahedra(Vertex_id v, std::vector<Tet_id>& out) const {
+    for (std::uint32_t i = incident_start_[std::size_t(v)]; i < incident_start_[std::size_t(v) + 1]; ++i)
+      out.push_back(incident_[i]);
+  }
+
+  Edge_class edge_class(Vertex_id a, Vertex_id b) const {
+    return edge_class_of(half_coordinates(a), half_coordinates(b));
+  }
+
+  int box_face(Tet_id t, const std::array<Vertex_id, 4>&) const { return box_face_[std::size_t(t)]; }
+
+  // ------------------------------------------------ statistics
+  const std::array<std::uint32_t, 3>& cells() const { return n_; }
+  const Vec3& spacing() const { return h_; }
+  int max_level() const { return used_level_; }
+  std::size_t number_of_leaves() const { return leaves_.size(); }
+  /// Leaves and tetrahedra per level (index = level).
+  const std::vector<std::uint64_t>& leaves_per_level() const { return leaves_per_level_; }
+  const std::vector<std::uint64_t>& tetrahedra_per_level() const { return tets_per_level_; }
+  std::size_t memory_bytes() const {
+    return keys_.capacity() * sizeof(Key) + tets_.capacity() * sizeof(tets_[0]) + box_face_.capacity() +
+           incident_start_.capacity() * 4 + incident_.capacity() * 4 +
+           leaves_.capacity() * sizeof(Octree_block);
+  }
+
+  /// Level of the leaf holding fine cell (i, j, k), -1 outside the box.
+  int leaf_level(std::int64_t i, std::int64_t j, std::int64_t k) const {
+    if (i < 0 || j < 0 || k < 0 || i >= std::int64_t(n_[0]) || j >= std::int64_t(n_[1]) ||
+        k >= std::int64_t(n_[2]))
+      return -1;
+    for (int m = 0; m <= max_level_; ++m)
+      if (leaf_index_.find(block_key(std::uint32_t(i) >> m << m, std::uint32_t(j) >> m << m,
+                                     std::uint32_t(k) >> m << m, m)) != Leaf_hash::missing)
+        return m;
+    return -1;  // not reached: the leaves tile the box
+  }
+
+  const std::vector<Octree_block>& leaves() const { return leaves_; }
+
+ private:
+  static Key encode(std::int64_t x, std::int64_t y, std::int64_t z) {
+    return Key(x) | (Key(y) << coordinate_bits) | (Key(z) << (2 * coordinate_bits));
+  }
+  static std::array<std::int64_t, 3> decode(Key k) {
+    const Key mask = (Key(1) << coordinate_bits) - 1;
+    return {std::int64_t(k & mask), std::int64_t((k >> coordinate_bits) & mask),
+            std::int64_t(k >> (2 * coordinate_bits))};
+  }
+  static std::uint64_t block_key(std::uint32_t i, std::uint32_t j, std::uint32_t k, int level) {
+    return std::uint64_t(i) | (std::uint64_t(j) << 20) | (std::uint64_t(k) << 40) |
+           (std::uint64_t(level) << 60);
+  }
+  bool inside(const Octree_block& b) const {
+    const std::uint32_t s = std::uint32_t(1) << b.level;
+    return b.i + s <= n_[0] && b.j + s <= n_[1] && b.k + s <= n_[2];
+  }
+
+  template <class Split>
+  void refine(Split& split) {
+    const std::uint32_t S = std::uint32_t(1) << max_level_;
+    std::vector<Octree_block> stack;
+    for (std::uint32_t k = 0; k < n_[2]; k += S)
+      for (std::uint32_t j = 0; j < n_[1]; j += S)
+        for (std::uint32_t i = 0; i < n_[0]; i += S) stack.push_back({i, j, k, max_level_});
+    std::reverse(stack.begin(), stack.end());
+    while (!stack.empty()) {
+      const Octree_block b = stack.back();
+      stack.pop_back();
+      if (b.level > 0 && (!inside(b) || split(b))) {
+        const std::uint32_t h = std::uint32_t(1) << (b.level - 1);
+        for (int c = 7; c >= 0; --c) {
+          const Octree_block child{b.i + ((c & 1) ? h : 0), b.j + ((c & 2) ? h : 0), b.k + ((c & 4) ? h : 0),
+                                   b.level - 1};
+          if (child.i < n_[0] && child.j < n_[1] && child.k < n_[2]) stack.push_back(child);
+        }
+        continue;
+      }
+      add_leaf(b);
+    }
+  }
+
+  void add_leaf(const Octree_block& b) {
+    leaf_index_.insert(block_key(b.i, b.j, b.k, b.level), std::uint32_t(leaves_.size()));
+    leaves_.push_back(b);
+  }
+
+  /// The leaf of level >= min_level holding fine cell c, or -1.
+  std::int64_t coarse_leaf_at(std::uint32_t i, std::uint32_t j, std::uint32_t k, int min_level) const {
+    for (int m = min_level; m <= max_level_; ++m) {
+      const std::uint32_t it = leaf_index_.find(block_key(i >> m << m, j >> m << m, k >> m << m, m));
+      if (it != Leaf_hash::missing) return std::int64_t(it);
+    }
+    return -1;
+  }
+
+  /// 2:1 strong balance by splitting: for every leaf B of level l and each
+  /// of its 26 neighbouring blocks of level l, a leaf of level >= l + 2
+  /// holding that block is split (such a leaf holds the whole block since
+  /// both are aligned), and its children are checked in turn.
+  void balance() {
+    std::vector<std::uint32_t> work(leaves_.size());
+    for (std::uint32_t i = 0; i < work.size(); ++i) work[i] = std::uint32_t(work.size() - 1 - i);
+    std::vector<bool> dead(leaves_.size(), false);
+    while (!work.empty()) {
+      const std::uint32_t li = work.back();
+      work.pop_back();
+      if (dead[li]) continue;
+      const Octree_block b = leaves_[li];
+      const std::int64_t s = std::int64_t(1) << b.level;
+      for (int d = 0; d < 27; ++d) {
+        if (d == 13) continue;
+        const std::int64_t x = std::int64_t(b.i) + (d % 3 - 1) * s,
+                           y = std::int64_t(b.j) + (d / 3 % 3 - 1) * s,
+                           z = std::int64_t(b.k) + (d / 9 - 1) * s;
+        if (x < 0 || y < 0 || z < 0 || x >= std::int64_t(n_[0]) || y >= std::int64_t(n_[1]) ||
+            z >= std::int64_t(n_[2]))
+          continue;
+        for (;;) {
+          const std::int64_t n =
+              coarse_leaf_at(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z), b.level + 2);
+          if (n < 0) break;
+          const Octree_block big = leaves_[std::size_t(n)];
+          dead[std::size_t(n)] = true;
+          leaf_index_.erase(block_key(big.i, big.j, big.k, big.level));
+          const std::uint32_t h = std::uint32_t(1) << (big.level - 1);
+          for (int c = 0; c < 8; ++c) {
+            work.push_back(std::uint32_t(leaves_.size()));
+            dead.push_back(false);
+            add_leaf({big.i + ((c & 1) ? h : 0), big.j + ((c & 2) ? h : 0), big.k + ((c & 4) ? h : 0),
+                      big.level - 1});
+          }
+        }
+      }
+    }
+    std::vector<Octree_block> alive;
+    alive.reserve(leaf_index_.size());
+    for (std::size_t i = 0; i < leaves_.size(); ++i)
+      if (!dead[i]) alive.push_back(leaves_[i]);
+    leaves_.swap(alive);
+  }
+
+  /// Leaves in (k, j, i) order of their low corners (unique: leaves are
+  /// disjoint), renumbered.
+  void collect_leaves() {
+    std::sort(leaves_.begin(), leaves_.end(), [](const Octree_block& a, const Octree_block& b) {
+      if (a.k != b.k) return a.k < b.k;
+      if (a.j != b.j) return a.j < b.j;
+      return a.i < b.i;
+    });
+    leaf_index_.clear();
+    leaf_index_.reserve(leaves_.size());
+    leaves_per_level_.assign(std::size_t(max_level_ + 1), 0);
+    used_level_ = 0;
+    for (std::uint32_t i = 0; i < leaves_.size(); ++i) {
+      leaf_index_.insert(block_key(leaves_[i].i, leaves_[i].j, leaves_[i].k, leaves_[i].level), i);
+      ++leaves_per_level_[std::size_t(leaves_[i].level)];
+      used_level_ = std::max(used_level_, leaves_[i].level);
+    }
+  }
+
+  /// A finer leaf touches the edge PQ (half coordinates; an edge of a face
+  /// of a level-l leaf) iff a fine cell around its midpoint is finer than l.
+  bool edge_is_split(const std::int64_t P[3], const std::int64_t Q[3], int l) const {
+    std::int64_t M[3];
+    int t = 0;
+    for (int a = 0; a < 3; ++a) {
+      M[a] = (P[a] + Q[a]) / 2;
+      if (P[a] != Q[a]) t = a;
+    }
+    const int r1 = (t + 1) % 3, r2 = (t + 2) % 3;
+    for (int dt = -1; dt <= 0; ++dt)
+      for (int d1 = -1; d1 <= 0; ++d1)
+        for (int d2 = -1; d2 <= 0; ++d2) {
+          std::int64_t c[3];
+          c[t] = M[t] / 2 + dt;
+          c[r1] = M[r1] / 2 + d1;
+          c[r2] = M[r2] / 2 + d2;
+          const int lc = leaf_level(c[0], c[1], c[2]);
+          if (lc >= 0 && lc < l) return true;
+        }
+    return false;
+  }
+
+  struct Raw_tet {
+    std::array<Key, 4> v;
+    std::int8_t box;  // local face on the box (the face opposite the leaf centre: 0) or no_box_face
+    std::uint8_t level;
+  };
+
+  /// The tetrahedra of one leaf (section 3 of the header comment).
+  void leaf_tetrahedra(const Octree_block& B, std::vector<Raw_tet>& out) const {
+    const int l = B.level;
+    const std::int64_t S = std::int64_t(1) << l;  // half the extent in half units
+    const std::int64_t O[3] = {2 * std::int64_t(B.i), 2 * std::int64_t(B.j), 2 * std::int64_t(B.k)};
+    const std::int64_t E = 2 * S;
+    const Key centre = encode(O[0] + S, O[1] + S, O[2] + S);
+    static const int cu[4] = {0, 1, 1, 0}, cv[4] = {0, 0, 1, 1};
+    auto emit = [&](Key a, Key b, Key c, Key d, bool box) {
+      out.push_back({{a, b, c, d}, std::int8_t(box ? 0 : no_box_face), std::uint8_t(l)});
+    };
+    auto key = [](const std::int64_t* P) { return encode(P[0], P[1], P[2]); };
+    for (int a = 0; a < 3; ++a)
+      for (int side = 0; side < 2; ++side) {
+        const int u = (a + 1) % 3, w = (a + 2) % 3;
+        std::int64_t nb[3] = {std::int64_t(B.i), std::int64_t(B.j), std::int64_t(B.k)};
+        nb[a] = side == 0 ? nb[a] - 1 : nb[a] + S;
+        const int ln = leaf_level(nb[0], nb[1], nb[2]);
+        auto corner = [&](int c, std::int64_t* P) {
+          P[a] = O[a] + side * E;
+          P[u] = O[u] + cu[c & 3] * E;
+          P[w] = O[w] + cv[c & 3] * E;
+        };
+        std::int64_t F[3];
+        F[a] = O[a] + side * E;
+        F[u] = O[u] + S;
+        F[w] = O[w] + S;
+        if (ln < 0 || ln == l) {
+          if (ln == l && side == 0) continue;  // emitted by the neighbour
+          Key apex;
+          if (ln < 0) {
+            apex = key(F);
+          } else {
+            std::int64_t C[3] = {O[0] + S, O[1] + S, O[2] + S};
+            C[a] += E;
+            apex = key(C);
+          }
+          const bool box = ln < 0;
+          for (int e = 0; e < 4; ++e) {
+            std::int64_t P[3], Q[3];
+            corner(e, P);
+            corner(e + 1, Q);
+            if (l > 0 && edge_is_split(P, Q, l)) {
+              const std::int64_t M[3] = {(P[0] + Q[0]) / 2, (P[1] + Q[1]) / 2, (P[2] + Q[2]) / 2};
+              emit(centre, apex, key(P), key(M), box);
+              emit(centre, apex, key(M), key(Q), box);
+            } else {
+              emit(centre, apex, key(P), key(Q), box);
+            }
+          }
+        } else if (ln < l) {
+          for (int e = 0; e < 4; ++e) {
+            std::int64_t P[3], Q[3];
+            corner(e, P);
+            corner(e + 1, Q);
+            const std::int64_t M[3] = {(P[0] + Q[0]) / 2, (P[1] + Q[1]) / 2, (P[2] + Q[2]) / 2};
+            emit(centre, key(F), key(P), key(M), false);
+            emit(centre, key(F), key(M), key(Q), false);
+          }
+        } else {
+          // Coarser neighbour: split by the diagonal through its face centre.
+          const std::int64_t lowc[3] = {std::int64_t(B.i), std::int64_t(B.j), std::int64_t(B.k)};
+          const std::int64_t base_u = (lowc[u] >> (l + 1)) << (l + 1), base_w = (lowc[w] >> (l + 1))
+                                                                                << (l + 1);
+          const int ccu = (O[u] / 2 == base_u) ? 1 : 0, ccv = (O[w] / 2 == base_w) ? 1 : 0;
+          auto at = [&](int x, int y) {
+            std::int64_t P[3];
+            P[a] = O[a] + side * E;
+            P[u] = O[u] + x * E;
+            P[w] = O[w] + y * E;
+            return key(P);
+          };
+          const Key b = at(ccu, ccv), opp = at(1 - ccu, 1 - ccv);
+          emit(centre, b, at(ccu, 1 - ccv), opp, false);
+          emit(centre, b, opp, at(1 - ccu, ccv), false);
+        }
+      }
+  }
+
+  Vec3 key_position(Key k) const {
+    const auto c = decode(k);
+    Vec3 p;
+    for (std::size_t a = 0; a < 3; ++a)
+      p[a] = c[a] == 2 * std::int64_t(n_[a]) ? hi_[a] : lo_[a] + 0.5 * double(c[a]) * h_[a];
+    return p;
+  }
+
+  void tetrahedralise() {
+    std::vector<Raw_tet> raw;
+    raw.reserve(leaves_.size() * 24);
+    for (const Octree_block& b : leaves_) leaf_tetrahedra(b, raw);
+    keys_.reserve(raw.size());
+    for (const Raw_tet& t : raw)
+      for (Key k : t.v) keys_.push_back(k);
+    // Sort by (z, y, x): the key's natural order.
+    std::sort(keys_.begin(), keys_.end());
+    keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
+    keys_.shrink_to_fit();
+    tets_.resize(raw.size());
+    box_face_.resize(raw.size());
+    tets_per_level_.assign(std::size_t(max_level_ + 1), 0);
+    for (std::size_t t = 0; t < raw.size(); ++t) {
+      std::array<std::uint32_t, 4> ids;
+      for (int i = 0; i < 4; ++i)
+        ids[std::size_t(i)] = std::uint32_t(
+            std::lower_bound(keys_.begin(), keys_.end(), raw[t].v[std::size_t(i)]) - keys_.begin());
+      // Positive orientation; the leaf centre stays first, so the box face
+      // (opposite it) stays face 0.
+      if (orientation_3(key_position(raw[t].v[0]), key_position(raw[t].v[1]), key_position(raw[t].v[2]),
+                        key_position(raw[t].v[3])) == CGAL::NEGATIVE)
+        std::swap(ids[2], ids[3]);
+      tets_[t] = ids;
+      box_face_[t] = raw[t].box;
+      ++tets_per_level_[raw[t].level];
+    }
+    raw.clear();
+    raw.shrink_to_fit();
+    // CSR incidence: vertex -> tetrahedra, in increasing tetrahedron order.
+    incident_start_.assign(keys_.size() + 1, 0);
+    for (const auto& t : tets_)
+      for (std::uint32_t v : t) ++incident_start_[v + 1];
+    for (std::size_t v = 0; v < keys_.size(); ++v) incident_start_[v + 1] += incident_start_[v];
+    incident_.resize(incident_start_.back());
+    std::vector<std::uint32_t> fill(incident_start_.begin(), incident_start_.end() - 1);
+    for (std::uint32_t t = 0; t < tets_.size(); ++t)
+      for (std::uint32_t v : tets_[t]) incident_[fill[v]++] = t;
+  }
+
+  Vec3 lo_{}, hi_{}, h_{};
+  std::array<std::uint32_t, 3> n_{};
+  int max_level_ = 0, used_level_ = 0;
+  std::vector<Octree_block> leaves_;
+  Leaf_hash leaf_index_;
+  std::vector<Key> keys_;
+  std::vector<std::array<std::uint32_t, 4>> tets_;
+  std::vector<std::int8_t> box_face_;
+  std::vector<std::uint32_t> incident_start_, incident_;
+  std::vector<std::uint64_t> leaves_per_level_, tets_per_level_;
+};
+
+}  // namespace internal
+}  // namespace Lattice_cleaving_3
+}  // namespace CGAL
+
+#endif  // CGAL_LATTICE_CLEAVING_3_INTERNAL_OCTREE_LATTICE_3_H

@@ -1,0 +1,229 @@
+// Adaptive meshes (the octree background mesh, the default): valid meshes
+// (exact-predicate checker: no inverted, flat or cracked tetrahedra, the box
+// filled), material volumes, dihedral bounds, determinism, cost that follows
+// the output, and no silent loss: every label component whose extent is at
+// least min_cell_size on every axis is in the mesh (small balls, thin plates,
+// one-voxel layers axis-aligned and oblique, specks at the size limit).
+
+#include <CGAL/Cleaving_criteria_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/write_cleaved_mesh_3.h>
+#include <CGAL/Implicit_functions_cleaving_domain_3.h>
+#include <CGAL/Labeled_image_cleaving_domain_3.h>
+#include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
+#include <CGAL/Lattice_cleaving_3/check_mesh.h>
+#include <CGAL/make_cleaved_mesh_3.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P = K::Point_3;
+using Mesh = CGAL::Cleaved_mesh_3<K>;
+using Function = std::function<double(const P&)>;
+namespace LC = CGAL::Lattice_cleaving_3;
+
+// The bound the paper reports for its experiments (section 5.1).
+constexpr double kMinAngleBound = 2.76;
+constexpr double kMaxAngleBound = 175.426;
+
+struct Result {
+  Mesh mesh;
+  LC::Cleaving_statistics stats;
+  LC::Mesh_check_report report;
+};
+
+template <class Domain>
+Result run(const Domain& domain, const LC::Cleaving_parameters& p) {
+  Result r;
+  r.mesh = CGAL::make_cleaved_mesh_3(domain, CGAL::Cleaving_criteria_3<K>(p), &r.stats);
+  LC::Mesh_check_options options;
+  const auto& b = domain.bbox();
+  options.box = CGAL::Bbox_3(CGAL::to_double(b.xmin()), CGAL::to_double(b.ymin()), CGAL::to_double(b.zmin()),
+                             CGAL::to_double(b.xmax()), CGAL::to_double(b.ymax()), CGAL::to_double(b.zmax()));
+  r.report = LC::check_mesh(r.mesh, options);
+  return r;
+}
+
+std::string describe(const Result& r) {
+  std::ostringstream s;
+  s << r.stats << "\n";
+  LC::write_report_text(s, r.report);
+  return s.str();
+}
+
+void expect_valid(const Result& r) {
+  EXPECT_TRUE(r.report.valid()) << describe(r);
+  EXPECT_TRUE(r.report.triangles_valid()) << describe(r);
+  EXPECT_EQ(r.report.inverted_tetrahedra, 0u);
+  EXPECT_EQ(r.report.flat_tetrahedra, 0u);
+  EXPECT_EQ(r.report.open_faces, 0u);
+  EXPECT_EQ(r.report.unreferenced_vertices, 0u);
+  EXPECT_EQ(r.stats.unresolved_tetrahedra, 0u);
+  EXPECT_LT(r.report.volume_relative_error, 1e-12) << "the mesh must fill the box exactly";
+  EXPECT_GE(r.report.dihedral_min, kMinAngleBound) << describe(r);
+  EXPECT_LE(r.report.dihedral_max, kMaxAngleBound) << describe(r);
+}
+
+double material_volume(const Result& r, int m) {
+  auto it = r.report.materials.find(m);
+  return it == r.report.materials.end() ? 0.0 : it->second.volume;
+}
+
+double norm(const P& p) { return std::sqrt(CGAL::to_double(p.x() * p.x() + p.y() * p.y() + p.z() * p.z())); }
+
+TEST(Adaptive, BallIsSmallAndAccurate) {
+  const double R = 0.5, h = 0.04;
+  const P c(0.013, -0.021, 0.007);
+  auto dist = [c](const P& p) { return norm(P(p.x() - c.x(), p.y() - c.y(), p.z() - c.z())); };
+  CGAL::Implicit_functions_cleaving_domain_3<K> domain(
+      std::vector<Function>{[=](const P& p) { return dist(p) - R; }, [=](const P& p) { return R - dist(p); }},
+      K::Iso_cuboid_3(-1, -1, -1, 1, 1, 1));
+  const Result a = run(domain, CGAL::parameters::cell_size(h));
+  const Result u = run(domain, CGAL::parameters::cell_size(h).grading(false));
+  expect_valid(a);
+  EXPECT_GE(a.stats.octree_levels, 3u);
+  EXPECT_LT(a.mesh.tetrahedra.size() * 3, u.mesh.tetrahedra.size());
+  // Nothing of the fine lattice is allocated: the background mesh follows
+  // the interface.
+  EXPECT_LT(a.stats.lattice_vertices * 4, u.stats.lattice_vertices);
+  const double ball = 4.0 / 3.0 * M_PI * R * R * R;
+  EXPECT_NEAR(material_volume(a, 1), ball, 0.01 * ball);
+  EXPECT_NEAR(material_volume(a, 1), material_volume(u, 1), 1e-4 * ball);
+  std::uint64_t per_level = 0;
+  for (auto n : a.stats.background_tetrahedra_per_level) per_level += n;
+  EXPECT_EQ(per_level, a.stats.lattice_tetrahedra);
+}
+
+TEST(Adaptive, Deterministic) {
+  const LC::Label_image image = LC::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/cleaver_mickey.nrrd");
+  CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
+  std::string first;
+  for (unsigned threads : {1u, 2u}) {
+    const Mesh m = CGAL::make_cleaved_mesh_3(
+        domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(1.0).threads(threads)));
+    std::ostringstream s;
+    CGAL::IO::write_MEDIT(s, m);
+    if (first.empty())
+      first = s.str();
+    else
+      EXPECT_EQ(s.str(), first);
+  }
+}
+
+TEST(Adaptive, RealVolumesMatchUniform) {
+  // Mickey at its voxel size, the 42-label abdomen at twice it (time).
+  for (const auto& [name, h] :
+       {std::make_pair("cleaver_mickey", 1.0), std::make_pair("totalseg_abdomen_small", 6.0)}) {
+    SCOPED_TRACE(name);
+    const LC::Label_image image = LC::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/" + name + ".nrrd");
+    CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
+    const Result a = run(domain, CGAL::parameters::cell_size(h));
+    const Result u = run(domain, CGAL::parameters::cell_size(h).grading(false));
+    expect_valid(a);
+    EXPECT_LT(a.mesh.tetrahedra.size(), u.mesh.tetrahedra.size());
+    // Every material of the uniform mesh, at about the same volume.
+    for (const auto& [label, m] : u.report.materials)
+      EXPECT_NEAR(material_volume(a, label), m.volume, 0.01 * m.volume + 1e-9) << "label " << label;
+  }
+}
+
+/// A label volume of background 0 with components 1..n; returns the labels
+/// present in the adaptive mesh.
+std::set<int> labels_in_mesh(const std::vector<std::uint8_t>& labels, const std::array<std::size_t, 3>& dims,
+                             int smoothing_degree, Result* out = nullptr) {
+  CGAL::Labeled_image_cleaving_domain_3<K> domain(labels, dims, {1, 1, 1}, {0, 0, 0}, smoothing_degree);
+  Result r = run(domain, LC::Cleaving_parameters());
+  expect_valid(r);
+  std::set<int> seen;
+  for (const auto& [label, m] : r.report.materials)
+    if (m.volume > 0) seen.insert(label);
+  if (out) *out = std::move(r);
+  return seen;
+}
+
+/// Thin and small components at the size limit (1 voxel = min_cell_size).
+std::vector<std::uint8_t> small_features(const std::array<std::size_t, 3>& d, std::set<int>& expected) {
+  std::vector<std::uint8_t> v(d[0] * d[1] * d[2], 0);
+  auto at = [&](std::size_t i, std::size_t j, std::size_t k) -> std::uint8_t& {
+    return v[i + d[0] * (j + d[1] * k)];
+  };
+  // 1: a one-voxel plate normal to z; 2: normal to x (axis-aligned layers).
+  for (std::size_t j = 4; j < 28; ++j)
+    for (std::size_t i = 4; i < 28; ++i) at(i, j, 6) = 1;
+  for (std::size_t k = 10; k < 30; ++k)
+    for (std::size_t j = 4; j < 28; ++j) at(36, j, k) = 2;
+  // 3: an oblique one-voxel layer (x + y + z = 70, 6-connected staircase).
+  for (std::size_t k = 0; k < d[2]; ++k)
+    for (std::size_t j = 0; j < d[1]; ++j)
+      for (std::size_t i = 40; i < d[0]; ++i)
+        if (i + j + k == 70 && j > 2 && k > 2 && j < d[1] - 3 && k < d[2] - 3) at(i, j, k) = 3;
+  // 4, 5: small balls of radius 1.5 and 2 voxels.
+  for (std::size_t k = 0; k < d[2]; ++k)
+    for (std::size_t j = 0; j < d[1]; ++j)
+      for (std::size_t i = 0; i < d[0]; ++i) {
+        auto r2 = [&](double x, double y, double z) {
+          return (double(i) - x) * (double(i) - x) + (double(j) - y) * (double(j) - y) +
+                 (double(k) - z) * (double(k) - z);
+        };
+        if (r2(10, 10, 24) <= 2.25) at(i, j, k) = 4;
+        if (r2(20, 20, 24) <= 4) at(i, j, k) = 5;
+      }
+  // 6, 7: specks of one voxel, and of 2x2x2 voxels.
+  at(12, 26, 14) = 6;
+  for (std::size_t c = 0; c < 8; ++c) at(24 + (c & 1), 12 + ((c >> 1) & 1), 16 + (c >> 2)) = 7;
+  expected = {0, 1, 2, 3, 4, 5, 6, 7};
+  return v;
+}
+
+TEST(Adaptive, NoSilentLossWithInterpolatingIndicators) {
+  // Trilinear indicators (smoothing degree 1) interpolate the voxels: at a
+  // voxel centre the voxel's own label wins, so every component of extent
+  // >= one voxel is resolvable at min_cell_size = voxel size.
+  const std::array<std::size_t, 3> dims{64, 32, 32};
+  std::set<int> expected;
+  const auto v = small_features(dims, expected);
+  Result r;
+  EXPECT_EQ(labels_in_mesh(v, dims, 1, &r), expected);
+  EXPECT_GE(r.stats.octree_levels, 2u);
+}
+
+TEST(Adaptive, NoSilentLossAgainstUniform) {
+  // Default indicators: the adaptive mesh keeps every component the uniform
+  // mesh at the same finest cell keeps (their fine regions agree).
+  const std::array<std::size_t, 3> dims{64, 32, 32};
+  std::set<int> expected;
+  const auto v = small_features(dims, expected);
+  CGAL::Labeled_image_cleaving_domain_3<K> domain(v, dims, {1, 1, 1}, {0, 0, 0});
+  const Result u = run(domain, LC::Cleaving_parameters().grading(false));
+  std::set<int> in_uniform;
+  for (const auto& [label, m] : u.report.materials)
+    if (m.volume > 0) in_uniform.insert(label);
+  EXPECT_EQ(labels_in_mesh(v, dims, 2), in_uniform);
+}
+
+TEST(Adaptive, MaxCellSizeCapsTheOctree) {
+  CGAL::Implicit_functions_cleaving_domain_3<K> one(std::vector<Function>{[](const P&) { return 1.0; }},
+                                                    K::Iso_cuboid_3(0, 0, 0, 1, 1, 1));
+  const Result r = run(one, CGAL::parameters::cell_size(1.0 / 32).max_cell_size(0.25));
+  expect_valid(r);
+  EXPECT_EQ(r.stats.octree_levels, 3u);  // 2^3 / 32 = 0.25
+  double longest = 0;
+  for (const auto& t : r.mesh.tetrahedra)
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b)
+        longest = std::max(
+            longest,
+            std::sqrt(CGAL::to_double(CGAL::squared_distance(r.mesh.points[t[a]], r.mesh.points[t[b]]))));
+  EXPECT_LE(longest, 0.25 * (1 + 1e-9));  // the axis edges of a cell of 0.25
+}
+
+}  // namespace
