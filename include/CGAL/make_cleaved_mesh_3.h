@@ -21,12 +21,15 @@
 #include <CGAL/Lattice_cleaving_3/internal/Octree_lattice_3.h>
 #include <CGAL/Lattice_cleaving_3/internal/cleaving_pipeline.h>
 #include <CGAL/Lattice_cleaving_3/internal/octree_refinement.h>
+#include <CGAL/Lattice_cleaving_3/sizing_field.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include <unistd.h>
 
@@ -62,18 +65,47 @@ inline void check_lattice_size(const Vec3& lo, const Vec3& hi, double h, std::si
   }
 }
 
+template <class D, class = void>
+struct Has_voxel_grid : std::false_type {};
+template <class D>
+struct Has_voxel_grid<
+    D, std::void_t<decltype(std::declval<const D&>().dims()), decltype(std::declval<const D&>().spacing()),
+                   decltype(std::declval<const D&>().origin())>> : std::true_type {};
+
+/// The sizing field from the data (local feature size, doc/sizing_field.md)
+/// of a voxel-grid domain; null for implicit domains.
+template <class Domain>
+std::shared_ptr<const Sizing_grid> data_sizing(const Domain& domain, double h,
+                                               const Cleaving_parameters& params) {
+  if constexpr (Has_voxel_grid<Domain>::value) {
+    Sizing_grid_options o;
+    o.min_cell_size = h;
+    if (params.max_cell_size_ > 0) o.max_cell_size = std::max(h, params.max_cell_size_);
+    o.grading_rate = params.grading_rate_;
+    o.sizing_field = params.sizing_field_;
+    return std::make_shared<const Sizing_grid>(CGAL::Lattice_cleaving_3::data_sizing_grid(domain, o));
+  } else {
+    (void)domain, (void)h, (void)params;
+    return nullptr;
+  }
+}
+
 /// The adaptive background mesh of `domain` (doc/grading.md): an octree
-/// over the fine lattice of cell h, split by the sizing field and the data.
+/// over the fine lattice of cell h, split by the sizing fields and the data.
 template <class Domain>
 Octree_lattice_3 adaptive_background_mesh(const Domain& domain, const Vec3& lo, const Vec3& hi, double h,
-                                          const Cleaving_parameters& params) {
+                                          const Cleaving_parameters& params,
+                                          const std::shared_ptr<const Sizing_grid>& sizing) {
   const BCC_lattice_3 fine_cells(lo, hi, h);  // implicit: only its spacing is used
   Refinement_options options;
   options.min_cell_size = h;
   options.max_cell_size = params.max_cell_size_;
   options.sizing = params.sizing_field_;
+  if (sizing)
+    options.interface_size = [sizing](const Vec3& a, const Vec3& b) { return sizing->min_in_box(a, b); };
   Octree_refinement<Domain> refinement(domain, lo, hi, fine_cells.spacing(), options);
-  return Octree_lattice_3(lo, hi, h, refinement.max_level(), refinement);
+  return Octree_lattice_3(lo, hi, h, refinement.max_level(), refinement,
+                          [&refinement](const Octree_block& b) { return refinement.may_be_cut(b); });
 }
 
 }  // namespace internal
@@ -125,8 +157,12 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
   Cleaved_mesh_3<K> mesh;
   if (criteria.grading()) {
     auto t0 = std::chrono::steady_clock::now();
+    if (progress) progress("computing the sizing field", 0);
+    const auto sizing = data_sizing(domain, h, params);
+    stats.seconds_sizing = seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
     if (progress) progress("building the adaptive octree", 0);
-    const Octree_lattice_3 octree = adaptive_background_mesh(domain, lo, hi, h, params);
+    const Octree_lattice_3 octree = adaptive_background_mesh(domain, lo, hi, h, params, sizing);
     stats.seconds_grading = seconds_since(t0);
     stats.lattice_cells = {octree.cells()[0], octree.cells()[1], octree.cells()[2]};
     stats.lattice_spacing = octree.spacing();

@@ -9,9 +9,9 @@
 //     sizing field when there is one, else the finest cell.
 // Homogeneity is decided
 //   - for label images exactly, from a pyramid of per-block labels
-//     (Voxel_label_pyramid): the material at a point depends only on the
+//     (Label_pyramid): the material at a point depends only on the
 //     voxels within indicator_support_voxels() of the voxel containing it
-//     (2 when the domain does not say), so a block is homogeneous when all
+//     (else from its smoothing degree, else 2), so a block is homogeneous when all
 //     voxels of its dilated voxel box have one label;
 //   - for other domains by sampling material_at at the fine lattice points
 //     inside the block (streamed, nothing stored; stops at the first
@@ -22,6 +22,7 @@
 
 #include <CGAL/Lattice_cleaving_3/internal/Octree_lattice_3.h>
 #include <CGAL/Lattice_cleaving_3/internal/geometry.h>
+#include <CGAL/Lattice_cleaving_3/internal/label_pyramid.h>
 
 #include <algorithm>
 #include <array>
@@ -71,103 +72,13 @@ int indicator_support_voxels(const D& d) {
     return 2;
 }
 
-/// Per-block labels of a label image: level m holds, for every aligned
-/// block of 2^m voxels per axis, its label if all its voxels share one,
-/// else `mixed`. Level 0 is the image itself (read through the domain).
-/// About 0.3 bytes per voxel.
-template <class Domain>
-class Voxel_label_pyramid {
- public:
-  static constexpr std::uint16_t mixed = 0xffff;
-
-  explicit Voxel_label_pyramid(const Domain& d) : domain_(d) {
-    std::array<std::size_t, 3> dims = d.dims();
-    dims_.push_back(dims);
-    levels_.emplace_back();  // level 0: the domain
-    while (dims[0] > 1 || dims[1] > 1 || dims[2] > 1) {
-      const std::array<std::size_t, 3> up{(dims[0] + 1) / 2, (dims[1] + 1) / 2, (dims[2] + 1) / 2};
-      std::vector<std::uint16_t> level(up[0] * up[1] * up[2]);
-      const int m = int(levels_.size());
-      for (std::size_t k = 0; k < up[2]; ++k)
-        for (std::size_t j = 0; j < up[1]; ++j)
-          for (std::size_t i = 0; i < up[0]; ++i) {
-            std::uint32_t first = 0x10000;
-            bool same = true;
-            for (int c = 0; c < 8 && same; ++c) {
-              const std::size_t ci = 2 * i + (c & 1), cj = 2 * j + ((c >> 1) & 1), ck = 2 * k + (c >> 2);
-              if (ci >= dims[0] || cj >= dims[1] || ck >= dims[2]) continue;
-              const std::uint32_t x = label(m - 1, ci, cj, ck);
-              if (first == 0x10000) first = x;
-              same = x == first && x != mixed;
-            }
-            level[i + up[0] * (j + up[1] * k)] = same ? std::uint16_t(first) : mixed;
-          }
-      levels_.push_back(std::move(level));
-      dims_.push_back(up);
-      dims = up;
-    }
-  }
-
-  /// True when every voxel of the index box [lo, hi] (inclusive, clamped)
-  /// has the same label.
-  bool homogeneous(std::array<std::int64_t, 3> lo, std::array<std::int64_t, 3> hi) const {
-    for (std::size_t a = 0; a < 3; ++a) {
-      lo[a] = std::max<std::int64_t>(0, lo[a]);
-      hi[a] = std::min<std::int64_t>(std::int64_t(dims_[0][a]) - 1, hi[a]);
-      if (lo[a] > hi[a]) return true;
-    }
-    const std::uint32_t first = label(0, std::size_t(lo[0]), std::size_t(lo[1]), std::size_t(lo[2]));
-    // Start at the level where the box spans at most two blocks per axis.
-    int m = 0;
-    auto spans = [&](int level) {
-      for (std::size_t a = 0; a < 3; ++a)
-        if ((hi[a] >> level) - (lo[a] >> level) > 1) return true;
-      return false;
-    };
-    while (m + 1 < int(levels_.size()) && spans(m)) ++m;
-    for (std::int64_t k = lo[2] >> m; k <= hi[2] >> m; ++k)
-      for (std::int64_t j = lo[1] >> m; j <= hi[1] >> m; ++j)
-        for (std::int64_t i = lo[0] >> m; i <= hi[0] >> m; ++i)
-          if (!block_has(m, i, j, k, lo, hi, first)) return false;
-    return true;
-  }
-
- private:
-  std::uint32_t label(int m, std::size_t i, std::size_t j, std::size_t k) const {
-    if (m == 0) return std::uint32_t(domain_.voxel_material(i, j, k));
-    const auto& d = dims_[std::size_t(m)];
-    return levels_[std::size_t(m)][i + d[0] * (j + d[1] * k)];
-  }
-
-  /// Every voxel of block (i, j, k) of level m inside the box has label first.
-  bool block_has(int m, std::int64_t i, std::int64_t j, std::int64_t k, const std::array<std::int64_t, 3>& lo,
-                 const std::array<std::int64_t, 3>& hi, std::uint32_t first) const {
-    const std::int64_t b[3] = {i, j, k};
-    for (std::size_t a = 0; a < 3; ++a)
-      if ((b[a] << m) > hi[a] || ((b[a] + 1) << m) - 1 < lo[a]) return true;  // no overlap
-    const std::uint32_t x = label(m, std::size_t(i), std::size_t(j), std::size_t(k));
-    if (x == first) return true;
-    if (m == 0 || x != mixed) return false;
-    for (int c = 0; c < 8; ++c) {
-      const std::int64_t ci = 2 * i + (c & 1), cj = 2 * j + ((c >> 1) & 1), ck = 2 * k + (c >> 2);
-      const auto& d = dims_[std::size_t(m - 1)];
-      if (ci >= std::int64_t(d[0]) || cj >= std::int64_t(d[1]) || ck >= std::int64_t(d[2])) continue;
-      if (!block_has(m - 1, ci, cj, ck, lo, hi, first)) return false;
-    }
-    return true;
-  }
-
-  const Domain& domain_;
-  std::vector<std::array<std::size_t, 3>> dims_;
-  std::vector<std::vector<std::uint16_t>> levels_;
-};
-
 struct Refinement_options {
   double min_cell_size = 0;                              // the finest cell (physical units)
   double max_cell_size = 0;                              // 0: no cap
   std::function<double(double, double, double)> sizing;  // user cap (physical units), optional
-  // The data's sizing field at interfaces, as the minimum over a physical
-  // box (the largest cell a non-homogeneous block may have); optional.
+  // The data's sizing field (Sizing_grid::min_in_box: its minimum over a
+  // physical box), the largest cell a non-homogeneous block may have;
+  // optional (then: min_cell_size).
   std::function<double(const Vec3&, const Vec3&)> interface_size;
 };
 
@@ -182,7 +93,7 @@ class Octree_refinement {
       : domain_(domain), lo_(lo), hi_(hi), h_(fine_spacing), options_(std::move(options)) {
     hmax_ = std::max({h_[0], h_[1], h_[2]});
     if constexpr (Has_voxel_labels<Domain>::value) {
-      pyramid_ = std::make_unique<Voxel_label_pyramid<Domain>>(domain);
+      pyramid_ = std::make_unique<Label_pyramid<Domain>>(domain);
       margin_ = indicator_support_voxels(domain);
     }
   }
@@ -195,6 +106,13 @@ class Octree_refinement {
              double(std::uint64_t(1) << (l + 1)) * hmax_ > options_.max_cell_size * (1 + 1e-12)))
       ++l;
     return l;
+  }
+
+  /// The domain's material may not be constant on block b.
+  bool may_be_cut(const Octree_block& b) const {
+    Vec3 blo, bhi;
+    box(b, blo, bhi);
+    return !homogeneous(b, blo, bhi);
   }
 
   bool operator()(const Octree_block& b) {
@@ -242,10 +160,10 @@ class Octree_refinement {
       const auto& sp = domain_.spacing();
       const auto& org = domain_.origin();
       for (std::size_t a = 0; a < 3; ++a) {
-        vlo[a] = std::int64_t(std::floor((blo[a] - org[a]) / sp[a] + 0.5 - 1e-9)) - margin_;
-        vhi[a] = std::int64_t(std::floor((bhi[a] - org[a]) / sp[a] + 0.5 + 1e-9)) + margin_;
+        vlo[a] = std::int64_t(std::floor((blo[a] - org[a]) / sp[a] + 0.5 - 1e-9));
+        vhi[a] = std::int64_t(std::floor((bhi[a] - org[a]) / sp[a] + 0.5 + 1e-9));
       }
-      return pyramid_->homogeneous(vlo, vhi);
+      return pyramid_->is_uniform(vlo, vhi, margin_);
     } else {
       // Fine primal points (i..i+s)^3, then the cell centres.
       const std::int64_t s = std::int64_t(1) << b.level;
@@ -276,7 +194,7 @@ class Octree_refinement {
   Refinement_options options_;
   double hmax_ = 0;
   int margin_ = 0;
-  std::unique_ptr<Voxel_label_pyramid<Domain>> pyramid_;
+  std::unique_ptr<Label_pyramid<Domain>> pyramid_;
 };
 
 }  // namespace internal
