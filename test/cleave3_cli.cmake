@@ -87,12 +87,12 @@ endif()
 expect(0 "Validity: VALID" --check ${WORK_DIR}/strip.mesh --open-boundary)
 expect(1 "Validity: INVALID" --check ${WORK_DIR}/strip.mesh)
 
-# Grading (issue #4): graded by default, --uniform turns it off; the graded
+# Grading (issues #4, #9): adaptive by default, --uniform turns it off; the graded
 # mesh of the same finest cells is much smaller; the grading flags are
 # validated.
-expect(0 "graded \\(octree levels: [1-9]\\).*valid: yes" ${mickey} -o ${WORK_DIR}/graded.mesh --cell-size 2)
+expect(0 "adaptive \\(octree levels: [1-9]\\).*valid: yes" ${mickey} -o ${WORK_DIR}/graded.mesh --cell-size 2)
 expect(0 ", uniform\n.*valid: yes" ${mickey} -o ${WORK_DIR}/uniform.mesh --cell-size 2 --uniform)
-expect(0 "graded \\(octree levels: 1\\)" ${mickey} -o ${WORK_DIR}/capped.mesh --cell-size 2 --max-cell-size 4)
+expect(0 "adaptive \\(octree levels: 1\\)" ${mickey} -o ${WORK_DIR}/capped.mesh --cell-size 2 --max-cell-size 4)
 expect(2 "option --grading-rate: -1 must be positive" ${mickey} -o ${WORK_DIR}/x.mesh --grading-rate -1)
 expect(2 "option --max-cell-size: 0 must be positive" ${mickey} -o ${WORK_DIR}/x.mesh --max-cell-size 0)
 expect(2 "nowhere.nrrd" ${mickey} -o ${WORK_DIR}/x.mesh --sizing-field ${WORK_DIR}/nowhere.nrrd)

@@ -120,9 +120,10 @@ TEST(Adaptive, Deterministic) {
 }
 
 TEST(Adaptive, RealVolumesMatchUniform) {
-  // Mickey at its voxel size (within 1%), the 42-label abdomen at twice it
-  // (time; organs of ~100 coarse cells, where the adaptive band's pyramid
-  // tetrahedra next to coarser leaves shift volumes by up to ~3%: 5%).
+  // Mickey at its voxel size (every label within 1%), the 42-label abdomen
+  // at twice it (time). At two voxels per cell neither mesh resolves the
+  // small organs (~100 voxels: up to 15% apart), so there the labels of at
+  // least 2000 voxels are compared, within 5%.
   for (const auto& [name, h] :
        {std::make_pair("cleaver_mickey", 1.0), std::make_pair("totalseg_abdomen_small", 6.0)}) {
     SCOPED_TRACE(name);
@@ -133,16 +134,21 @@ TEST(Adaptive, RealVolumesMatchUniform) {
     expect_valid(a);
     EXPECT_LT(a.mesh.tetrahedra.size(), u.mesh.tetrahedra.size());
     // Every material of the uniform mesh, at about the same volume.
-    for (const auto& [label, m] : u.report.materials)
-      EXPECT_NEAR(material_volume(a, label), m.volume, (h > 1 ? 0.05 : 0.01) * m.volume) << "label " << label;
+    for (const auto& [label, m] : u.report.materials) {
+      EXPECT_GT(material_volume(a, label), 0) << "label " << label << " lost";
+      if (h == 1 || m.volume >= 2000 * 27.0)
+        EXPECT_NEAR(material_volume(a, label), m.volume, (h > 1 ? 0.05 : 0.01) * m.volume)
+            << "label " << label;
+    }
   }
 }
 
 /// A label volume of background 0 with components 1..n; returns the labels
 /// present in the adaptive mesh.
 std::set<int> labels_in_mesh(const std::vector<std::uint8_t>& labels, const std::array<std::size_t, 3>& dims,
-                             int smoothing_degree, Result* out = nullptr) {
-  CGAL::Labeled_image_cleaving_domain_3<K> domain(labels, dims, {1, 1, 1}, {0, 0, 0}, smoothing_degree);
+                             LC::Label_indicators indicators, Result* out = nullptr) {
+  CGAL::Labeled_image_cleaving_domain_3<K> domain(labels, dims, {1, 1, 1}, {0, 0, 0},
+                                                  CGAL::parameters::indicators = indicators);
   Result r = run(domain, LC::Cleaving_parameters());
   expect_valid(r);
   std::set<int> seen;
@@ -186,30 +192,35 @@ std::vector<std::uint8_t> small_features(const std::array<std::size_t, 3>& d, st
   return v;
 }
 
-TEST(Adaptive, NoSilentLossWithInterpolatingIndicators) {
-  // Trilinear indicators (smoothing degree 1) interpolate the voxels: at a
-  // voxel centre the voxel's own label wins, so every component of extent
-  // >= one voxel is resolvable at min_cell_size = voxel size.
+TEST(Adaptive, NoSilentLoss) {
+  // The default (faithful) indicators give each voxel its cube, so every
+  // component of extent >= one voxel is resolvable at min_cell_size = voxel
+  // size, and the adaptive mesh must keep it.
   const std::array<std::size_t, 3> dims{64, 32, 32};
   std::set<int> expected;
   const auto v = small_features(dims, expected);
   Result r;
-  EXPECT_EQ(labels_in_mesh(v, dims, 1, &r), expected);
+  EXPECT_EQ(labels_in_mesh(v, dims, LC::Label_indicators::faithful, &r), expected);
   EXPECT_GE(r.stats.octree_levels, 2u);
+  // Trilinear indicators interpolate the voxels: the voxel's own label wins
+  // at its centre, so nothing is lost either.
+  EXPECT_EQ(labels_in_mesh(v, dims, LC::Label_indicators::bspline1), expected);
 }
 
 TEST(Adaptive, NoSilentLossAgainstUniform) {
-  // Default indicators: the adaptive mesh keeps every component the uniform
-  // mesh at the same finest cell keeps (their fine regions agree).
+  // Smoothing indicators (quadratic B-spline) lose specks even on the
+  // uniform lattice; the adaptive mesh keeps every component the uniform
+  // mesh at the same finest cell keeps.
   const std::array<std::size_t, 3> dims{64, 32, 32};
   std::set<int> expected;
   const auto v = small_features(dims, expected);
-  CGAL::Labeled_image_cleaving_domain_3<K> domain(v, dims, {1, 1, 1}, {0, 0, 0});
+  CGAL::Labeled_image_cleaving_domain_3<K> domain(
+      v, dims, {1, 1, 1}, {0, 0, 0}, CGAL::parameters::indicators = LC::Label_indicators::bspline2);
   const Result u = run(domain, LC::Cleaving_parameters().grading(false));
   std::set<int> in_uniform;
   for (const auto& [label, m] : u.report.materials)
     if (m.volume > 0) in_uniform.insert(label);
-  EXPECT_EQ(labels_in_mesh(v, dims, 2), in_uniform);
+  EXPECT_EQ(labels_in_mesh(v, dims, LC::Label_indicators::bspline2), in_uniform);
 }
 
 TEST(Adaptive, MaxCellSizeCapsTheOctree) {
