@@ -166,7 +166,7 @@ def run_unlocked(opts, key, curve, volume, param, value, command_for, parse):
            "process_wall_seconds": wall,
            "process_cpu_seconds": float(cpu.group(1)) + float(cpu.group(2)) if cpu else None, "process_peak_rss_bytes": int(m.group(1)) * 1024 if m else None,
            "load_start": load0, "load_end": open("/proc/loadavg").read().split()[:3],
-           "date": datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M:%S UTC")}
+           "date": datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M:%S UTC"), "build": opts.build_note}
     rec.update(parse(side, proc))
     acc = measure(opts, mesh, image)
     acc.pop("mesh", None)
@@ -206,6 +206,14 @@ def mesh3(opts, volume, size):
 
 
 def cleave3(opts, curve, binary, volume, flags, param, value, threads=1):
+    """Our mesher: cleave3, or benchmark/peer_cleave (one translation unit, quicker to build; it takes
+    --cell-size and --uniform only) when the binary's name says so."""
+    if os.path.basename(binary).startswith("peer_cleave"):
+        def command(img, mesh, side):
+            return [binary, "--input", img, "--out", mesh, "--result", side, "--threads", str(threads)] + flags
+
+        return mesh_once(opts, curve, volume, param, value, command, parse_key_value)
+
     def command(img, mesh, side):
         return [binary, img, "-o", mesh, "--threads", str(threads), "--report", side, "-q"] + flags
 
@@ -263,14 +271,17 @@ def run_baseline(opts, volume):
               lambda f: ["--cell-size", "%.6g" % (f * vx)])
 
 
-def adaptive_flags(opts, value):
+def adaptive_flags(opts, volume, value):
+    """cell-factor F: --cell-size F x voxel (the finest cell); any other NAME: --NAME value."""
+    if opts.adaptive_param == "cell-factor":
+        return ["--cell-size", "%.6g" % (value * voxel_size(opts, volume))] + opts.adaptive_extra.split()
     return ["--" + opts.adaptive_param, "%.6g" % value] + opts.adaptive_extra.split()
 
 
 def run_adaptive(opts, volume):
     vals = [float(x) for x in opts.adaptive_values.split(",")]
     run_sweep(opts, "adaptive", opts.cleave3_bin, volume, opts.adaptive_param.replace("-", "_"), vals,
-              lambda v: adaptive_flags(opts, v))
+              lambda v: adaptive_flags(opts, volume, v))
 
 
 def run_matched(opts, volume):
@@ -280,7 +291,7 @@ def run_matched(opts, volume):
     vx = voxel_size(opts, volume)
     kinds = [("baseline", opts.baseline_bin, "cell_factor", lambda f: ["--cell-size", "%.6g" % (f * vx)], -1),
              ("adaptive", opts.cleave3_bin, opts.adaptive_param.replace("-", "_"),
-              lambda v: adaptive_flags(opts, v), opts.adaptive_direction)]
+              lambda v: adaptive_flags(opts, volume, v), opts.adaptive_direction)]
     for ref in m3:
         target = ref["tets"]
         for curve, binary, param, flags_for, direction in kinds:
@@ -375,12 +386,15 @@ def main():
     ap.add_argument("--baseline-bin")
     ap.add_argument("--cleave3-bin")
     ap.add_argument("--accuracy-bin")
-    ap.add_argument("--adaptive-param", default="feature-scale")
-    ap.add_argument("--adaptive-values", default="0.25,0.35,0.5,0.7,1,1.4,2,3,4")
-    ap.add_argument("--adaptive-direction", type=int, default=1,
-                    help="+1 if tets grow with the adaptive parameter (feature-scale), -1 if they shrink")
+    ap.add_argument("--adaptive-param", default="cell-factor",
+                    help="the swept flag of the current cleave3: cell-factor (--cell-size F x voxel) or a flag "
+                         "name such as feature-scale")
+    ap.add_argument("--adaptive-values", help="comma list, in the order to run (coarse meshes first)")
+    ap.add_argument("--adaptive-direction", type=int,
+                    help="+1 if tets grow with the parameter (feature-scale), -1 if they shrink (cell-factor)")
     ap.add_argument("--adaptive-extra", default="", help="extra cleave3 flags for the adaptive curve")
     ap.add_argument("--skip-matched", default="")
+    ap.add_argument("--build-note", default="", help="stored in each new run: which sources the binaries are")
     ap.add_argument("--scale-volume", default="iso2mesh_brain_aseg_512")
     ap.add_argument("--timeout", type=int, default=5400, help="seconds of wall clock per mesher run")
     ap.add_argument("--mesh3-targets", default="0.2e6,1e6,3e6", help="tet counts of the Mesh_3 meshes")
@@ -389,6 +403,11 @@ def main():
     ap.add_argument("--command-line", default="scripts/benchmark_accuracy.sh")
     opts = ap.parse_args()
     opts.mesh3_targets = [float(x) for x in opts.mesh3_targets.split(",")]
+    if opts.adaptive_values is None:
+        opts.adaptive_values = (",".join("%g" % f for f in BASELINE_FACTORS) if opts.adaptive_param == "cell-factor"
+                                else "0.25,0.35,0.5,0.7,1,1.4,2,3,4")
+    if opts.adaptive_direction is None:
+        opts.adaptive_direction = -1 if opts.adaptive_param in ("cell-factor", "cell-size", "min-cell-size") else 1
     if opts.command == "run":
         cmd_run(opts)
     elif opts.command == "invalidate":

@@ -19,8 +19,8 @@
 #   LC3_BASELINE_REF        the release measured as "today" (default b462f9b, main at the start of issue #9)
 #   LC3_DATA_DIR            the shared volumes (default ../shared/data)
 #   LC3_ACCURACY_VOLUMES    comma list (default: the six volumes of issue #9)
-#   LC3_ADAPTIVE_PARAM / LC3_ADAPTIVE_VALUES   the swept cleave3 flag and its values
-#                           (default feature-scale 0.25,...,4)
+#   LC3_ADAPTIVE_PARAM / LC3_ADAPTIVE_VALUES   the swept parameter of the current cleave3 and its values
+#                           (default cell-factor: --cell-size F x voxel, F = 16 ... 1.5; or a flag name, e.g. feature-scale)
 #   LC3_ACCURACY_NICE       nice level of the meshing runs (default 10)
 #   LC3_CLEAVE3, LC3_MESH_ACCURACY, LC3_PEER_MESH3, LC3_BASELINE_CLEAVE3
 #                           use these binaries instead of building them
@@ -87,7 +87,7 @@ if need scale && [ ! -f "$build_dir/volumes/iso2mesh_brain_aseg_512.nrrd" ]; the
   "$python" benchmark/upsample_volume.py "$data_dir/iso2mesh_brain_aseg.nrrd" 2 "$build_dir/volumes/iso2mesh_brain_aseg_512.nrrd"
 fi
 
-"$python" "${driver[@]}" run --curves "$curves" ${LC3_ACCURACY_VOLUMES:+--volumes "$LC3_ACCURACY_VOLUMES"} \
+"$python" "${driver[@]}" run --curves "$curves" --build-note "cleave3 and mesh_accuracy: $(git rev-parse --short=12 HEAD); today: $baseline_ref" ${LC3_ACCURACY_VOLUMES:+--volumes "$LC3_ACCURACY_VOLUMES"} \
   --mesh3-bin "$mesh3" --cleave3-bin "$cleave3" --accuracy-bin "$accuracy" --baseline-bin "$baseline" \
   ${LC3_ADAPTIVE_PARAM:+--adaptive-param "$LC3_ADAPTIVE_PARAM"} \
   ${LC3_ADAPTIVE_VALUES:+--adaptive-values "$LC3_ADAPTIVE_VALUES"}
