@@ -98,14 +98,15 @@ def store(opts, key, record):
 
 
 def measure(opts, mesh, image):
-    out = subprocess.run(nice() + [opts.accuracy_bin, "--mesh", mesh, "--image", image, "--min-voxels", str(MIN_VOXELS)],
+    out = subprocess.run(nice(os.environ.get("LC3_MEASURE_NICE", "10")) + [opts.accuracy_bin, "--mesh", mesh, "--image", image, "--min-voxels", str(MIN_VOXELS)],
                          check=True, stdout=subprocess.PIPE, text=True).stdout
     return json.loads(out)
 
 
-def nice():
+def nice(level=None):
     """The meshers run at niceness LC3_ACCURACY_NICE (default 10), whatever ours is."""
-    return ["nice", "-n", str(max(0, int(os.environ.get("LC3_ACCURACY_NICE", "10")) - os.nice(0)))]
+    level = os.environ.get("LC3_ACCURACY_NICE", "10") if level is None else level
+    return ["nice", "-n", str(max(0, int(level) - os.nice(0)))]
 
 
 def mesh_once(opts, curve, volume, param, value, command_for, parse):
@@ -348,7 +349,9 @@ def cmd_run(opts):
     volumes = [v for v in volumes if image_path(opts, v) is not None]
     everything = [v for v in SHARED + ["thin_layers"] if image_path(opts, v) is not None]
     for c in curves:
-        for v in {"scale": [None], "defaults": everything}.get(c, volumes):
+        # The defaults cover every shared volume unless volumes were named.
+        for v in {"scale": [None], "defaults": everything if opts.volumes == ",".join(VOLUMES) else volumes}.get(
+                c, volumes):
             if c == "mesh3":
                 run_mesh3(opts, v)
             elif c == "baseline":
