@@ -52,8 +52,8 @@ def param_text(r):
 def row(r):
     a = r["accuracy"]
     lost = lost_of(r)
-    return "| %s | %s | %s | %.1f (%.1f) | %s | %.3f (%s) | %.3f | %.1f%% (%s) | %s | %.2f / %.1f |" % (
-        CURVE_NAMES.get(r["curve"], r["curve"]), param_text(r), fmt_tets(r["tets"]), r["seconds"], cpu_seconds(r),
+    return "| %s | %s | %s | %.1f (%s) | %s | %.3f (%s) | %.3f | %.1f%% (%s) | %s | %.2f / %.1f |" % (
+        CURVE_NAMES.get(r["curve"], r["curve"]), param_text(r), fmt_tets(r["tets"]), r["seconds"], sec(cpu_seconds(r)),
         mb(r["peak_rss_bytes"]), a["min_dice"], a["min_dice_label"], a["mean_dice"], 100 * a["max_volume_error"],
         a["max_volume_error_label"], ",".join(str(x) for x in lost) if lost else "0", a["dihedral_min"],
         a["dihedral_max"])
@@ -77,10 +77,15 @@ def interp(points, tets):
 
 
 def cpu_seconds(r):
-    """The mesher's seconds scaled by the process's CPU share (its wall seconds under no load)."""
+    """The mesher's seconds scaled by the process's CPU share (its wall seconds under no load); None
+    for a run recorded without the process's CPU time."""
     if r.get("process_cpu_seconds") and r.get("process_wall_seconds"):
         return r["seconds"] * min(1.0, r["process_cpu_seconds"] / r["process_wall_seconds"])
-    return r["seconds"]
+    return None
+
+
+def sec(x):
+    return "-" if x is None else ("%.2f" % x if x < 10 else "%.1f" % x)
 
 
 def nearest(pool, target, tol=0.10):
@@ -120,8 +125,23 @@ def plot(volume, runs, fig_dir):
     return path
 
 
-def verdict(flag):
-    return "**met**" if flag is True else ("**not met**" if flag is False else "**not measured**")
+def verdict(flag, complete=True, note=""):
+    """flag: all measured cases pass (True), some fail (False), none measured (None). A pass on an
+    incomplete set of cases is not a pass."""
+    if flag is False:
+        return "**not met**" + note
+    if flag is None:
+        return "**not measured**" + note
+    return "**met**" + note if complete else "**not established** (passes on the cases measured, but not all " \
+                                             "cases were measured)" + note
+
+
+def combine(flags):
+    """(all-pass-or-None, complete) of a list of True/False/None."""
+    measured = [f for f in flags if f is not None]
+    if not measured:
+        return None, False
+    return (False if not all(measured) else True), len(measured) == len(flags)
 
 
 def targets(opts, by_volume, defaults, scale):
@@ -147,13 +167,12 @@ def targets(opts, by_volume, defaults, scale):
                 v, fmt_tets(m["tets"]), m["accuracy"]["min_dice"], a["accuracy"]["min_dice"], fmt_tets(a["tets"]),
                 100 * (a["tets"] / m["tets"] - 1), ",".join(map(str, sorted(kept_by_m3))) or "none",
                 "yes" if good else "no"))
-    overall = None if not flags or any(f is None for f in flags) and not any(f is False for f in flags) else all(flags)
-    if flags and all(f is not None for f in flags):
-        overall = all(flags)
-    elif any(f is False for f in flags):
-        overall = False
+    expected = len(volumes) * 3
+    flags += [None] * max(0, expected - len(flags))  # Mesh_3 meshes not made count as unmeasured cases
+    overall, complete = combine(flags)
     out += ["1. **Accuracy at equal size** (adaptive min Dice above Mesh_3 default's at a tet count within 10%%, "
-            "no label lost that Mesh_3 keeps): %s" % verdict(overall), "",
+            "no label lost that Mesh_3 keeps; 3 sizes x %d volumes): %s" % (len(volumes), verdict(overall, complete)),
+            "",
             "| volume | Mesh_3 tets | Mesh_3 min Dice | adaptive min Dice (tets, difference) | labels lost by us, kept by "
             "Mesh_3 | better |", "|---|---|---|---|---|---|"] + lines + [""]
 
@@ -170,9 +189,11 @@ def targets(opts, by_volume, defaults, scale):
             flags.append(good)
             lines.append("| %s | %s | %.3f | %.3f | %s |" % (v, fmt_tets(a["tets"]), a["accuracy"]["min_dice"], b,
                                                            "yes" if good else "no"))
-    overall = (all(flags) if flags else None)
+    covered = {l.split(" | ")[0] for l in lines}
+    overall, complete = combine(flags + [None] * len([v for v in volumes if "| " + v not in covered]))
     out += ["2. **Better than today at every size** (adaptive min Dice above today's graded release at the same "
-            "tet count; today's value interpolated in log(tets) between its runs): %s" % verdict(overall), "",
+            "tet count; today's value interpolated in log(tets) between its runs; every volume): %s" % verdict(overall, complete),
+            "",
             "| volume | adaptive tets | adaptive min Dice | today's min Dice at that count | better |",
             "|---|---|---|---|---|"] + lines + [""]
 
@@ -189,10 +210,15 @@ def targets(opts, by_volume, defaults, scale):
             r["volume"], fmt_tets(r["tets"]), r["seconds"], mb(r["peak_rss_bytes"]), a["min_dice"],
             a["min_dice_label"], a["dihedral_min"], a["dihedral_max"], a["inverted_tetrahedra"],
             a["flat_tetrahedra"], "yes" if small else "no", "yes" if angles else "no"))
-    out += ["3. **FEM-sized defaults** (at most 3M tets at the default settings on every volume): %s" %
-            verdict(all(f3) if f3 else None),
-            "6. **Quality at defaults** (0 inverted or flat, dihedral angles within [4, 172]): %s" %
-            verdict(all(f6) if f6 else None), "",
+    from accuracy_vs_size import SHARED
+    missing = [v for v in SHARED if v not in {r["volume"] for r in defaults}]
+    note = " (not run: %s)" % ", ".join(missing) if missing else ""
+    o3, c3 = combine(f3 + [None] * len(missing))
+    o6, c6 = combine(f6 + [None] * len(missing))
+    out += ["3. **FEM-sized defaults** (at most 3M tets at the default settings on every shared volume): %s" %
+            verdict(o3, c3, note),
+            "6. **Quality at defaults** (0 inverted or flat, dihedral angles within [4, 172], every shared volume): %s"
+            % verdict(o6, c6, note), "",
             "| volume | default tets | seconds | peak RSS MB | min Dice (label) | dihedral min / max | "
             "inverted / flat | <= 3M | in [4, 172] |", "|---|---|---|---|---|---|---|---|---|"] + lines + [""]
 
@@ -207,16 +233,22 @@ def targets(opts, by_volume, defaults, scale):
             if a is None:
                 continue
             speed_wall = m["seconds"] / a["seconds"]
-            speed = cpu_seconds(m) / cpu_seconds(a)
+            if cpu_seconds(m) is None or cpu_seconds(a) is None:
+                speed = speed_wall  # a run without the process's CPU time: wall clock only
+            else:
+                speed = cpu_seconds(m) / cpu_seconds(a)
             mem = a["peak_rss_bytes"] / m["peak_rss_bytes"]
             good = speed >= 20 and mem <= 1 / 3
             flags.append(good)
-            lines.append("| %s | %s / %s | %.1f / %.2f | %.1fx | %.1f / %.2f | %.1fx | %s / %s | %.2f | %s |" % (
-                v, fmt_tets(m["tets"]), fmt_tets(a["tets"]), cpu_seconds(m), cpu_seconds(a), speed, m["seconds"],
+            lines.append("| %s | %s / %s | %s / %s | %.1fx | %.1f / %.2f | %.1fx | %s / %s | %.2f | %s |" % (
+                v, fmt_tets(m["tets"]), fmt_tets(a["tets"]), sec(cpu_seconds(m)), sec(cpu_seconds(a)), speed,
+                m["seconds"],
                 a["seconds"], speed_wall, mb(m["peak_rss_bytes"]), mb(a["peak_rss_bytes"]), mem,
                 "yes" if good else "no"))
+    o4, c4 = combine(flags + [None] * max(0, len(volumes) * 3 - len(flags)))
     out += ["4. **Cost** (at least 20x faster than Mesh_3 default and at most 1/3 of its peak memory at matched "
-            "counts, single-threaded, the whole meshing call): %s" % verdict(all(flags) if flags else None), "",
+            "counts, single-threaded, the whole meshing call; speed-up from CPU-equivalent seconds, from wall "
+            "seconds where a run has no CPU time): %s" % verdict(o4, c4), "",
             "| volume | tets Mesh_3 / ours | CPU-equivalent s Mesh_3 / ours | speed-up | wall s Mesh_3 / ours | "
             "wall speed-up | peak MB Mesh_3 / ours | memory ratio | met |",
             "|---|---|---|---|---|---|---|---|---|"] + lines + [""]
