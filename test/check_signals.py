@@ -89,7 +89,7 @@ def check_write_error():
 
     r = subprocess.run([cleave3, volume, "-o", out, *MESH_ARGS], capture_output=True, text=True,
                        preexec_fn=limit_file_size, timeout=300)
-    lines = r.stderr.splitlines()
+    lines = [l for l in r.stderr.splitlines() if not l.startswith("cleave3: warning: ")]
     want = f"cleave3: cannot write '{out}': {os.strerror(errno.EFBIG)}"
     left = sorted(os.listdir(d))
     if r.returncode != 2 or lines != [want] or left:

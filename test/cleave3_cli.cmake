@@ -62,15 +62,16 @@ expect(2 "give either a label volume INPUT or indicator volumes with -I" ${micke
 expect(2 "output file '.*x.node' given twice" ${mickey} -o ${WORK_DIR}/x.node -o ${WORK_DIR}/x.ele)
 expect(2 "--open-boundary only goes with --check" ${mickey} -o ${WORK_DIR}/x.mesh --open-boundary)
 
-# --quiet: nothing on stdout or stderr; --threads and --strip work; the
+# --quiet: nothing on stdout, nothing but warnings on stderr (label 5, a
+# 3x3x3-voxel cube, loses its corners at cell size 3); --threads and --strip work; the
 # stripped mesh passes --check --open-boundary (and fails plain --check: its
 # boundary is off the box).
 file(REMOVE ${WORK_DIR}/strip.mesh ${WORK_DIR}/strip.csv)
 execute_process(COMMAND ${CLEAVE3} ${mickey} -o ${WORK_DIR}/strip.mesh --cell-size 3 --threads 2 --strip 1
                         --histogram ${WORK_DIR}/strip.csv --quiet
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0 OR NOT out STREQUAL "" OR NOT err STREQUAL "")
-  message(SEND_ERROR "cleave3 --quiet: exit ${rc}, stdout '${out}', stderr '${err}' (expected 0 and nothing)")
+if(NOT rc EQUAL 0 OR NOT out STREQUAL "" OR NOT err MATCHES "^(cleave3: warning: label [0-9]+[^\n]*\n)*$")
+  message(SEND_ERROR "cleave3 --quiet: exit ${rc}, stdout '${out}', stderr '${err}' (expected 0, only warnings)")
 else()
   message(STATUS "ok: --quiet --threads 2 --strip 1")
 endif()
@@ -122,4 +123,28 @@ if(NOT graded_times_3 LESS uniform_bytes)
   message(SEND_ERROR "graded mesh (${graded_bytes} bytes) not 3x smaller than uniform (${uniform_bytes} bytes)")
 else()
   message(STATUS "ok: graded ${graded_bytes} bytes vs uniform ${uniform_bytes} bytes")
+endif()
+
+# Never silently wrong (issue 13): a cell size larger than the volume loses
+# labels 2..5 of mickey; each loss is a warning on stderr (also with --quiet)
+# and in the report; --strict makes it exit code 1, the file still written.
+expect(0 "warning: label 2 is lost: 16348 voxels \\(volume 16348\\) but no tetrahedron.*label 5 is lost: 27 voxels"
+       ${mickey} -o ${WORK_DIR}/lost.mesh --cell-size 1e9 --quiet --report ${WORK_DIR}/lost.json)
+file(READ ${WORK_DIR}/lost.json lost_report)
+if(NOT lost_report MATCHES "\"warnings\": \\[\"label 2 is lost: 16348 voxels[^]]*label 5 is lost: 27 voxels")
+  message(SEND_ERROR "--report: no warnings for the lost labels:\n${lost_report}")
+endif()
+file(REMOVE ${WORK_DIR}/lost.mesh)
+expect(1 "label 4 is lost.*--strict: 4 warnings" ${mickey} -o ${WORK_DIR}/lost.mesh --cell-size 1e9 --strict)
+if(NOT EXISTS ${WORK_DIR}/lost.mesh)
+  message(SEND_ERROR "--strict: the mesh was not written")
+endif()
+# Within 10% no warning and --strict exits 0: labels 1-4 at the default cell
+# size. (Label 5, a 3x3x3-voxel cube, stays about 20% below its voxel volume
+# at any cell size: the domain rounds its edges and corners, and the warning
+# says so.)
+execute_process(COMMAND ${CLEAVE3} ${mickey} -o ${WORK_DIR}/fine.mesh --strip 5 --strict --quiet
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT err STREQUAL "")
+  message(SEND_ERROR "--strict on labels within 10%: exit ${rc} (expected 0), stderr '${err}' (expected none)")
 endif()

@@ -376,6 +376,19 @@ TEST(ReadImage, RefusesImagesLargerThanPhysicalMemory) {
   }
 }
 
+TEST(ReadNrrd, NegativeSpacingsWarnLikeOtherFlips) {
+  // 2x2x2 uchar; a flipped axis in "spacings" is ignored like a flip in
+  // "space directions": absolute value, and a warning.
+  const std::string data("\0\1\0\1\0\1\0\1", 8);
+  const std::string head = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n";
+  spit(tmp().file("flip.nrrd"), bytes_of(head + "spacings: 0.5 -2 1\n\n" + data));
+  const auto img = LC::read_label_image(tmp().file("flip.nrrd"));
+  EXPECT_EQ(img.spacing, (std::array<double, 3>{{0.5, 2.0, 1.0}}));
+  EXPECT_NE(img.warning.find("negative NRRD spacings"), std::string::npos) << img.warning;
+  spit(tmp().file("plain.nrrd"), bytes_of(head + "spacings: 0.5 2 1\n\n" + data));
+  EXPECT_EQ(LC::read_label_image(tmp().file("plain.nrrd")).warning, "");
+}
+
 // ------------------------------------------------------- indicator volumes
 
 namespace {

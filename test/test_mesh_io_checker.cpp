@@ -261,7 +261,7 @@ TEST(Checker, CatchesFlippedTetrahedron) {
   EXPECT_FALSE(r.valid());
   EXPECT_NEAR(r.volume, 1.0 - 2.0 / 384, 1e-12);
   ASSERT_FALSE(r.messages.empty());
-  EXPECT_NE(r.messages[0].find("tetrahedron 100 is inverted"), std::string::npos) << r.messages[0];
+  EXPECT_NE(r.messages[0].find("tetrahedron 101 is inverted"), std::string::npos) << r.messages[0];
 }
 
 TEST(Checker, CatchesFlatTetrahedron) {

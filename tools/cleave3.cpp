@@ -8,8 +8,9 @@
 //   cleave3 --info INPUT... | --info -I F1 F2 ...
 //   cleave3 --check MESH.mesh [--json]
 //
-// Exit codes: 0 success / valid mesh, 1 invalid mesh, 2 usage, input or
-// output error (one line on stderr, prefixed "cleave3: ").
+// Exit codes: 0 success / valid mesh, 1 invalid mesh (or a warning with
+// --strict), 2 usage, input or output error (one line on stderr, prefixed
+// "cleave3: ").
 
 #include "cleave3_check.h"
 #include "cleave3_common.h"
@@ -79,7 +80,10 @@ const char* const usage_text =
     "  --report FILE       write a JSON report (sizes, dihedral angles, time, memory, materials)\n"
     "  --histogram FILE    write the dihedral-angle histogram (180 one-degree bins) as CSV\n"
     "  --plot FILE         plot that histogram as PNG (needs python3 with matplotlib)\n"
-    "  -q, --quiet         no progress and no summary; errors only\n"
+    "  -q, --quiet         no progress and no summary; errors and warnings only\n"
+    "  --strict            exit code 1 after any warning: a label lost by the mesh or whose mesh\n"
+    "                      volume is off its voxel volume by more than 10%, or a reader's warning\n"
+    "                      (ignored axis flips, ...); the files are still written\n"
     "\n"
     "Info mode: prints dims, spacing, origin, voxel type, and the labels with their voxel\n"
     "counts (label volumes) or the value range (scalar volumes; with -I also the argmax counts).\n"
@@ -91,7 +95,8 @@ const char* const usage_text =
     "  --open-boundary     accept a boundary off the box where boundary triangles close it\n"
     "                      (meshes written with --strip)\n"
     "\n"
-    "Exit codes: 0 success / valid mesh; 1 invalid mesh; 2 usage, input or output error.\n"
+    "Exit codes: 0 success / valid mesh; 1 invalid mesh (or a warning with --strict); 2 usage,\n"
+    "input or output error.\n"
     "\n"
     "Examples:\n"
     "  cleave3 labels.nii.gz -o labels.mesh\n"
@@ -252,6 +257,9 @@ int main(int argc, char** argv) {
       meshing_flags = true;
     } else if (a == "-q" || a == "--quiet") {
       options.quiet = true;
+    } else if (a == "--strict") {
+      options.strict = true;
+      meshing_flags = true;
     } else if (a == "--cell-size") {
       if (!number(&options.cell_size, false)) return exit_usage;
     } else if (a == "--alpha-short") {

@@ -5,7 +5,11 @@
 
 #include <CGAL/Lattice_cleaving_3/strip_materials.h>
 
+#include <algorithm>
+#include <cmath>
+#include <locale>
 #include <set>
+#include <sstream>
 
 namespace cleave3 {
 
@@ -30,6 +34,33 @@ Checked_mesh check_and_strip(const Cleave3_options& o, Progress_printer& progres
   // Valid only if the mesh was valid before stripping and still is.
   result.valid = result.valid && result.report.valid() && result.report.triangles_valid();
   return result;
+}
+
+std::vector<std::string> volume_warnings(const Input_summary& input,
+                                         const CGAL::Lattice_cleaving_3::Mesh_check_report& report,
+                                         const std::vector<std::int32_t>& strip) {
+  std::vector<std::string> warnings;
+  for (const auto& v : input.voxel_volumes) {
+    const std::int32_t label = v.first;
+    if (std::find(strip.begin(), strip.end(), label) != strip.end() || v.second <= 0) continue;
+    const std::size_t voxels = input.voxel_counts.at(label);
+    std::ostringstream s;
+    s.imbue(std::locale::classic());
+    s.precision(6);
+    const auto m = report.materials.find(label);
+    if (m == report.materials.end() || m->second.tetrahedra == 0) {
+      s << "label " << label << " is lost: " << voxels << " voxels (volume " << v.second
+        << ") but no tetrahedron in the mesh (try a smaller --cell-size)";
+    } else {
+      const double ratio = m->second.volume / v.second - 1.0;
+      if (!(std::abs(ratio) > volume_warning_tolerance)) continue;
+      s << "label " << label << ": mesh volume " << m->second.volume << " is " << std::abs(ratio) * 100
+        << "% " << (ratio < 0 ? "below" : "above") << " its voxel volume " << v.second << " (" << voxels
+        << " voxels; tolerance " << volume_warning_tolerance * 100 << "%, try a smaller --cell-size)";
+    }
+    warnings.push_back(s.str());
+  }
+  return warnings;
 }
 
 }  // namespace cleave3

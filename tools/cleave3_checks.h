@@ -9,9 +9,13 @@
 #define LC3_TOOLS_CLEAVE3_CHECKS_H
 
 #include "cleave3_common.h"
+#include "cleave3_domain.h"
 #include "cleave3_options.h"
 
 #include <CGAL/Lattice_cleaving_3/check_mesh.h>
+
+#include <string>
+#include <vector>
 
 namespace cleave3 {
 
@@ -22,6 +26,16 @@ struct Checked_mesh {
 
 /// Checks `mesh`, applies --strip to it, and checks the stripped mesh.
 Checked_mesh check_and_strip(const Cleave3_options& o, Progress_printer& progress, Mesh* mesh);
+
+/// Relative difference between a label's mesh volume and its voxel volume
+/// above which cleave3 warns.
+constexpr double volume_warning_tolerance = 0.10;
+
+/// One sentence per label (not stripped) that the mesh lost, or whose mesh
+/// volume is off its voxel volume by more than volume_warning_tolerance.
+std::vector<std::string> volume_warnings(const Input_summary& input,
+                                         const CGAL::Lattice_cleaving_3::Mesh_check_report& report,
+                                         const std::vector<std::int32_t>& strip);
 
 }  // namespace cleave3
 

@@ -8,6 +8,7 @@
 #include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
 #include <CGAL/make_cleaved_mesh_3.h>
 
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -31,11 +32,21 @@ LC::Label_image read_labels(const std::string& path) {
 }
 
 Mesh mesh_label_volume(const Cleave3_options& o, const Criteria& criteria, Progress_printer& progress,
-                       LC::Cleaving_statistics* stats, std::string* context) {
+                       LC::Cleaving_statistics* stats, std::string* context, Input_summary* input) {
   progress.message("reading " + o.input);
   LC::Label_image image = read_labels(o.input);
-  if (!image.warning.empty()) progress.message("warning: " + image.warning);
+  if (!image.warning.empty()) {
+    // Said now (also with --quiet), and again in the report.
+    input->warnings.push_back(o.input + ": " + image.warning);
+    progress.finish();
+    std::cerr << "cleave3: warning: " << input->warnings.back() << "\n";
+  }
   const auto counts = label_counts(image.labels);
+  const double voxel = image.spacing[0] * image.spacing[1] * image.spacing[2];
+  for (const auto& c : counts) {
+    input->voxel_counts[c.first] = c.second;
+    input->voxel_volumes[c.first] = double(c.second) * voxel;
+  }
   if (counts.size() < 2)
     throw Error(o.input + ": a single label (" + std::to_string(counts.begin()->first) + ") in all " +
                 std::to_string(image.number_of_voxels()) +
@@ -56,8 +67,30 @@ Mesh mesh_label_volume(const Cleave3_options& o, const Criteria& criteria, Progr
   return CGAL::make_cleaved_mesh_3(domain, criteria, stats);
 }
 
+// Voxels where each material's indicator is the largest (ties to the first),
+// the same argmax as `cleave3 --info -I`.
+template <class Domain>
+void argmax_volumes(const Domain& domain, Input_summary* input) {
+  const auto& d = domain.dims();
+  const int n = domain.number_of_materials();
+  std::vector<std::size_t> wins(std::size_t(n), 0);
+  for (std::size_t k = 0; k < d[2]; ++k)
+    for (std::size_t j = 0; j < d[1]; ++j)
+      for (std::size_t i = 0; i < d[0]; ++i) {
+        int best = 0;
+        for (int m = 1; m < n; ++m)
+          if (domain.value(m, i, j, k) > domain.value(best, i, j, k)) best = m;
+        ++wins[std::size_t(best)];
+      }
+  const auto& sp = domain.spacing();
+  for (int m = 0; m < n; ++m) {
+    input->voxel_counts[domain.material_label(m)] = wins[std::size_t(m)];
+    input->voxel_volumes[domain.material_label(m)] = double(wins[std::size_t(m)]) * sp[0] * sp[1] * sp[2];
+  }
+}
+
 Mesh mesh_indicator_volumes(const Cleave3_options& o, const Criteria& criteria, Progress_printer& progress,
-                            LC::Cleaving_statistics* stats, std::string* context) {
+                            LC::Cleaving_statistics* stats, std::string* context, Input_summary* input) {
   if (o.indicators.size() < 2)
     throw Error(o.indicators[0] +
                 ": a single indicator volume is a single material: nothing to mesh (give one volume "
@@ -77,6 +110,7 @@ Mesh mesh_indicator_volumes(const Cleave3_options& o, const Criteria& criteria, 
       << domain.number_of_materials() << ")";
     progress.message(s.str());
   }
+  argmax_volumes(domain, input);
   *context = o.input_name();
   return CGAL::make_cleaved_mesh_3(domain, criteria, stats);
 }
@@ -84,9 +118,9 @@ Mesh mesh_indicator_volumes(const Cleave3_options& o, const Criteria& criteria, 
 }  // namespace
 
 Mesh mesh_input(const Cleave3_options& o, const Criteria& criteria, Progress_printer& progress,
-                LC::Cleaving_statistics* stats, std::string* context) {
-  return o.indicators.empty() ? mesh_label_volume(o, criteria, progress, stats, context)
-                              : mesh_indicator_volumes(o, criteria, progress, stats, context);
+                LC::Cleaving_statistics* stats, std::string* context, Input_summary* input) {
+  return o.indicators.empty() ? mesh_label_volume(o, criteria, progress, stats, context, input)
+                              : mesh_indicator_volumes(o, criteria, progress, stats, context, input);
 }
 
 }  // namespace cleave3

@@ -34,9 +34,17 @@ int run_meshing(const Cleave3_options& options) {
     check_outputs_writable(options);
     const Criteria criteria = make_criteria(options, progress);
     CGAL::Lattice_cleaving_3::Cleaving_statistics stats;
-    Mesh mesh = mesh_input(options, criteria, progress, &stats, &context);
+    Input_summary input;
+    Mesh mesh = mesh_input(options, criteria, progress, &stats, &context, &input);
     const Checked_mesh checked = check_and_strip(options, progress, &mesh);
     context.clear();
+    // Never silently wrong: a lost or shrunken label is said on every run.
+    std::vector<std::string> warnings = input.warnings;  // already said
+    progress.finish();
+    for (auto& w : volume_warnings(input, checked.report, options.strip)) {
+      std::cerr << "cleave3: warning: " << w << "\n";
+      warnings.push_back(std::move(w));
+    }
 
     if (!options.plot.empty()) {
       progress("plotting the histogram", 0);
@@ -47,12 +55,17 @@ int run_meshing(const Cleave3_options& options) {
     const std::vector<std::string> surfaces = write_mesh_outputs(options, mesh);
     progress.finish();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const Run_summary run{checked.report, stats, seconds, peak_rss_bytes(), checked.valid};
+    const Run_summary run{checked.report, stats, seconds, peak_rss_bytes(), checked.valid, warnings};
     write_run_files(options, run, plot.get());
     if (!options.quiet) print_summary(options, run, surfaces);
     if (!checked.valid) {
       std::cerr
           << "cleave3: the mesh failed the checker; run cleave3 --check on the .mesh output for details\n";
+      return exit_invalid;
+    }
+    if (options.strict && !warnings.empty()) {
+      std::cerr << "cleave3: --strict: " << warnings.size() << " warning" << (warnings.size() > 1 ? "s" : "")
+                << " (see above): exit code 1\n";
       return exit_invalid;
     }
     return exit_valid;

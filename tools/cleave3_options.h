@@ -34,7 +34,8 @@ struct Cleave3_options {
   std::optional<double> max_cell_size;  ///< --max-cell-size, > 0; unset: no cap
   std::optional<double> grading_rate;   ///< --grading-rate, > 0; unset: library default (1)
   std::string sizing_field;             ///< --sizing-field VOLUME (max cell size per voxel), empty if none
-  bool quiet = false;                   ///< --quiet: no progress and no summary, errors only
+  bool quiet = false;                   ///< --quiet: no progress and no summary, errors and warnings only
+  bool strict = false;                  ///< --strict: any warning (lost label, volume off) makes exit code 1
 
   /// What the input is called in messages.
   std::string input_name() const {

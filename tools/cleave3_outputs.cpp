@@ -76,6 +76,9 @@ void write_meshing_report(std::ostream& os, const Cleave3_options& o, const Run_
     os << "],\n";
   }
   os << "  \"valid\": " << (run.valid ? "true" : "false") << ",\n";
+  os << "  \"warnings\": [";
+  for (std::size_t i = 0; i < run.warnings.size(); ++i) os << (i ? ", " : "") << json_string(run.warnings[i]);
+  os << "],\n";
   os << "  \"vertices\": " << r.vertices << ",\n";
   os << "  \"tetrahedra\": " << r.tetrahedra << ",\n";
   os << "  \"triangles\": " << r.triangles << ",\n";

@@ -37,6 +37,7 @@ struct Run_summary {
   double seconds;
   std::size_t peak_rss;
   bool valid;
+  const std::vector<std::string>& warnings;  ///< readers' and volume warnings
 };
 
 /// Writes the -o mesh files and the --surfaces; returns the surface files.

@@ -118,7 +118,8 @@ struct Mesh_check_report {
   std::size_t small_angle_tetrahedra = 0;  ///< min dihedral < min_dihedral_threshold
   std::size_t large_angle_tetrahedra = 0;  ///< max dihedral > max_dihedral_threshold
 
-  /// The first few problems found, one sentence each.
+  /// The first few problems found, one sentence each. Vertex, tetrahedron
+  /// and triangle numbers are 1-based, as in the medit file.
   std::vector<std::string> messages;
 
   /// No inverted, flat, index, duplicate-vertex, non-manifold or crack error.
@@ -261,12 +262,12 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
     }
     if (!in_range) {
       ++r.index_errors;
-      log("tetrahedron ", t, " has a vertex index >= ", nv);
+      log("tetrahedron ", t + 1, " has a vertex index outside [1, ", nv, "]");
       continue;
     }
     if (T[0] == T[1] || T[0] == T[2] || T[0] == T[3] || T[1] == T[2] || T[1] == T[3] || T[2] == T[3]) {
       ++r.repeated_index_tetrahedra;
-      log("tetrahedron ", t, " repeats a vertex index");
+      log("tetrahedron ", t + 1, " repeats a vertex index");
       continue;
     }
     usable[t] = 1;
@@ -275,10 +276,10 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
                           to_epick<K>(mesh.points[T[2]]), to_epick<K>(mesh.points[T[3]]));
     if (o == CGAL::NEGATIVE) {
       ++r.inverted_tetrahedra;
-      log("tetrahedron ", t, " is inverted (negative orientation)");
+      log("tetrahedron ", t + 1, " is inverted (negative orientation)");
     } else if (o == CGAL::COPLANAR) {
       ++r.flat_tetrahedra;
-      log("tetrahedron ", t, " is flat (its four vertices are coplanar)");
+      log("tetrahedron ", t + 1, " is flat (its four vertices are coplanar)");
     }
     const double vol = signed_volume(P[T[0]], P[T[1]], P[T[2]], P[T[3]]);
     total_volume.add(vol);
@@ -325,14 +326,14 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
         order.push_back(static_cast<Index>(i));
       } else {
         ++r.non_finite_vertices;
-        log("vertex ", i, " has a non-finite coordinate");
+        log("vertex ", i + 1, " has a non-finite coordinate");
       }
     }
     std::sort(order.begin(), order.end(), [&](Index a, Index b) { return P[a] < P[b]; });
     for (std::size_t i = 1; i < order.size(); ++i) {
       if (P[order[i]] == P[order[i - 1]]) {
         ++r.duplicated_vertices;
-        log("vertices ", std::min(order[i], order[i - 1]), " and ", std::max(order[i], order[i - 1]),
+        log("vertices ", std::min(order[i], order[i - 1]) + 1, " and ", std::max(order[i], order[i - 1]) + 1,
             " have identical coordinates");
       }
     }
@@ -350,7 +351,7 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
       const auto& f = mesh.triangles[i];
       if (f[0] >= nv || f[1] >= nv || f[2] >= nv || f[0] == f[1] || f[0] == f[2] || f[1] == f[2]) {
         ++r.triangle_index_errors;
-        log("triangle ", i, " has an out-of-range or repeated vertex index");
+        log("triangle ", i + 1, " has an out-of-range or repeated vertex index");
       } else {
         triangle_usable[i] = 1;
       }
@@ -385,7 +386,8 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
         bool is_interface = false, is_boundary = false;
         if (tets > 2) {
           ++r.nonmanifold_faces;
-          log("face (", face[0], ", ", face[1], ", ", face[2], ") is shared by ", tets, " tetrahedra");
+          log("face (", face[0] + 1, ", ", face[1] + 1, ", ", face[2] + 1, ") is shared by ", tets,
+              " tetrahedra");
         } else if (tets == 1) {
           bool closed_by_triangle = false;
           if (options.boundary_triangles_close_faces && check_triangles &&
@@ -399,8 +401,8 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
             is_boundary = true;
           } else {
             ++r.open_faces;
-            log("face (", face[0], ", ", face[1], ", ", face[2], ") of tetrahedron ", g[0].index,
-                " has no neighbour and is not on the box (crack or hole)");
+            log("face (", face[0] + 1, ", ", face[1] + 1, ", ", face[2] + 1, ") of tetrahedron ",
+                g[0].index + 1, " has no neighbour and is not on the box (crack or hole)");
           }
         } else if (tets == 2 && material_of(g[0].index) != material_of(g[1].index)) {
           ++r.interface_faces;
@@ -411,27 +413,28 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
         if (tris == 0) {
           if (is_interface) {
             ++r.missing_interface_triangles;
-            log("interface face (", face[0], ", ", face[1], ", ", face[2], ") between tetrahedra ",
-                g[0].index, " and ", g[1].index, " is not in the triangle list");
+            log("interface face (", face[0] + 1, ", ", face[1] + 1, ", ", face[2] + 1,
+                ") between tetrahedra ", g[0].index + 1, " and ", g[1].index + 1,
+                " is not in the triangle list");
           } else if (is_boundary) {
             ++r.missing_boundary_triangles;
-            log("boundary face (", face[0], ", ", face[1], ", ", face[2], ") of tetrahedron ", g[0].index,
-                " is not in the triangle list");
+            log("boundary face (", face[0] + 1, ", ", face[1] + 1, ", ", face[2] + 1, ") of tetrahedron ",
+                g[0].index + 1, " is not in the triangle list");
           }
           return;
         }
         if (tris > 1) {
           r.duplicated_triangles += tris - 1;
-          log("triangle ", g[tets + 1].index, " repeats triangle ", g[tets].index);
+          log("triangle ", g[tets + 1].index + 1, " repeats triangle ", g[tets].index + 1);
         }
         if (tets == 0) {
           r.triangles_not_faces += tris;
-          log("triangle ", g[0].index, " is not a face of any tetrahedron");
+          log("triangle ", g[0].index + 1, " is not a face of any tetrahedron");
           return;
         }
         if (tets == 2 && !is_interface) {
           r.extra_triangles += tris;
-          log("triangle ", g[tets].index, " lies between two tetrahedra of material ",
+          log("triangle ", g[tets].index + 1, " lies between two tetrahedra of material ",
               material_of(g[0].index));
           return;
         }
@@ -451,8 +454,8 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
           const auto& ab = mesh.triangle_materials[i];
           if (ab[0] != from || ab[1] != into) {
             ++r.inconsistent_triangle_materials;
-            log("triangle ", i, " has materials {", ab[0], ", ", ab[1], "} but its tetrahedra give {", from,
-                ", ", into, "}");
+            log("triangle ", i + 1, " has materials {", ab[0], ", ", ab[1], "} but its tetrahedra give {",
+                from, ", ", into, "}");
           }
         }
       });
@@ -622,7 +625,7 @@ inline void write_report_text(std::ostream& os, const Mesh_check_report& r) {
   }
   os << "\n";
   if (!r.messages.empty()) {
-    os << "First problems:\n";
+    os << "First problems (element numbers 1-based, as in the medit file):\n";
     for (const auto& m : r.messages) os << "  " << m << "\n";
   }
 }

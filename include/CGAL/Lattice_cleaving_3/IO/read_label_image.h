@@ -660,6 +660,8 @@ inline Raw_volume read_nrrd(const std::string& path, const std::vector<unsigned 
       vol.spacing[std::size_t(a)] = std::isfinite(s) ? std::abs(s) : 1.0;
       if (!std::isfinite(s)) add_warning(vol.warning, "NRRD spacing is nan: 1 assumed");
     }
+    if (spacings[0] < 0 || spacings[1] < 0 || spacings[2] < 0)
+      add_warning(vol.warning, "negative NRRD spacings: absolute value used (axis flip ignored)");
   }
   for (int a = 0; a < 3; ++a)
     if (!(vol.spacing[std::size_t(a)] > 0.0) || !std::isfinite(vol.spacing[std::size_t(a)]))
