@@ -136,9 +136,10 @@ TEST(Adaptive, RealVolumesMatchUniform) {
     // Every material of the uniform mesh, at about the same volume.
     for (const auto& [label, m] : u.report.materials) {
       EXPECT_GT(material_volume(a, label), 0) << "label " << label << " lost";
-      if (h == 1 || m.volume >= 2000 * 27.0)
+      if (h == 1 || m.volume >= 2000 * 27.0) {
         EXPECT_NEAR(material_volume(a, label), m.volume, (h > 1 ? 0.05 : 0.01) * m.volume)
             << "label " << label;
+      }
     }
   }
 }
