@@ -12,7 +12,7 @@
 //                      [--note TEXT]   (a line for the generated markdown)
 //
 // Two modes per volume (issue #4):
-// - uniform (`.grading(false)`): cell size = the voxel size (smallest
+// - uniform (`grading = false`): cell size = the voxel size (smallest
 //   spacing) when the estimated output (12 tetrahedra per lattice cell) is
 //   at most --max-tets (default 60M), else 2x, else 3x the voxel size. When
 //   that is 3x, a uniform reference at 2x is run as well (its tet count x 8
@@ -214,11 +214,11 @@ int run_child(const Options& o) {
     const Domain domain(image);
     const std::size_t rss_input = vm_hwm_bytes();
 
-    // Uniform: .grading(false); graded: the default criteria (grading on).
-    LC::Cleaving_parameters p = LC::Cleaving_parameters().cell_size(o.child_cell_size).threads(o.threads);
-    if (o.child_mode == "uniform") p = p.grading(false);
-    else if (o.child_mode != "graded") throw std::invalid_argument("unknown mode " + o.child_mode);
-    const CGAL::Cleaving_criteria_3<K> criteria(p);
+    // Uniform: grading = false; graded: the default criteria (grading on).
+    if (o.child_mode != "uniform" && o.child_mode != "graded")
+      throw std::invalid_argument("unknown mode " + o.child_mode);
+    const CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size = o.child_cell_size,
+                                                CGAL::parameters::grading = o.child_mode == "graded");
 
     std::vector<double> seconds, s_labels, s_band, s_interfaces, s_snap, s_grading, s_stencil;
     LC::Cleaving_statistics stats;
@@ -227,7 +227,8 @@ int run_child(const Options& o) {
     for (int run = 0; run < repeats; ++run) {
       mesh.reset();  // free the previous mesh first: it must not add to the peak
       const auto t0 = std::chrono::steady_clock::now();
-      mesh.emplace(CGAL::make_cleaved_mesh_3(domain, criteria, &stats));
+      mesh.emplace(CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::threads = o.threads,
+                                             CGAL::parameters::statistics = &stats));
       const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       seconds.push_back(t);
       s_labels.push_back(stats.seconds_labels);
@@ -534,11 +535,11 @@ std::string generated_markdown(const std::vector<std::map<std::string, std::stri
   md << "- CPU: " << read_first("/proc/cpuinfo", "model name") << ", " << sysconf(_SC_NPROCESSORS_ONLN)
      << " logical cores online; RAM " << fmt(double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE)) / 1e9, 1)
      << " GB\n";
-  md << "- `CGAL::parameters::threads(" << o.threads << ")`"
+  md << "- `CGAL::parameters::threads = " << o.threads << "`"
      << (o.threads == 1 ? " (single-threaded: only the labelling stage has threads)" : "") << "\n";
   md << "- repeats per case: " << o.repeat << " (median reported), " << o.repeat_large
      << " for cases whose first run gives more than " << fmt(o.large_tets / 1e6, 0) << "M tets (marked [1 run])\n";
-  md << "- uniform rows (`.grading(false)`): cell size = voxel size (smallest spacing) x factor, factor 2 or 3 "
+  md << "- uniform rows (`grading = false`): cell size = voxel size (smallest spacing) x factor, factor 2 or 3 "
         "when 12 x lattice cells > "
      << fmt(o.max_tets / 1e6, 0)
      << "M (plus a 2x reference where that factor is 3); graded rows (default criteria, grading on): finest "

@@ -149,12 +149,11 @@ int main(int argc, char** argv) {
       const Domain domain(image, CGAL::parameters::indicators = c.kind,
                           CGAL::parameters::indicator_sharpness = c.sharpness);
       for (double f : cells) {
-        LC::Cleaving_parameters p;
-        p = p.cell_size(f * step).grading(!uniform);
-        if (threads) p = p.threads(threads);
-        CGAL::Cleaving_criteria_3<K> criteria(p);
+        const CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size = f * step,
+                                                    CGAL::parameters::grading = !uniform);
         LC::Cleaving_statistics stats;
-        const auto mesh = CGAL::make_cleaved_mesh_3(domain, criteria, &stats);
+        const auto mesh = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::threads = threads,
+                                                    CGAL::parameters::statistics = &stats);
         const LC::Label_accuracy_report r = LC::label_accuracy(mesh, image);
         const auto* wv = r.worst_volume_error(1000);
         const auto* wd = r.worst_dice(1000);

@@ -24,21 +24,20 @@ int main(int argc, char** argv) {
   try {
     const LC::Label_image image = LC::read_label_image(a.need("input"));
     const CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
-    LC::Cleaving_parameters p = LC::Cleaving_parameters()
-                                    .cell_size(a.real("cell-size", 0))
-                                    .threads(unsigned(a.real("threads", 1)))
-                                    .grading(!a.has("uniform"));
-    const CGAL::Cleaving_criteria_3<K> criteria(p);
+    const CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size = a.real("cell-size", 0),
+                                                CGAL::parameters::grading = !a.has("uniform"));
     LC::Cleaving_statistics stats;
     const double t0 = now_seconds();
-    const CGAL::Cleaved_mesh_3<K> mesh = CGAL::make_cleaved_mesh_3(domain, criteria, &stats);
+    const CGAL::Cleaved_mesh_3<K> mesh = CGAL::make_cleaved_mesh_3(
+        domain, criteria, CGAL::parameters::threads = unsigned(a.real("threads", 1)),
+        CGAL::parameters::statistics = &stats);
     const double seconds = now_seconds() - t0;
     const std::size_t rss = peak_rss_bytes();
     std::ofstream out(a.need("out"));
     if (!CGAL::IO::write_MEDIT(out, mesh) || !out) throw std::runtime_error("cannot write " + a.need("out"));
     append_result(a.need("result"), {{"mesher", "cleaving"},
-                                     {"settings", std::string(a.has("uniform") ? "uniform" : "graded") + " cell " +
-                                                      num(a.real("cell-size", 0)) + ", threads(" +
+                                     {"settings", std::string(a.has("uniform") ? "uniform" : "graded") +
+                                                      " cell " + num(a.real("cell-size", 0)) + ", threads(" +
                                                       num(a.real("threads", 1)) + ")"},
                                      {"seconds", num(seconds)},
                                      {"peak_rss_bytes", std::to_string(rss)},

@@ -43,8 +43,9 @@ int main(int argc, char** argv) {
 
   for (bool graded : {true, false}) {
     CGAL::Lattice_cleaving_3::Cleaving_statistics stats;
-    const auto mesh = CGAL::make_cleaved_mesh_3(
-        domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(h).grading(graded)), &stats);
+    const CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size = h,
+                                                CGAL::parameters::grading = graded);
+    const auto mesh = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::statistics = &stats);
     const auto report = CGAL::Lattice_cleaving_3::check_mesh(mesh);
     std::cout << (graded ? "graded" : "uniform") << ": " << mesh.number_of_tetrahedra() << " tetrahedra, "
               << mesh.number_of_vertices() << " vertices, octree levels " << stats.octree_levels << ", "

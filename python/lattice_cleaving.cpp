@@ -160,70 +160,101 @@ std::string keyword_list() {
 /// Builds the criteria from **kwargs. Unknown keywords are a TypeError (as
 /// for any Python function); bad values a ValueError with the library's
 /// message.
-LC::Cleaving_parameters criteria_parameters(const py::kwargs& kw) {
+/// The criteria and the execution options of make_cleaved_mesh_3, read from
+/// **kwargs at run time (the C++ keywords are compile-time names).
+struct Mesher_arguments {
   LC::Cleaving_parameters p;
+  LC::Execution_options run;
+};
+
+Mesher_arguments criteria_parameters(const py::kwargs& kw) {
+  Mesher_arguments a;
+  LC::Cleaving_parameters& p = a.p;
   for (auto item : kw) {
     const std::string key = py::str(item.first);
     py::handle v = item.second;
     if (key == "cell_size" || key == "min_cell_size") {
-      p = p.cell_size(as_double(key.c_str(), v));
+      p.cell_size_ = as_double(key.c_str(), v);
     } else if (key == "max_cell_size") {
-      p = p.max_cell_size(as_double(key.c_str(), v));
+      p.max_cell_size_ = as_double(key.c_str(), v);
     } else if (key == "grading_rate") {
-      p = p.grading_rate(as_double(key.c_str(), v));
+      p.grading_rate_ = as_double(key.c_str(), v);
     } else if (key == "alpha_short") {
-      p = p.alpha_short(as_double(key.c_str(), v));
+      p.alpha_short_ = as_double(key.c_str(), v);
     } else if (key == "alpha_long") {
-      p = p.alpha_long(as_double(key.c_str(), v));
+      p.alpha_long_ = as_double(key.c_str(), v);
     } else if (key == "warp_guard_angle") {
-      p = p.warp_guard_angle(as_double(key.c_str(), v));
+      p.warp_guard_angle_ = as_double(key.c_str(), v);
     } else if (key == "grading") {
       if (!PyBool_Check(v.ptr())) raise(PyExc_TypeError, "grading must be True or False");
-      p = p.grading(v.cast<bool>());
-    } else if (key == "threads" || key == "max_lattice_vertices") {
+      p.grading_ = v.cast<bool>();
+    } else if (key == "threads" || key == "max_lattice_vertices" || key == "memory_limit") {
       if (!PyLong_Check(v.ptr()) || PyBool_Check(v.ptr()))
         raise(PyExc_TypeError, key + " must be an integer");
       const long long n = v.cast<long long>();
       if (key == "threads") {
         if (n < 0 || n > 1024)
           raise(PyExc_ValueError, "threads must be in [0, 1024] (0: all hardware threads)");
-        p = p.threads(unsigned(n));
+        a.run.threads = unsigned(n);
+      } else if (key == "memory_limit") {
+        if (n < 0)
+          raise(PyExc_ValueError, "memory_limit must be >= 0 (bytes; 0: 80% of the physical memory)");
+        a.run.memory_limit = std::size_t(n);
       } else {
         if (n < 1) raise(PyExc_ValueError, "max_lattice_vertices must be positive");
-        p = p.max_lattice_vertices(std::size_t(n));
+        p.max_lattice_vertices_ = std::size_t(n);
       }
     } else if (key == "sizing_field") {
       if (py::isinstance<py::str>(v) || py::isinstance(v, py::module_::import("os").attr("PathLike"))) {
         const std::string path = py::str(py::module_::import("os").attr("fspath")(v));
-        p = p.sizing_field(translating(PyExc_OSError, [&] {
+        p.sizing_field_ = translating(PyExc_OSError, [&] {
           py::gil_scoped_release nogil;
           return LC::sizing_field_from_image(LC::read_scalar_image(path), path);
-        }));
+        });
       } else if (PyCallable_Check(v.ptr())) {
         Py_callable f(py::reinterpret_borrow<py::object>(v));
-        p = p.sizing_field([f](double x, double y, double z) {
+        p.sizing_field_ = [f](double x, double y, double z) {
           py::gil_scoped_acquire gil;
           poll_signals();
           return f.get()(x, y, z).cast<double>();
-        });
+        };
       } else {
         raise(PyExc_TypeError, "sizing_field must be a callable f(x, y, z) -> size or the path of a volume");
       }
-    } else if (key == "feature_scale" || key == "memory_limit") {
-      raise(PyExc_NotImplementedError,
-            key + " is a keyword of the criteria interface that this build of the library does not have yet");
+    } else if (key == "feature_scale") {
+      p.feature_scale_ = as_double(key.c_str(), v);
     } else {
       raise(PyExc_TypeError, "unknown keyword argument '" + key + "' (criteria: " + keyword_list() + ")");
     }
   }
-  return p;
+  return a;
 }
 
-/// The criteria of **kwargs with the progress hook (Ctrl-C polling and the
-/// user's callback).
-CGAL::Cleaving_criteria_3<K> make_criteria(const py::kwargs& kw, py::object progress) {
-  const LC::Cleaving_parameters p = criteria_parameters(kw).progress(make_progress(std::move(progress)));
-  return translating(PyExc_RuntimeError, [&] { return CGAL::Cleaving_criteria_3<K>(p); });
+/// The criteria from the values read (the library validates them).
+CGAL::Cleaving_criteria_3<K> criteria_of(const LC::Cleaving_parameters& p) {
+  namespace np = CGAL::parameters;
+  return translating(PyExc_RuntimeError, [&] {
+    return CGAL::Cleaving_criteria_3<K>(
+        np::cell_size = p.cell_size_, np::max_cell_size = p.max_cell_size_,
+        np::feature_scale = p.feature_scale_, np::grading_rate = p.grading_rate_,
+        np::sizing_field = p.sizing_field_, np::grading = p.grading_, np::alpha_short = p.alpha_short_,
+        np::alpha_long = p.alpha_long_, np::warp_guard_angle = p.warp_guard_angle_,
+        np::max_lattice_vertices = p.max_lattice_vertices_);
+  });
+}
+
+/// What make_cleaved_mesh_3 gets: the criteria and the execution options.
+struct Mesher_setup {
+  CGAL::Cleaving_criteria_3<K> criteria;
+  LC::Execution_options run;
+};
+
+/// The criteria of **kwargs and the execution options with the progress
+/// hook (Ctrl-C polling and the user's callback).
+Mesher_setup make_criteria(const py::kwargs& kw, py::object progress) {
+  Mesher_arguments a = criteria_parameters(kw);
+  a.run.progress = make_progress(std::move(progress));
+  return Mesher_setup{criteria_of(a.p), a.run};
 }
 
 // ------------------------------------------------------------- the mesh
@@ -583,14 +614,17 @@ std::unique_ptr<Image_domain> image_domain(const Label_source& src, const std::a
 /// Meshes with the GIL released. `context` (e.g. the input file, as cleave3
 /// does) prefixes the library's messages.
 template <class Domain>
-std::shared_ptr<Py_mesh> run_mesher(const Domain& domain, const CGAL::Cleaving_criteria_3<K>& criteria,
+std::shared_ptr<Py_mesh> run_mesher(const Domain& domain, const Mesher_setup& setup,
                                     const std::string& context = std::string()) {
   auto result = std::make_shared<Py_mesh>();
   const std::string prefix = context.empty() ? context : context + ": ";
   translating(PyExc_RuntimeError, [&] {
     py::gil_scoped_release nogil;
     try {
-      result->mesh = CGAL::make_cleaved_mesh_3(domain, criteria, &result->stats);
+      namespace np = CGAL::parameters;
+      result->mesh = CGAL::make_cleaved_mesh_3(
+          domain, setup.criteria, np::threads = setup.run.threads, np::progress = setup.run.progress,
+          np::memory_limit = setup.run.memory_limit, np::statistics = &result->stats);
     } catch (const std::length_error& e) {
       throw std::length_error(prefix + e.what());
     } catch (const std::logic_error& e) {
@@ -607,7 +641,7 @@ std::shared_ptr<Py_mesh> run_mesher(const Domain& domain, const CGAL::Cleaving_c
 std::shared_ptr<Py_mesh> mesh_labels(py::array labels, py::object spacing, py::object origin,
                                      py::object label_indicators, py::object indicator_sharpness,
                                      py::object progress, const py::kwargs& kw) {
-  const auto criteria = make_criteria(kw, std::move(progress));
+  const auto setup = make_criteria(kw, std::move(progress));
   const Image_options options = image_options(label_indicators, indicator_sharpness);
   const auto sp = triple(spacing, "spacing"), org = triple(origin, "origin");
   std::array<std::size_t, 3> dims{};
@@ -621,7 +655,7 @@ std::shared_ptr<Py_mesh> mesh_labels(py::array labels, py::object spacing, py::o
     raise(PyExc_ValueError, "labels: a single label (" + std::to_string(domain->material_label(0)) +
                                 ") in all " + std::to_string(dims[0] * dims[1] * dims[2]) +
                                 " voxels: nothing to mesh (at least two labels are needed)");
-  return run_mesher(*domain, criteria);
+  return run_mesher(*domain, setup);
 }
 
 py::tuple read_image(py::object path_object) {
@@ -651,7 +685,7 @@ py::tuple read_image(py::object path_object) {
 std::shared_ptr<Py_mesh> mesh_file(py::object path_object, py::object label_indicators,
                                    py::object indicator_sharpness, py::object progress,
                                    const py::kwargs& kw) {
-  const auto criteria = make_criteria(kw, std::move(progress));
+  const auto setup = make_criteria(kw, std::move(progress));
   const Image_options options = image_options(label_indicators, indicator_sharpness);
   const std::string path = fspath(path_object);
   auto image = std::make_unique<LC::Label_image>();
@@ -673,14 +707,14 @@ std::shared_ptr<Py_mesh> mesh_file(py::object path_object, py::object label_indi
     raise(PyExc_ValueError, path + ": a single label (" + std::to_string(domain->material_label(0)) +
                                 ") in all " + std::to_string(voxels) +
                                 " voxels: nothing to mesh (at least two labels are needed)");
-  return run_mesher(*domain, criteria, path);
+  return run_mesher(*domain, setup, path);
 }
 
 // --------------------------------------------------------- indicator arrays
 
 std::shared_ptr<Py_mesh> mesh_indicators(py::sequence arrays, py::object spacing, py::object origin,
                                          py::object labels, py::object progress, const py::kwargs& kw) {
-  const auto criteria = make_criteria(kw, std::move(progress));
+  const auto setup = make_criteria(kw, std::move(progress));
   const auto sp = triple(spacing, "spacing"), org = triple(origin, "origin");
   if (arrays.size() < 2)
     raise(PyExc_ValueError, "mesh_indicators: give one indicator array per material, at least two (got " +
@@ -723,7 +757,7 @@ std::shared_ptr<Py_mesh> mesh_indicators(py::sequence arrays, py::object spacing
     domain = std::make_unique<CGAL::Indicator_volumes_cleaving_domain_3<K>>(volumes, names, label_values);
     volumes.clear();
   });
-  return run_mesher(*domain, criteria);
+  return run_mesher(*domain, setup);
 }
 
 // --------------------------------------------------------- implicit functions
@@ -1028,7 +1062,7 @@ class Batched_functions_domain {
 
 std::shared_ptr<Py_mesh> mesh_implicit(py::sequence functions, py::object bbox, py::object labels,
                                        std::size_t batch_size, py::object progress, const py::kwargs& kw) {
-  const auto criteria = make_criteria(kw, std::move(progress));
+  const auto setup = make_criteria(kw, std::move(progress));
   if (functions.size() < 2)
     raise(PyExc_ValueError, "mesh_implicit: give one indicator function per material, at least two");
   std::vector<Py_callable> fs;
@@ -1053,7 +1087,7 @@ std::shared_ptr<Py_mesh> mesh_implicit(py::sequence functions, py::object bbox, 
   } else {
     for (std::size_t m = 0; m < fs.size(); ++m) label_values.push_back(int(m));
   }
-  if (!(criteria.cell_size() > 0))
+  if (!(setup.criteria.cell_size() > 0))
     raise(PyExc_ValueError,
           "mesh_implicit: give cell_size (implicit functions have no natural sampling step)");
   if (batch_size < 1) raise(PyExc_ValueError, "mesh_implicit: batch_size must be positive");
@@ -1065,16 +1099,16 @@ std::shared_ptr<Py_mesh> mesh_implicit(py::sequence functions, py::object bbox, 
     const double cells = [&] {
       double c = 1;
       for (int a = 0; a < 3; ++a)
-        c *= std::ceil((hi[std::size_t(a)] - lo[std::size_t(a)]) / criteria.cell_size()) + 1;
+        c *= std::ceil((hi[std::size_t(a)] - lo[std::size_t(a)]) / setup.criteria.cell_size()) + 1;
       return c;
     }();
-    if (!(2.2 * cells <= double(criteria.max_lattice_vertices())))
-      throw std::length_error("mesh_implicit: cell size " + std::to_string(criteria.cell_size()) +
+    if (!(2.2 * cells <= double(setup.criteria.max_lattice_vertices())))
+      throw std::length_error("mesh_implicit: cell size " + std::to_string(setup.criteria.cell_size()) +
                               " is too small: the lattice would have about " +
                               std::to_string(std::llround(2.2 * cells / 1e6)) + " million vertices");
   });
-  domain.evaluate_lattice(criteria.cell_size(), batch_size);
-  auto result = run_mesher(domain, criteria);
+  domain.evaluate_lattice(setup.criteria.cell_size(), batch_size);
+  auto result = run_mesher(domain, setup);
   result->batched_points = domain.batched_points();
   result->speculative_points = domain.speculative_points();
   result->single_point_calls = domain.single_point_calls();
@@ -1096,7 +1130,8 @@ LC::Mesh_check_report check(const Mesh& mesh, bool open_boundary) {
 /// done in C++ alone (read, domain, make_cleaved_mesh_3; no progress hook,
 /// no Python object), timed with steady_clock. Returns (seconds, tetrahedra).
 py::tuple mesh_file_cpp_seconds(py::object path_object, const py::kwargs& kw) {
-  const CGAL::Cleaving_criteria_3<K> criteria(criteria_parameters(kw));
+  const Mesher_arguments arguments = criteria_parameters(kw);
+  const CGAL::Cleaving_criteria_3<K> criteria = criteria_of(arguments.p);
   const std::string path = fspath(path_object);
   double seconds = 0;
   std::size_t tets = 0;
@@ -1106,7 +1141,9 @@ py::tuple mesh_file_cpp_seconds(py::object path_object, const py::kwargs& kw) {
     {
       const LC::Label_image image = LC::read_label_image(path);
       const Image_domain domain(image);
-      tets = CGAL::make_cleaved_mesh_3(domain, criteria).tetrahedra.size();
+      tets = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::threads = arguments.run.threads,
+                                       CGAL::parameters::memory_limit = arguments.run.memory_limit)
+                 .tetrahedra.size();
     }
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   });

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds benchmark_cleaving (Release) and meshes every label volume of the
-# shared data folder with it (issues #3, #4): uniform rows (.grading(false))
+# shared data folder with it (issues #3, #4): uniform rows (grading = false)
 # and graded rows (default criteria, finest cell = voxel size). Writes
 #   benchmark/results/cleaving.csv, benchmark/results/histograms/<input>_<mode>_x<factor>.csv,
 #   doc/benchmarks.md (only the generated section between its markers is

@@ -42,9 +42,9 @@ struct Result {
 };
 
 template <class Domain>
-Result run(const Domain& domain, const LC::Cleaving_parameters& p) {
+Result run(const Domain& domain, const CGAL::Cleaving_criteria_3<K>& criteria) {
   Result r;
-  r.mesh = CGAL::make_cleaved_mesh_3(domain, CGAL::Cleaving_criteria_3<K>(p), &r.stats);
+  r.mesh = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::statistics = &r.stats);
   LC::Mesh_check_options options;
   const auto& b = domain.bbox();
   options.box = CGAL::Bbox_3(CGAL::to_double(b.xmin()), CGAL::to_double(b.ymin()), CGAL::to_double(b.zmin()),
@@ -87,8 +87,9 @@ TEST(Adaptive, BallIsSmallAndAccurate) {
   CGAL::Implicit_functions_cleaving_domain_3<K> domain(
       std::vector<Function>{[=](const P& p) { return dist(p) - R; }, [=](const P& p) { return R - dist(p); }},
       K::Iso_cuboid_3(-1, -1, -1, 1, 1, 1));
-  const Result a = run(domain, CGAL::parameters::cell_size(h));
-  const Result u = run(domain, CGAL::parameters::cell_size(h).grading(false));
+  const Result a = run(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size = h));
+  const Result u = run(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size = h,
+                                                            CGAL::parameters::grading = false));
   expect_valid(a);
   EXPECT_GE(a.stats.octree_levels, 3u);
   EXPECT_LT(a.mesh.tetrahedra.size() * 3, u.mesh.tetrahedra.size());
@@ -108,8 +109,9 @@ TEST(Adaptive, Deterministic) {
   CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
   std::string first;
   for (unsigned threads : {1u, 2u}) {
-    const Mesh m = CGAL::make_cleaved_mesh_3(
-        domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(1.0).threads(threads)));
+    const Mesh m =
+        CGAL::make_cleaved_mesh_3(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size = 1.0),
+                                  CGAL::parameters::threads = threads);
     std::ostringstream s;
     CGAL::IO::write_MEDIT(s, m);
     if (first.empty())
@@ -129,8 +131,9 @@ TEST(Adaptive, RealVolumesMatchUniform) {
     SCOPED_TRACE(name);
     const LC::Label_image image = LC::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/" + name + ".nrrd");
     CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
-    const Result a = run(domain, CGAL::parameters::cell_size(h));
-    const Result u = run(domain, CGAL::parameters::cell_size(h).grading(false));
+    const Result a = run(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size = h));
+    const Result u = run(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size = h,
+                                                              CGAL::parameters::grading = false));
     expect_valid(a);
     EXPECT_LT(a.mesh.tetrahedra.size(), u.mesh.tetrahedra.size());
     // Every material of the uniform mesh, at about the same volume.
@@ -150,7 +153,7 @@ std::set<int> labels_in_mesh(const std::vector<std::uint8_t>& labels, const std:
                              LC::Label_indicators indicators, Result* out = nullptr) {
   CGAL::Labeled_image_cleaving_domain_3<K> domain(labels, dims, {1, 1, 1}, {0, 0, 0},
                                                   CGAL::parameters::indicators = indicators);
-  Result r = run(domain, LC::Cleaving_parameters());
+  Result r = run(domain, CGAL::Cleaving_criteria_3<K>());
   expect_valid(r);
   std::set<int> seen;
   for (const auto& [label, m] : r.report.materials)
@@ -217,7 +220,7 @@ TEST(Adaptive, NoSilentLossAgainstUniform) {
   const auto v = small_features(dims, expected);
   CGAL::Labeled_image_cleaving_domain_3<K> domain(
       v, dims, {1, 1, 1}, {0, 0, 0}, CGAL::parameters::indicators = LC::Label_indicators::bspline2);
-  const Result u = run(domain, LC::Cleaving_parameters().grading(false));
+  const Result u = run(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::grading = false));
   std::set<int> in_uniform;
   for (const auto& [label, m] : u.report.materials)
     if (m.volume > 0) in_uniform.insert(label);
@@ -227,7 +230,8 @@ TEST(Adaptive, NoSilentLossAgainstUniform) {
 TEST(Adaptive, MaxCellSizeCapsTheOctree) {
   CGAL::Implicit_functions_cleaving_domain_3<K> one(std::vector<Function>{[](const P&) { return 1.0; }},
                                                     K::Iso_cuboid_3(0, 0, 0, 1, 1, 1));
-  const Result r = run(one, CGAL::parameters::cell_size(1.0 / 32).max_cell_size(0.25));
+  const Result r = run(one, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size = 1.0 / 32,
+                                                         CGAL::parameters::max_cell_size = 0.25));
   expect_valid(r);
   EXPECT_EQ(r.stats.octree_levels, 3u);  // 2^3 / 32 = 0.25
   double longest = 0;

@@ -15,6 +15,7 @@
 #include <CGAL/make_cleaved_mesh_3.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -46,9 +47,9 @@ struct Result {
 Result mesh_functions(const std::vector<Function>& f, double h, const K::Iso_cuboid_3& box = kBox,
                       bool graded = true) {
   CGAL::Implicit_functions_cleaving_domain_3<K> domain(f, box);
-  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size(h).grading(graded));
+  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size = h, CGAL::parameters::grading = graded);
   Result r;
-  r.mesh = CGAL::make_cleaved_mesh_3(domain, criteria, &r.stats);
+  r.mesh = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::statistics = &r.stats);
   LC::Mesh_check_options options;
   options.box = CGAL::Bbox_3(box.xmin(), box.ymin(), box.zmin(), box.xmax(), box.ymax(), box.zmax());
   r.report = LC::check_mesh(r.mesh, options);
@@ -296,9 +297,9 @@ TEST(Cleaving, LabelImageWithArbitraryLabels) {
         ++count[c];
       }
   CGAL::Labeled_image_cleaving_domain_3<K> domain(labels, dims, {0.5, 0.5, 0.5}, {10, 20, 30});
-  CGAL::Cleaving_criteria_3<K> criteria{LC::Cleaving_parameters()};
+  CGAL::Cleaving_criteria_3<K> criteria;
   Result r;
-  r.mesh = CGAL::make_cleaved_mesh_3(domain, criteria, &r.stats);
+  r.mesh = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::statistics = &r.stats);
   r.report = LC::check_mesh(r.mesh);
   expect_valid(r);
   // Default cell size = voxel size, box = physical extent of the voxels.
@@ -317,9 +318,9 @@ TEST(Cleaving, BundledLabelVolume) {
   const std::string path = std::string(LC3_TEST_DATA_DIR) + "/cleaver_mickey.nrrd";
   const LC::Label_image image = LC::read_label_image(path);
   CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
-  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size(2.0));
+  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size = 2.0);
   Result r;
-  r.mesh = CGAL::make_cleaved_mesh_3(domain, criteria, &r.stats);
+  r.mesh = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::statistics = &r.stats);
   r.report = LC::check_mesh(r.mesh);
   expect_valid(r);
   std::map<int, std::size_t> voxels;
@@ -378,9 +379,10 @@ TEST(Cleaving, GradedManyMaterialsAndSizingField) {
   // implicit domain it is the cell size on the interfaces too.
   CGAL::Implicit_functions_cleaving_domain_3<K> domain(f, kBox);
   CGAL::Cleaving_criteria_3<K> criteria(
-      CGAL::parameters::cell_size(0.05).sizing_field([](double, double, double) { return 0.1; }));
+      CGAL::parameters::cell_size = 0.05,
+      CGAL::parameters::sizing_field = [](double, double, double) { return 0.1; });
   Result b;
-  b.mesh = CGAL::make_cleaved_mesh_3(domain, criteria, &b.stats);
+  b.mesh = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::statistics = &b.stats);
   LC::Mesh_check_options options;
   options.box = CGAL::Bbox_3(-1, -1, -1, 1, 1, 1);
   b.report = LC::check_mesh(b.mesh, options);
@@ -394,8 +396,10 @@ TEST(Cleaving, GradedManyMaterialsAndSizingField) {
   CGAL::Implicit_functions_cleaving_domain_3<K> one(std::vector<Function>{[](const P&) { return 1.0; }},
                                                     kBox);
   LC::Cleaving_statistics s;
-  CGAL::make_cleaved_mesh_3(
-      one, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(2.0 / 32).max_cell_size(0.25)), &s);
+  CGAL::make_cleaved_mesh_3(one,
+                            CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size = 2.0 / 32,
+                                                         CGAL::parameters::max_cell_size = 0.25),
+                            CGAL::parameters::statistics = &s);
   EXPECT_EQ(s.octree_levels, 2u);
 }
 
@@ -417,8 +421,10 @@ TEST(Cleaving, SizingFieldFromVolume) {
   CGAL::Implicit_functions_cleaving_domain_3<K> one(std::vector<Function>{[](const P&) { return 1.0; }},
                                                     kBox);
   Result r;
-  r.mesh = CGAL::make_cleaved_mesh_3(
-      one, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(1.0 / 16).sizing_field(f)), &r.stats);
+  r.mesh = CGAL::make_cleaved_mesh_3(one,
+                                     CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size = 1.0 / 16,
+                                                                  CGAL::parameters::sizing_field = f),
+                                     CGAL::parameters::statistics = &r.stats);
   r.report = LC::check_mesh(r.mesh);
   expect_valid(r);
   double largest_left = 0;  // no tetrahedron edge longer than the cap on the left
@@ -441,11 +447,13 @@ TEST(Cleaving, GradedRealVolume) {
   const LC::Label_image image = LC::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/cleaver_mickey.nrrd");
   CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
   Result g, u;
-  g.mesh = CGAL::make_cleaved_mesh_3(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(1.0)),
-                                     &g.stats);
+  g.mesh = CGAL::make_cleaved_mesh_3(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size = 1.0),
+                                     CGAL::parameters::statistics = &g.stats);
   g.report = LC::check_mesh(g.mesh);
   u.mesh = CGAL::make_cleaved_mesh_3(
-      domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(1.0).grading(false)), &u.stats);
+      domain,
+      CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size = 1.0, CGAL::parameters::grading = false),
+      CGAL::parameters::statistics = &u.stats);
   u.report = LC::check_mesh(u.mesh);
   expect_valid(g);
   expect_valid(u);
@@ -459,13 +467,96 @@ TEST(Cleaving, BadInputIsReported) {
   EXPECT_THROW(mesh_functions({nan, [](const P& p) { return p.x(); }}, 0.2), std::domain_error);
   EXPECT_THROW(mesh_functions({[](const P& p) { return p.x(); }, [](const P& p) { return -p.x(); }}, 1e-6),
                std::length_error);
-  EXPECT_THROW(CGAL::Cleaving_criteria_3<K>(CGAL::parameters::alpha_short(0.7)), std::invalid_argument);
-  EXPECT_THROW(CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(-1)), std::invalid_argument);
-  EXPECT_THROW(CGAL::Cleaving_criteria_3<K>(CGAL::parameters::grading_rate(0)), std::invalid_argument);
+  EXPECT_THROW(CGAL::Cleaving_criteria_3<K>(CGAL::parameters::alpha_short = 0.7), std::invalid_argument);
+  EXPECT_THROW(CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size = -1), std::invalid_argument);
+  EXPECT_THROW(CGAL::Cleaving_criteria_3<K>(CGAL::parameters::grading_rate = 0), std::invalid_argument);
+  EXPECT_THROW(CGAL::Cleaving_criteria_3<K>(CGAL::parameters::feature_scale = 0.0), std::invalid_argument);
+  EXPECT_THROW(CGAL::Cleaving_criteria_3<K>(CGAL::parameters::min_cell_size = std::nan("")),
+               std::invalid_argument);
+  EXPECT_THROW(
+      CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size = 1, CGAL::parameters::max_cell_size = 0.5),
+      std::invalid_argument);
+  EXPECT_THROW(CGAL::Cleaving_criteria_3<K>(CGAL::parameters::max_lattice_vertices = 0),
+               std::invalid_argument);
+  EXPECT_THROW(CGAL::Cleaving_criteria_3<K>(CGAL::parameters::warp_guard_angle = 45), std::invalid_argument);
   // No cell size and no natural step.
   CGAL::Implicit_functions_cleaving_domain_3<K> d(std::vector<Function>{[](const P& p) { return p.x(); }},
                                                   kBox);
   EXPECT_THROW(CGAL::make_cleaved_mesh_3(d, CGAL::Cleaving_criteria_3<K>()), std::invalid_argument);
+  const CGAL::Cleaving_criteria_3<K> c(CGAL::parameters::cell_size = 0.1);
+  EXPECT_THROW(CGAL::make_cleaved_mesh_3(d, c, CGAL::parameters::threads = -1), std::invalid_argument);
+  // The memory cap is checked against the estimate of a uniform lattice
+  // before anything is allocated.
+  try {
+    CGAL::make_cleaved_mesh_3(
+        d, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size = 0.1, CGAL::parameters::grading = false),
+        CGAL::parameters::memory_limit = 1000);
+    ADD_FAILURE() << "memory_limit = 1000 bytes was accepted";
+  } catch (const std::length_error& e) {
+    EXPECT_NE(std::string(e.what()).find("memory_limit"), std::string::npos) << e.what();
+  }
+}
+
+// Keyword criteria: any order, cell_size and min_cell_size are one value,
+// every accessor returns what was given, the defaults are the paper's.
+TEST(Cleaving, CriteriaKeywords) {
+  namespace np = CGAL::parameters;
+  const CGAL::Cleaving_criteria_3<K> d;
+  EXPECT_EQ(d.cell_size(), 0.0);
+  EXPECT_EQ(d.alpha_short(), 0.357);
+  EXPECT_EQ(d.alpha_long(), 0.203);
+  EXPECT_TRUE(d.grading());
+  EXPECT_EQ(d.feature_scale(), 1.0);
+  EXPECT_FALSE(bool(d.sizing_field()));
+  const CGAL::Cleaving_criteria_3<K> c(
+      np::max_lattice_vertices = 12345, np::alpha_long = 0.1, np::grading = false, np::min_cell_size = 0.25,
+      np::max_cell_size = 2, np::feature_scale = 3.5, np::grading_rate = 0.5, np::alpha_short = 0.2,
+      np::warp_guard_angle = 2.5, np::sizing_field = [](double x, double, double) { return 1 + x; });
+  EXPECT_EQ(c.cell_size(), 0.25);
+  EXPECT_EQ(c.min_cell_size(), 0.25);
+  EXPECT_EQ(c.max_cell_size(), 2.0);
+  EXPECT_EQ(c.feature_scale(), 3.5);
+  EXPECT_EQ(c.grading_rate(), 0.5);
+  EXPECT_FALSE(c.grading());
+  EXPECT_EQ(c.alpha_short(), 0.2);
+  EXPECT_EQ(c.alpha_long(), 0.1);
+  EXPECT_EQ(c.warp_guard_angle(), 2.5);
+  EXPECT_EQ(c.max_lattice_vertices(), 12345u);
+  ASSERT_TRUE(bool(c.sizing_field()));
+  EXPECT_EQ(c.sizing_field()(2, 0, 0), 3.0);
+  EXPECT_EQ(CGAL::Cleaving_criteria_3<K>(np::cell_size = K::FT(0.5)).min_cell_size(), 0.5);
+}
+
+// Execution options change how, never which: the same mesh with 1 and 3
+// threads, progress reported up to "done", statistics filled.
+TEST(Cleaving, ExecutionOptions) {
+  namespace np = CGAL::parameters;
+  const auto f = wavy_fields(3, 2);
+  CGAL::Implicit_functions_cleaving_domain_3<K> domain(f, kBox);
+  const CGAL::Cleaving_criteria_3<K> criteria(np::cell_size = 0.1);
+  LC::Cleaving_statistics s1, s3;
+  std::vector<std::string> stages;
+  double last = -1;
+  const Mesh one = CGAL::make_cleaved_mesh_3(domain, criteria, np::threads = 1, np::statistics = &s1);
+  const Mesh three = CGAL::make_cleaved_mesh_3(
+      domain, criteria,
+      np::progress =
+          [&](const char* stage, double fraction) {
+            if (stages.empty() || stages.back() != stage) stages.push_back(stage);
+            last = fraction;
+          },
+      np::statistics = &s3, np::threads = 3, np::memory_limit = std::size_t(1) << 40);
+  EXPECT_EQ(one.points, three.points);
+  EXPECT_EQ(one.tetrahedra, three.tetrahedra);
+  EXPECT_EQ(one.materials, three.materials);
+  EXPECT_GT(s1.lattice_vertices, 0u);
+  EXPECT_EQ(s1.lattice_vertices, s3.lattice_vertices);
+  // (The labelling stage reports per chunk of 65536 vertices from the calling
+  // thread: a lattice this small may finish before that thread gets one.)
+  EXPECT_NE(std::find(stages.begin(), stages.end(), "snapping and warping"), stages.end());
+  EXPECT_NE(std::find(stages.begin(), stages.end(), "writing tetrahedra"), stages.end());
+  EXPECT_EQ(stages.back(), "done");
+  EXPECT_EQ(last, 1.0);
 }
 
 }  // namespace

@@ -39,8 +39,8 @@ using CGAL::Lattice_cleaving_3::Label_image;
 namespace kw = CGAL::parameters;
 
 Mesh mesh_of(const Domain& domain, double cell, bool graded = true) {
-  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size(cell).grading(graded).threads(1));
-  return CGAL::make_cleaved_mesh_3(domain, criteria);
+  const CGAL::Cleaving_criteria_3<K> criteria(kw::cell_size = cell, kw::grading = graded);
+  return CGAL::make_cleaved_mesh_3(domain, criteria, kw::threads = 1);
 }
 
 double tet_volume(const Mesh& m, std::size_t t) {

@@ -539,7 +539,7 @@ TEST(IndicatorVolumesDomain, CleaverSpheresFromSharedData) {
     for (std::size_t j = 0; j < 28; ++j)
       for (std::size_t i = 0; i < 28; ++i) ++counts[std::size_t(dom.material_at(dom.voxel_center(i, j, k)))];
   EXPECT_EQ(counts, (std::vector<std::size_t>{7463, 2924, 5714, 5851}));
-  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size(1.5));
+  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size = 1.5);
   const Mesh mesh = CGAL::make_cleaved_mesh_3(dom, criteria);
   const auto report = LC::check_mesh(mesh);
   EXPECT_TRUE(report.valid());
@@ -568,7 +568,7 @@ const Mesh& nested_mesh() {
           }
     }
     Indicator_domain dom(v);
-    return CGAL::make_cleaved_mesh_3(dom, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size(1.0)));
+    return CGAL::make_cleaved_mesh_3(dom, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size = 1.0));
   }();
   return mesh;
 }

@@ -96,7 +96,7 @@ TEST(UniformRegression, Sha256KnownAnswers) {
 
 template <class Domain>
 std::string uniform_medit_hash(const Domain& domain, double h) {
-  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size(h).grading(false));
+  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size = h, CGAL::parameters::grading = false);
   const auto mesh = CGAL::make_cleaved_mesh_3(domain, criteria);
   std::ostringstream s;
   EXPECT_TRUE(CGAL::IO::write_MEDIT(s, mesh));

@@ -10,20 +10,20 @@ namespace cleave3 {
 
 Criteria make_criteria(const Cleave3_options& o, Progress_printer& progress) {
   namespace LC = CGAL::Lattice_cleaving_3;
-  LC::Cleaving_parameters p;
-  if (o.cell_size) p = p.cell_size(*o.cell_size);
-  if (o.alpha_short) p = p.alpha_short(*o.alpha_short);
-  if (o.alpha_long) p = p.alpha_long(*o.alpha_long);
-  if (o.threads) p = p.threads(o.threads);
-  p = p.grading(!o.uniform);
-  if (o.max_cell_size) p = p.max_cell_size(*o.max_cell_size);
-  if (o.grading_rate) p = p.grading_rate(*o.grading_rate);
+  namespace np = CGAL::parameters;
+  LC::Sizing_function sizing;
   if (!o.sizing_field.empty()) {
     progress.message("reading " + o.sizing_field);
-    p = p.sizing_field(LC::sizing_field_from_image(LC::read_scalar_image(o.sizing_field), o.sizing_field));
+    sizing = LC::sizing_field_from_image(LC::read_scalar_image(o.sizing_field), o.sizing_field);
   }
-  if (!o.quiet) p = p.progress([&progress](const char* stage, double f) { progress(stage, f); });
-  return Criteria(p);
+  // Flags not given keep the library's defaults.
+  const Criteria defaults;
+  return Criteria(np::cell_size = o.cell_size.value_or(defaults.cell_size()),
+                  np::alpha_short = o.alpha_short.value_or(defaults.alpha_short()),
+                  np::alpha_long = o.alpha_long.value_or(defaults.alpha_long()), np::grading = !o.uniform,
+                  np::max_cell_size = o.max_cell_size.value_or(defaults.max_cell_size()),
+                  np::grading_rate = o.grading_rate.value_or(defaults.grading_rate()),
+                  np::sizing_field = sizing);
 }
 
 }  // namespace cleave3

@@ -18,6 +18,17 @@ namespace {
 
 namespace LC = CGAL::Lattice_cleaving_3;
 
+/// The execution options from the flags: --threads, progress unless --quiet.
+template <class Domain>
+Mesh run_mesher(const Domain& domain, const Criteria& criteria, const Cleave3_options& o,
+                Progress_printer& progress, LC::Cleaving_statistics* stats) {
+  namespace np = CGAL::parameters;
+  LC::Progress_callback report;
+  if (!o.quiet) report = [&progress](const char* stage, double f) { progress(stage, f); };
+  return CGAL::make_cleaved_mesh_3(domain, criteria, np::threads = o.threads, np::progress = report,
+                                   np::statistics = stats);
+}
+
 LC::Label_image read_labels(const std::string& path) {
   try {
     return LC::read_label_image(path);
@@ -64,7 +75,7 @@ Mesh mesh_label_volume(const Cleave3_options& o, const Criteria& criteria, Progr
   CGAL::Labeled_image_cleaving_domain_3<Kernel> domain(image, CGAL::parameters::indicators = indicators);
   image.labels.clear();
   image.labels.shrink_to_fit();
-  return CGAL::make_cleaved_mesh_3(domain, criteria, stats);
+  return run_mesher(domain, criteria, o, progress, stats);
 }
 
 // Voxels where each material's indicator is the largest (ties to the first),
@@ -112,7 +123,7 @@ Mesh mesh_indicator_volumes(const Cleave3_options& o, const Criteria& criteria, 
   }
   argmax_volumes(domain, input);
   *context = o.input_name();
-  return CGAL::make_cleaved_mesh_3(domain, criteria, stats);
+  return run_mesher(domain, criteria, o, progress, stats);
 }
 
 }  // namespace

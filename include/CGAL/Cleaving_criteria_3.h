@@ -1,18 +1,29 @@
 // Copyright (c) 2026 Lattice Cleaving 3 contributors.
 // SPDX-License-Identifier: MIT
 //
-// CGAL::Cleaving_criteria_3<K> and the CGAL::parameters:: named parameters
-// that build it.
+// CGAL::Cleaving_criteria_3<K>: the geometric criteria of make_cleaved_mesh_3,
+// built from keyword named parameters the way CGAL 5.5's Mesh_criteria_3 is:
+//
+//   CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size = 0.05,
+//                                         CGAL::parameters::grading = false);
 
 #ifndef CGAL_CLEAVING_CRITERIA_3_H
 #define CGAL_CLEAVING_CRITERIA_3_H
 
+#include <CGAL/Lattice_cleaving_3/parameters.h>
+#include <CGAL/number_utils.h>
+
+#include <boost/parameter/aux_/is_tagged_argument.hpp>
+#include <boost/parameter/compose.hpp>
+
 #include <cmath>
 #include <cstddef>
 #include <functional>
-#include <sstream>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 namespace CGAL {
 namespace Lattice_cleaving_3 {
@@ -20,11 +31,12 @@ namespace Lattice_cleaving_3 {
 /// Progress callback: `(stage name, fraction done in [0,1])`.
 using Progress_callback = std::function<void(const char*, double)>;
 
-/// The bag of named parameters behind `CGAL::parameters::cell_size(...)`
-/// and friends. Each setter returns a copy so calls chain:
-/// `parameters::cell_size(0.5).alpha_short(0.3)`.
+/// Sizing field: `(x, y, z)` in physical units -> largest cell size allowed there.
+using Sizing_function = std::function<double(double, double, double)>;
+
+/// The values of a `Cleaving_criteria_3`, read by the pipeline stages.
 struct Cleaving_parameters {
-  double cell_size_ = 0;  // 0: use the domain's sampling step
+  double cell_size_ = 0;  // finest lattice cell; 0: the domain's sampling step
   // Violation thresholds as fractions of the edge length (section 3.4).
   // alpha_short belongs to the short BCC edges (the primal-dual diagonals,
   // length sqrt(3)/2 h); alpha_long to the long, axis-parallel edges of
@@ -36,156 +48,198 @@ struct Cleaving_parameters {
   // tetrahedron keeps a minimum dihedral angle above this (degrees).
   double warp_guard_angle_ = 1.0;
   std::size_t max_lattice_vertices_ = std::size_t(1) << 31;
-  unsigned threads_ = 0;  // 0: all hardware threads; the result never depends on it
   // Grading (section 3.7): fine cells only near interfaces, octree cells
   // growing away from them. max_cell_size_ caps the coarsest cell (0: no
-  // cap); grading_rate_ is the Lipschitz constant of the data-driven sizing
-  // field: a cell at distance d from the nearest interface cell may be as
-  // large as cell_size + grading_rate * d. sizing_field_ (physical units,
-  // optional) further caps the cell size at each point.
+  // cap); grading_rate_ is the Lipschitz constant of the sizing field: a
+  // cell at distance d from the nearest interface cell may be as large as
+  // cell_size + grading_rate * d. feature_scale_ divides the local feature
+  // size of the data into a cell size (cells per feature). sizing_field_
+  // (physical units, optional) further caps the cell size at each point.
   bool grading_ = true;
   double max_cell_size_ = 0;
   double grading_rate_ = 1.0;
-  std::function<double(double, double, double)> sizing_field_;
-  Progress_callback progress_;
-
-  Cleaving_parameters cell_size(double h) const {
-    auto p = *this;
-    p.cell_size_ = h;
-    return p;
-  }
-  Cleaving_parameters alpha_short(double a) const {
-    auto p = *this;
-    p.alpha_short_ = a;
-    return p;
-  }
-  Cleaving_parameters alpha_long(double a) const {
-    auto p = *this;
-    p.alpha_long_ = a;
-    return p;
-  }
-  Cleaving_parameters warp_guard_angle(double deg) const {
-    auto p = *this;
-    p.warp_guard_angle_ = deg;
-    return p;
-  }
-  Cleaving_parameters max_lattice_vertices(std::size_t n) const {
-    auto p = *this;
-    p.max_lattice_vertices_ = n;
-    return p;
-  }
-  Cleaving_parameters progress(Progress_callback f) const {
-    auto p = *this;
-    p.progress_ = std::move(f);
-    return p;
-  }
-  Cleaving_parameters threads(unsigned n) const {
-    auto p = *this;
-    p.threads_ = n;
-    return p;
-  }
-  Cleaving_parameters grading(bool on) const {
-    auto p = *this;
-    p.grading_ = on;
-    return p;
-  }
-  Cleaving_parameters max_cell_size(double s) const {
-    auto p = *this;
-    p.max_cell_size_ = s;
-    return p;
-  }
-  Cleaving_parameters grading_rate(double r) const {
-    auto p = *this;
-    p.grading_rate_ = r;
-    return p;
-  }
-  Cleaving_parameters sizing_field(std::function<double(double, double, double)> f) const {
-    auto p = *this;
-    p.sizing_field_ = std::move(f);
-    return p;
-  }
+  double feature_scale_ = 1.0;
+  Sizing_function sizing_field_;
 };
 
-}  // namespace Lattice_cleaving_3
+namespace internal {
 
-namespace parameters {
-// Note: CGAL's <CGAL/Mesh_criteria_3.h> declares a Boost.Parameter keyword
-// `CGAL::parameters::cell_size`; do not include both headers in one
-// translation unit (the benchmarks keep Mesh_3 in its own file).
-inline Lattice_cleaving_3::Cleaving_parameters cell_size(double h) {
-  return Lattice_cleaving_3::Cleaving_parameters().cell_size(h);
-}
-inline Lattice_cleaving_3::Cleaving_parameters alpha_short(double a) {
-  return Lattice_cleaving_3::Cleaving_parameters().alpha_short(a);
-}
-inline Lattice_cleaving_3::Cleaving_parameters alpha_long(double a) {
-  return Lattice_cleaving_3::Cleaving_parameters().alpha_long(a);
-}
-inline Lattice_cleaving_3::Cleaving_parameters warp_guard_angle(double d) {
-  return Lattice_cleaving_3::Cleaving_parameters().warp_guard_angle(d);
-}
-inline Lattice_cleaving_3::Cleaving_parameters max_lattice_vertices(std::size_t n) {
-  return Lattice_cleaving_3::Cleaving_parameters().max_lattice_vertices(n);
-}
-inline Lattice_cleaving_3::Cleaving_parameters progress(Lattice_cleaving_3::Progress_callback f) {
-  return Lattice_cleaving_3::Cleaving_parameters().progress(std::move(f));
-}
-inline Lattice_cleaving_3::Cleaving_parameters threads(unsigned n) {
-  return Lattice_cleaving_3::Cleaving_parameters().threads(n);
-}
-inline Lattice_cleaving_3::Cleaving_parameters grading(bool on) {
-  return Lattice_cleaving_3::Cleaving_parameters().grading(on);
-}
-inline Lattice_cleaving_3::Cleaving_parameters max_cell_size(double s) {
-  return Lattice_cleaving_3::Cleaving_parameters().max_cell_size(s);
-}
-inline Lattice_cleaving_3::Cleaving_parameters grading_rate(double r) {
-  return Lattice_cleaving_3::Cleaving_parameters().grading_rate(r);
-}
-inline Lattice_cleaving_3::Cleaving_parameters sizing_field(std::function<double(double, double, double)> f) {
-  return Lattice_cleaving_3::Cleaving_parameters().sizing_field(std::move(f));
-}
-}  // namespace parameters
+/// Marks a keyword that was not given (its type, not a value, says so).
+struct Not_given {};
 
-/// Meshing criteria for `make_cleaved_mesh_3`: the lattice cell size (in the
-/// domain's physical units) and the violation thresholds.
-template <class K>
-class Cleaving_criteria_3 {
+template <class T>
+constexpr bool is_given = !std::is_same<std::decay_t<T>, Not_given>::value;
+
+/// A number given to a keyword (built-in or a CGAL number type such as K::FT).
+template <class T>
+double criteria_number(const T& value) {
+  static_assert(!std::is_same<T, bool>::value,
+                "Cleaving_criteria_3: this keyword takes a number, not a bool");
+  if constexpr (std::is_arithmetic<T>::value)
+    return static_cast<double>(value);
+  else
+    return CGAL::to_double(value);
+}
+
+template <class F>
+Sizing_function sizing_function(const F& f) {
+  if constexpr (!is_given<F>) {
+    return Sizing_function();
+  } else {
+    static_assert(
+        std::is_invocable_r<double, const F&, double, double, double>::value,
+        "Cleaving_criteria_3: sizing_field must be callable as double(double x, double y, double z) "
+        "(the largest cell size at a point); use max_cell_size for a constant cap");
+    return Sizing_function(f);
+  }
+}
+
+template <class Argument>
+constexpr bool is_criteria_keyword() {
+  namespace tag = CGAL::parameters::tag;
+  using Key = typename Argument::key_type;
+  return std::is_same<Key, tag::cell_size_>::value || std::is_same<Key, tag::min_cell_size_>::value ||
+         std::is_same<Key, tag::max_cell_size_>::value || std::is_same<Key, tag::feature_scale_>::value ||
+         std::is_same<Key, tag::grading_rate_>::value || std::is_same<Key, tag::sizing_field_>::value ||
+         std::is_same<Key, tag::grading_>::value || std::is_same<Key, tag::alpha_short_>::value ||
+         std::is_same<Key, tag::alpha_long_>::value || std::is_same<Key, tag::warp_guard_angle_>::value ||
+         std::is_same<Key, tag::max_lattice_vertices_>::value;
+}
+
+/// Reads a Boost.Parameter argument pack (the pattern of Mesh_criteria_3's
+/// base class).
+class Cleaving_criteria_3_impl {
  public:
-  using FT = typename K::FT;
+  template <class ArgumentPack>
+  explicit Cleaving_criteria_3_impl(const ArgumentPack& args) {
+    namespace np = CGAL::parameters;
+    read_cell_size(args[np::cell_size | Not_given()], args[np::min_cell_size | Not_given()]);
+    p_.max_cell_size_ = criteria_number(args[np::max_cell_size | p_.max_cell_size_]);
+    p_.feature_scale_ = criteria_number(args[np::feature_scale | p_.feature_scale_]);
+    p_.grading_rate_ = criteria_number(args[np::grading_rate | p_.grading_rate_]);
+    p_.sizing_field_ = sizing_function(args[np::sizing_field | Not_given()]);
+    p_.grading_ = read_bool(args[np::grading | p_.grading_]);
+    p_.alpha_short_ = criteria_number(args[np::alpha_short | p_.alpha_short_]);
+    p_.alpha_long_ = criteria_number(args[np::alpha_long | p_.alpha_long_]);
+    p_.warp_guard_angle_ = criteria_number(args[np::warp_guard_angle | p_.warp_guard_angle_]);
+    read_max_lattice_vertices(args[np::max_lattice_vertices | p_.max_lattice_vertices_]);
+    validate();
+  }
 
-  Cleaving_criteria_3() = default;
-  explicit Cleaving_criteria_3(const Lattice_cleaving_3::Cleaving_parameters& p) : p_(p) { validate(); }
-
-  double cell_size() const { return p_.cell_size_; }
-  double alpha_short() const { return p_.alpha_short_; }
-  double alpha_long() const { return p_.alpha_long_; }
-  double warp_guard_angle() const { return p_.warp_guard_angle_; }
-  std::size_t max_lattice_vertices() const { return p_.max_lattice_vertices_; }
-  const Lattice_cleaving_3::Progress_callback& progress() const { return p_.progress_; }
-  unsigned threads() const { return p_.threads_; }
-  bool grading() const { return p_.grading_; }
-  double max_cell_size() const { return p_.max_cell_size_; }
-  double grading_rate() const { return p_.grading_rate_; }
-  const Lattice_cleaving_3::Cleaving_parameters& parameters() const { return p_; }
+  const Cleaving_parameters& parameters() const { return p_; }
 
  private:
+  template <class A, class B>
+  void read_cell_size(const A& cell_size, const B& min_cell_size) {
+    static_assert(
+        !(is_given<A> && is_given<B>),
+        "Cleaving_criteria_3: cell_size and min_cell_size are the same criterion: give one of them");
+    if constexpr (is_given<A>) p_.cell_size_ = criteria_number(cell_size);
+    if constexpr (is_given<B>) p_.cell_size_ = criteria_number(min_cell_size);
+  }
+
+  template <class T>
+  static bool read_bool(const T& value) {
+    static_assert(std::is_same<T, bool>::value,
+                  "Cleaving_criteria_3: grading takes a bool (false: uniform lattice)");
+    return value;
+  }
+
+  template <class T>
+  void read_max_lattice_vertices(const T& n) {
+    static_assert(std::is_integral<T>::value && !std::is_same<T, bool>::value,
+                  "Cleaving_criteria_3: max_lattice_vertices takes an integer");
+    if (n < T(1)) fail("max_lattice_vertices must be at least 1");
+    p_.max_lattice_vertices_ = static_cast<std::size_t>(n);
+  }
+
+  [[noreturn]] static void fail(const std::string& what) {
+    throw std::invalid_argument("Cleaving_criteria_3: " + what);
+  }
+
   void validate() const {
-    auto fail = [](const std::string& what) { throw std::invalid_argument("Cleaving_criteria_3: " + what); };
-    if (!std::isfinite(p_.cell_size_) || p_.cell_size_ < 0)
-      fail("cell_size must be a positive finite number");
+    auto finite_nonnegative = [](double x) { return std::isfinite(x) && x >= 0; };
+    if (!finite_nonnegative(p_.cell_size_))
+      fail("cell_size (min_cell_size) must be a positive finite number (0: the domain's sampling step)");
+    if (!finite_nonnegative(p_.max_cell_size_))
+      fail("max_cell_size must be a finite number >= 0 (0: no cap)");
+    if (p_.max_cell_size_ > 0 && p_.cell_size_ > 0 && p_.max_cell_size_ < p_.cell_size_)
+      fail("max_cell_size must not be smaller than cell_size (min_cell_size)");
+    if (!(p_.feature_scale_ > 0) || !std::isfinite(p_.feature_scale_))
+      fail("feature_scale must be a positive finite number");
+    if (!(p_.grading_rate_ > 0) || !std::isfinite(p_.grading_rate_))
+      fail("grading_rate must be a positive finite number");
     // alpha >= 0.5 would let the violation regions of both ends of an edge
     // overlap: every cut would violate some vertex.
     if (!(p_.alpha_short_ >= 0 && p_.alpha_short_ < 0.5)) fail("alpha_short must be in [0, 0.5)");
     if (!(p_.alpha_long_ >= 0 && p_.alpha_long_ < 0.5)) fail("alpha_long must be in [0, 0.5)");
     if (!(p_.warp_guard_angle_ >= 0 && p_.warp_guard_angle_ < 30))
       fail("warp_guard_angle must be in [0, 30) degrees");
-    if (!std::isfinite(p_.max_cell_size_) || p_.max_cell_size_ < 0)
-      fail("max_cell_size must be >= 0 (0: no cap)");
-    if (!(p_.grading_rate_ > 0) || !std::isfinite(p_.grading_rate_))
-      fail("grading_rate must be a positive number");
   }
-  Lattice_cleaving_3::Cleaving_parameters p_;
+
+ protected:
+  Cleaving_parameters p_;
+};
+
+}  // namespace internal
+}  // namespace Lattice_cleaving_3
+
+/// Meshing criteria for `make_cleaved_mesh_3`, from keyword named parameters
+/// (all optional; see doc/user_manual.md):
+///
+/// - `cell_size` (shared with Mesh_3) or its alias `min_cell_size`: the
+///   finest lattice cell, in the domain's physical units (0 or absent: the
+///   domain's sampling step);
+/// - `max_cell_size` (0: no cap), `feature_scale`, `grading_rate`,
+///   `sizing_field` (shared with Mesh_3; here a callable
+///   `double(double x, double y, double z)` giving the largest cell size at a
+///   point), `grading` (false: uniform lattice);
+/// - `alpha_short`, `alpha_long` (violation thresholds, section 3.4 of the
+///   paper), `warp_guard_angle` (degrees), `max_lattice_vertices`.
+///
+/// Throws std::invalid_argument with a one-line message naming the first
+/// unusable value. A keyword of the wrong type does not compile.
+template <class K>
+class Cleaving_criteria_3 : public Lattice_cleaving_3::internal::Cleaving_criteria_3_impl {
+  using Base = Lattice_cleaving_3::internal::Cleaving_criteria_3_impl;
+
+ public:
+  using FT = typename K::FT;
+
+  /// The defaults of every criterion (cell size: the domain's sampling step).
+  Cleaving_criteria_3() : Base(boost::parameter::compose()) {}
+
+  /// From keyword arguments, in any order: `Cleaving_criteria_3<K>
+  /// c(CGAL::parameters::cell_size = h, CGAL::parameters::grading = false)`.
+  /// Mesh_criteria_3 takes them through BOOST_PARAMETER_CONSTRUCTOR, which
+  /// ignores keywords it does not know; here a Mesh_3 keyword such as
+  /// facet_size would silently do nothing, so unknown keywords do not compile.
+  template <
+      class... NamedParameters,
+      class = std::enable_if_t<(boost::parameter::aux::is_tagged_argument<NamedParameters>::value && ...)>>
+  explicit Cleaving_criteria_3(const NamedParameters&... np) : Base(boost::parameter::compose(np...)) {
+    static_assert(
+        (Lattice_cleaving_3::internal::is_criteria_keyword<NamedParameters>() && ...),
+        "Cleaving_criteria_3: unknown keyword; the criteria are cell_size (min_cell_size), "
+        "max_cell_size, feature_scale, grading_rate, sizing_field, grading, alpha_short, alpha_long, "
+        "warp_guard_angle, max_lattice_vertices (threads, progress, statistics and memory_limit "
+        "go to make_cleaved_mesh_3)");
+  }
+
+  /// The finest lattice cell (0: the domain's sampling step). Same as min_cell_size().
+  double cell_size() const { return p_.cell_size_; }
+  double min_cell_size() const { return p_.cell_size_; }
+  /// The coarsest octree cell (0: no cap).
+  double max_cell_size() const { return p_.max_cell_size_; }
+  double feature_scale() const { return p_.feature_scale_; }
+  double grading_rate() const { return p_.grading_rate_; }
+  /// The user's sizing field (empty if none was given).
+  const Lattice_cleaving_3::Sizing_function& sizing_field() const { return p_.sizing_field_; }
+  bool grading() const { return p_.grading_; }
+  double alpha_short() const { return p_.alpha_short_; }
+  double alpha_long() const { return p_.alpha_long_; }
+  double warp_guard_angle() const { return p_.warp_guard_angle_; }
+  std::size_t max_lattice_vertices() const { return p_.max_lattice_vertices_; }
 };
 
 }  // namespace CGAL

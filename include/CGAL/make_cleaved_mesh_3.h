@@ -17,6 +17,7 @@
 #include <CGAL/Cleaved_mesh_3.h>
 #include <CGAL/Cleaving_criteria_3.h>
 #include <CGAL/Lattice_cleaving_3/Cleaving_statistics.h>
+#include <CGAL/Lattice_cleaving_3/execution_options.h>
 #include <CGAL/Lattice_cleaving_3/internal/BCC_lattice_3.h>
 #include <CGAL/Lattice_cleaving_3/internal/Octree_lattice_3.h>
 #include <CGAL/Lattice_cleaving_3/internal/cleaving_pipeline.h>
@@ -48,18 +49,22 @@ inline std::size_t physical_memory_bytes() {
 /// tets x 20 bytes + 24 bytes per lattice vertex. (An adaptive mesh
 /// allocates nothing per fine vertex; its size follows the output.)
 inline void check_lattice_size(const Vec3& lo, const Vec3& hi, double h, std::size_t max_vertices,
-                               bool uniform) {
+                               bool uniform, std::size_t memory_limit) {
   double cells = 1;
   for (std::size_t a = 0; a < 3; ++a) cells *= std::ceil((hi[a] - lo[a]) / h * (1 - 1e-12)) + 1;
   const double vertices = 2.2 * cells;
   const double bytes = vertices * (2 + 6 * 20 + 24);
   const double ram = double(physical_memory_bytes());
-  if (vertices > double(max_vertices) || (uniform && ram > 0 && bytes > 0.8 * ram)) {
+  const double limit = memory_limit > 0 ? double(memory_limit) : 0.8 * ram;
+  if (vertices > double(max_vertices) || (uniform && limit > 0 && bytes > limit)) {
     std::ostringstream s;
     s << "make_cleaved_mesh_3: cell size " << h << " is too small for memory: the lattice would have about "
       << std::llround(vertices / 1e6) << " million vertices and the mesh would need about "
       << std::llround(bytes / 1e9) << " GB";
-    if (ram > 0) s << " (this machine has " << std::llround(ram / 1e9) << " GB)";
+    if (memory_limit > 0)
+      s << " (memory_limit is " << std::llround(double(memory_limit) / 1e9) << " GB)";
+    else if (ram > 0)
+      s << " (this machine has " << std::llround(ram / 1e9) << " GB)";
     s << "; use a larger cell size";
     throw std::length_error(s.str());
   }
@@ -116,17 +121,23 @@ Octree_lattice_3 adaptive_background_mesh(const Domain& domain, const Vec3& lo, 
 /// label of its material (`domain.material_label(m)`). Deterministic: the
 /// same input gives the same mesh, whatever the number of threads.
 ///
+/// Execution options follow the criteria as keyword named parameters, in any
+/// order (Lattice_cleaving_3/execution_options.h): `CGAL::parameters::threads
+/// = n`, `progress = callback(const char* stage, double fraction)`,
+/// `statistics = &stats` (a Cleaving_statistics*), `memory_limit = bytes`.
+///
 /// Throws std::invalid_argument for unusable criteria or domains and
 /// std::length_error when the lattice would not fit in memory.
-template <class Domain, class K = typename Domain::Geom_traits>
+template <class Domain, class K, class... NamedParameters>
 Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_criteria_3<K>& criteria,
-                                      Lattice_cleaving_3::Cleaving_statistics* statistics = nullptr) {
+                                      const NamedParameters&... np) {
   using namespace Lattice_cleaving_3::internal;
   namespace LC = Lattice_cleaving_3;
   const auto t_start = std::chrono::steady_clock::now();
+  const LC::Execution_options options = LC::execution_options(np...);
   LC::Cleaving_statistics stats;
   const auto& params = criteria.parameters();
-  const LC::Progress_callback& progress = criteria.progress();
+  const LC::Progress_callback& progress = options.progress;
 
   const int nm = domain.number_of_materials();
   if (nm < 1) throw std::invalid_argument("make_cleaved_mesh_3: the domain has no material");
@@ -135,7 +146,7 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
   if (!(h > 0)) h = domain.sampling_step();
   if (!(h > 0) || !std::isfinite(h))
     throw std::invalid_argument(
-        "make_cleaved_mesh_3: no cell size: give CGAL::parameters::cell_size(h) (the domain has no natural "
+        "make_cleaved_mesh_3: no cell size: give CGAL::parameters::cell_size = h (the domain has no natural "
         "sampling step)");
   const auto& box = domain.bbox();
   const Vec3 lo{CGAL::to_double(box.xmin()), CGAL::to_double(box.ymin()), CGAL::to_double(box.zmin())};
@@ -153,7 +164,7 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
     }
   }
 
-  check_lattice_size(lo, hi, h, criteria.max_lattice_vertices(), !criteria.grading());
+  check_lattice_size(lo, hi, h, criteria.max_lattice_vertices(), !criteria.grading(), options.memory_limit);
   Cleaved_mesh_3<K> mesh;
   if (criteria.grading()) {
     auto t0 = std::chrono::steady_clock::now();
@@ -175,7 +186,7 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
       stats.background_tetrahedra_per_level[l] = octree.tetrahedra_per_level()[l];
       stats.background_leaves_per_level[l] = octree.leaves_per_level()[l];
     }
-    mesh = cleave_background_mesh<K>(domain, octree, params, progress, criteria.threads(), stats);
+    mesh = cleave_background_mesh<K>(domain, octree, params, progress, options.threads, stats);
   } else {
     const BCC_lattice_3 lattice(lo, hi, h);
     stats.lattice_cells = lattice.cells();
@@ -183,11 +194,11 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
     stats.lattice_vertices = lattice.number_of_vertices();
     stats.lattice_tetrahedra = lattice.number_of_tetrahedra();
     stats.background_tetrahedra_per_level[0] = lattice.number_of_tetrahedra();
-    mesh = cleave_background_mesh<K>(domain, lattice, params, progress, criteria.threads(), stats);
+    mesh = cleave_background_mesh<K>(domain, lattice, params, progress, options.threads, stats);
   }
   stats.seconds_total = seconds_since(t_start);
   if (progress) progress("done", 1);
-  if (statistics) *statistics = stats;
+  if (options.statistics) *options.statistics = stats;
   return mesh;
 }
 

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   std::vector<std::function<double(const K::Point_3&)>> f = {
       outside, inside};  // material i wins where f[i] is largest
   CGAL::Implicit_functions_cleaving_domain_3<K> domain(f, K::Iso_cuboid_3(-1, -1, -1, 1, 1, 1));
-  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size(0.1));
+  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size = 0.1);
   CGAL::Cleaved_mesh_3<K> mesh = CGAL::make_cleaved_mesh_3(domain, criteria);
 
   const auto report = CGAL::Lattice_cleaving_3::check_mesh(mesh);
