@@ -101,6 +101,21 @@ if(LC3_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
 
+# The reference manual (Doxygen, from the public headers and doc/doxygen/):
+# `cmake --build build --target doc` writes build/doc/html/index.html. Any
+# Doxygen warning fails the target (WARN_AS_ERROR in doc/Doxyfile.in).
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(LC3_DOC_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/doc)
+  configure_file(doc/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(doc
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${LC3_DOC_OUTPUT_DIR}
+    COMMAND Doxygen::doxygen ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+    COMMENT "Reference manual: ${LC3_DOC_OUTPUT_DIR}/html/index.html"
+    VERBATIM)
+endif()
+
 # Installation: headers, cleave3, and a CMake package so that downstream
 # projects can find_package(LatticeCleaving3).
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

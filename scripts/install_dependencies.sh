@@ -21,6 +21,7 @@ packages=(
   python3 python3-numpy python3-matplotlib python3-meshio
   pybind11-dev python3-pybind11 python3-pytest python3-scipy python3-dolfinx
   clang-format
+  doxygen
 )
 packages+=("${extra[@]}")
 missing=()
