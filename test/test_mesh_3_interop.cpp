@@ -1,12 +1,14 @@
 // One translation unit with CGAL Mesh_3 and every public header of Lattice
 // Cleaving 3 (issue 11): both packages compile together without warnings,
 // build their criteria with the same keyword CGAL::parameters::cell_size,
-// and mesh the same label image.
+// and mesh the same label image; our meshes go through to_c3t3 into CGAL's
+// C3T3 and its medit writer and come back with from_c3t3.
 //
 // This is the one heavy TU of the suite (Mesh_3: ~45 s and 3.3 GB to
 // compile): every test that needs Mesh_3 lives here.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/File_medit.h>
 #include <CGAL/Image_3.h>
 #include <CGAL/Labeled_mesh_domain_3.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
@@ -21,9 +23,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -115,6 +123,171 @@ TEST(Mesh3Interop, BothMeshersOnOneImage) {
     EXPECT_NEAR(mesh_3_volume.at(l), voxels, 0.15 * voxels) << "label " << l;
     EXPECT_NEAR(mesh_3_volume.at(l), ours, 0.15 * ours) << "label " << l;
   }
+
+  // Mesh_3's mesh through from_c3t3: our checker applies to it directly.
+  const Mesh from_mesh_3 = LC::from_c3t3(c3t3);
+  EXPECT_EQ(from_mesh_3.tetrahedra.size(), c3t3.number_of_cells_in_complex());
+  const LC::Mesh_check_report mesh_3_report = LC::check_mesh(from_mesh_3);
+  EXPECT_EQ(mesh_3_report.inverted_tetrahedra + mesh_3_report.flat_tetrahedra, 0u);
+  EXPECT_EQ(mesh_3_report.nonmanifold_faces, 0u);
+  EXPECT_TRUE(mesh_3_report.triangles_valid());
+  for (int l : {1, 2})
+    EXPECT_NEAR(mesh_3_report.materials.at(l).volume, mesh_3_volume.at(l), 1e-9 * mesh_3_volume.at(l));
 }
+
+// ---------------------------------------------------------------------------
+// C3T3 interop: to_c3t3 / from_c3t3 on shared volumes.
+
+using Point = K::Point_3;
+using Coordinates = std::array<double, 3>;
+
+Coordinates coordinates(const Point& p) { return {p.x(), p.y(), p.z()}; }
+
+// A tetrahedron as its sorted vertex coordinates and its label.
+using Tet_key = std::pair<std::array<Coordinates, 4>, int>;
+// A triangle as its vertex coordinates, rotated so the smallest comes first
+// (keeps the orientation), and its material pair, oriented so the normal
+// points from first into second with first < second.
+using Triangle_key = std::pair<std::array<Coordinates, 3>, std::array<int, 2>>;
+
+Tet_key tet_key(std::array<Coordinates, 4> v, int label) {
+  std::sort(v.begin(), v.end());
+  return {v, label};
+}
+
+Triangle_key triangle_key(std::array<Coordinates, 3> v, std::array<int, 2> m) {
+  if (m[0] > m[1]) {
+    std::swap(m[0], m[1]);
+    std::swap(v[1], v[2]);
+  }
+  std::rotate(v.begin(), std::min_element(v.begin(), v.end()), v.end());
+  return {v, m};
+}
+
+std::multiset<Tet_key> tets_of(const Mesh& m, bool skip_zero = false) {
+  std::multiset<Tet_key> s;
+  for (std::size_t t = 0; t < m.tetrahedra.size(); ++t) {
+    if (skip_zero && m.materials[t] == 0) continue;
+    std::array<Coordinates, 4> v;
+    for (int i = 0; i < 4; ++i) v[std::size_t(i)] = coordinates(m.points[m.tetrahedra[t][std::size_t(i)]]);
+    s.insert(tet_key(v, m.materials[t]));
+  }
+  return s;
+}
+
+std::multiset<Triangle_key> triangles_of(const Mesh& m) {
+  std::multiset<Triangle_key> s;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    std::array<Coordinates, 3> v;
+    for (int i = 0; i < 3; ++i) v[std::size_t(i)] = coordinates(m.points[m.triangles[t][std::size_t(i)]]);
+    s.insert(triangle_key(v, {m.triangle_materials[t][0], m.triangle_materials[t][1]}));
+  }
+  return s;
+}
+
+// The tetrahedra of a medit file (coordinates, reference).
+std::multiset<Tet_key> medit_tets(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<Coordinates> vertices;
+  std::multiset<Tet_key> tets;
+  std::string word;
+  while (std::getline(in, word)) {  // keywords alone on their line (comments may name them)
+    if (!word.empty() && word.back() == '\r') word.pop_back();
+    if (word == "Vertices") {
+      std::size_t n = 0;
+      in >> n;
+      vertices.resize(n);
+      for (auto& v : vertices) {
+        int ref = 0;
+        in >> v[0] >> v[1] >> v[2] >> ref;
+      }
+    } else if (word == "Tetrahedra") {
+      std::size_t n = 0;
+      in >> n;
+      for (std::size_t t = 0; t < n; ++t) {
+        std::array<std::size_t, 4> q;
+        int ref = 0;
+        in >> q[0] >> q[1] >> q[2] >> q[3] >> ref;
+        std::array<Coordinates, 4> v;
+        for (int i = 0; i < 4; ++i) v[std::size_t(i)] = vertices.at(q[std::size_t(i)] - 1);
+        tets.insert(tet_key(v, ref));
+      }
+    }
+  }
+  return tets;
+}
+
+class C3t3Conversion : public ::testing::TestWithParam<std::pair<const char*, double>> {};
+
+TEST_P(C3t3Conversion, RoundTripAndCgalTools) {
+  const auto [name, cell] = GetParam();
+  const LC::Label_image image = LC::read_label_image(std::string(LC3_SHARED_DATA_DIR) + "/" + name + ".nrrd");
+  const CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
+  const Mesh mesh =
+      CGAL::make_cleaved_mesh_3(domain, CGAL::Cleaving_criteria_3<K>(np::cell_size = cell), np::threads = 1);
+  ASSERT_TRUE(LC::check_mesh(mesh).valid());
+
+  C3t3 c3t3;
+  const auto patches = LC::to_c3t3(mesh, c3t3);
+  const Tr& tr = c3t3.triangulation();
+  // Combinatorially valid, every finite cell positively oriented (the regular
+  // property of Regular_triangulation_3::is_valid does not hold for a cleaved
+  // mesh: see c3t3_conversion.h).
+  EXPECT_TRUE(tr.Tr::Tr_Base::is_valid(true));
+  EXPECT_EQ(tr.number_of_finite_cells(), mesh.tetrahedra.size());
+  EXPECT_EQ(tr.number_of_vertices(), mesh.points.size());
+  std::size_t nonzero = 0;
+  for (auto m : mesh.materials) nonzero += m != 0;
+  EXPECT_EQ(c3t3.number_of_cells_in_complex(), nonzero);
+
+  // Complex facets = our interface and box triangles, patch = material pair.
+  const std::set<int> labels(mesh.materials.begin(), mesh.materials.end());
+  std::multiset<std::pair<std::array<Coordinates, 3>, std::pair<int, int>>> ours, theirs;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    std::array<Coordinates, 3> v;
+    for (int i = 0; i < 3; ++i)
+      v[std::size_t(i)] = coordinates(mesh.points[mesh.triangles[t][std::size_t(i)]]);
+    std::sort(v.begin(), v.end());
+    const int a = mesh.triangle_materials[t][0], b = mesh.triangle_materials[t][1];
+    ours.insert({v, {std::min(a, b), std::max(a, b)}});
+  }
+  for (auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
+    std::array<Coordinates, 3> v;
+    for (int i = 0; i < 3; ++i) {
+      const auto& p = tr.point(f->first->vertex((f->second + i + 1) % 4)).point();
+      v[std::size_t(i)] = coordinates(p);
+    }
+    std::sort(v.begin(), v.end());
+    theirs.insert({v, c3t3.surface_patch_index(*f)});
+  }
+  EXPECT_EQ(c3t3.number_of_facets_in_complex(), mesh.triangles.size());
+  EXPECT_TRUE(ours == theirs);
+  for (const auto& [pair, index] : patches) EXPECT_EQ(index, pair);
+
+  // Round trip: the same cells, labels and triangles.
+  const Mesh back = LC::from_c3t3<K>(c3t3, LC::C3t3_cells::all_finite);
+  EXPECT_TRUE(LC::check_mesh(back).valid());
+  EXPECT_TRUE(tets_of(back) == tets_of(mesh));
+  EXPECT_TRUE(triangles_of(back) == triangles_of(mesh));
+  EXPECT_EQ(back.points.size(), mesh.points.size());
+
+  // CGAL's medit writer and ours write the same tetrahedra (CGAL's: the
+  // cells of the complex, so not those of label 0).
+  std::ostringstream cgal_medit, our_medit;
+  CGAL::IO::output_to_medit(cgal_medit, c3t3, false, false);
+  CGAL::IO::write_MEDIT(our_medit, mesh);
+  const auto cgal_tets = medit_tets(cgal_medit.str());
+  EXPECT_EQ(cgal_tets.size(), nonzero);
+  std::multiset<Tet_key> our_tets;
+  for (const auto& t : medit_tets(our_medit.str()))
+    if (t.second != 0) our_tets.insert(t);
+  EXPECT_TRUE(cgal_tets == our_tets);
+  EXPECT_TRUE(our_tets == tets_of(mesh, true));
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedVolumes, C3t3Conversion,
+                         ::testing::Values(std::make_pair("cleaver_mickey", 2.0),
+                                           std::make_pair("itksnap_mricrop_seg", 2.0),
+                                           std::make_pair("totalseg_abdomen_small", 3.0)));
 
 }  // namespace
