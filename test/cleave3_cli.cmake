@@ -63,7 +63,7 @@ expect(2 "output file '.*x.node' given twice" ${mickey} -o ${WORK_DIR}/x.node -o
 expect(2 "--open-boundary only goes with --check" ${mickey} -o ${WORK_DIR}/x.mesh --open-boundary)
 
 # --quiet: nothing on stdout, nothing but warnings on stderr (label 5, a
-# 3x3x3-voxel cube, loses its corners at cell size 3); --threads and --strip work; the
+# 3x3x3-voxel cube, may be off by more than 10% at cell size 3); --threads and --strip work; the
 # stripped mesh passes --check --open-boundary (and fails plain --check: its
 # boundary is off the box).
 file(REMOVE ${WORK_DIR}/strip.mesh ${WORK_DIR}/strip.csv)
@@ -140,9 +140,8 @@ if(NOT EXISTS ${WORK_DIR}/lost.mesh)
   message(SEND_ERROR "--strict: the mesh was not written")
 endif()
 # Within 10% no warning and --strict exits 0: labels 1-4 at the default cell
-# size. (Label 5, a 3x3x3-voxel cube, stays about 20% below its voxel volume
-# at any cell size: the domain rounds its edges and corners, and the warning
-# says so.)
+# size (label 5, a 3x3x3-voxel cube, is left out: at coarse cells it is off
+# by more than 10%).
 execute_process(COMMAND ${CLEAVE3} ${mickey} -o ${WORK_DIR}/fine.mesh --strip 5 --strict --quiet
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0 OR NOT err STREQUAL "")
