@@ -60,7 +60,8 @@ const char* const usage_text =
     "  -I F1 F2 ...        indicator volumes (instead of INPUT), at least two\n"
     "  --surfaces DIR      write the interface surfaces into DIR, one OFF file per material pair:\n"
     "                      surface_A_B.off (A < B), surface_A_outside.off on the domain boundary\n"
-    "  --cell-size H       lattice cell size in the input's physical units (e.g. mm);\n"
+    "  --cell-size H       the finest lattice cell in the input's physical units (e.g. mm);\n"
+    "  --min-cell-size H   same as --cell-size\n"
     "                      default: the smallest voxel spacing\n"
     "  --uniform           no grading: the whole box at the finest cell size\n"
     "  --label-indicators K  label volumes: how labels become indicator functions:\n"
@@ -70,6 +71,7 @@ const char* const usage_text =
     "  --max-cell-size S   graded meshes: the coarsest cell (physical units); default: no cap\n"
     "  --grading-rate R    graded meshes: cells may grow as cell_size + R x distance to the\n"
     "                      nearest interface cell (default 1)\n"
+    "  --feature-scale F   graded meshes: interface cells of local feature size / F (default 1)\n"
     "  --sizing-field F    graded meshes: a scalar volume of maximum cell sizes (physical units)\n"
     "  --alpha-short A     violation threshold on the short (diagonal) lattice edges, in (0, 0.5)\n"
     "  --alpha-long B      violation threshold on the long (axis) lattice edges, in (0, 0.5)\n"
@@ -260,7 +262,7 @@ int main(int argc, char** argv) {
     } else if (a == "--strict") {
       options.strict = true;
       meshing_flags = true;
-    } else if (a == "--cell-size") {
+    } else if (a == "--cell-size" || a == "--min-cell-size") {
       if (!number(&options.cell_size, false)) return exit_usage;
     } else if (a == "--alpha-short") {
       if (!number(&options.alpha_short, true)) return exit_usage;
@@ -281,6 +283,8 @@ int main(int argc, char** argv) {
       if (!number(&options.max_cell_size, false)) return exit_usage;
     } else if (a == "--grading-rate") {
       if (!number(&options.grading_rate, false)) return exit_usage;
+    } else if (a == "--feature-scale") {
+      if (!number(&options.feature_scale, false)) return exit_usage;
     } else if (a == "--sizing-field") {
       if (!value(&options.sizing_field)) return exit_usage;
       meshing_flags = true;

@@ -23,6 +23,7 @@ Criteria make_criteria(const Cleave3_options& o, Progress_printer& progress) {
                   np::alpha_long = o.alpha_long.value_or(defaults.alpha_long()), np::grading = !o.uniform,
                   np::max_cell_size = o.max_cell_size.value_or(defaults.max_cell_size()),
                   np::grading_rate = o.grading_rate.value_or(defaults.grading_rate()),
+                  np::feature_scale = o.feature_scale.value_or(defaults.feature_scale()),
                   np::sizing_field = sizing);
 }
 

@@ -33,6 +33,7 @@ struct Cleave3_options {
   std::string label_indicators;         ///< --label-indicators NAME (Label_indicators); empty: faithful
   std::optional<double> max_cell_size;  ///< --max-cell-size, > 0; unset: no cap
   std::optional<double> grading_rate;   ///< --grading-rate, > 0; unset: library default (1)
+  std::optional<double> feature_scale;  ///< --feature-scale, > 0; unset: library default (1)
   std::string sizing_field;             ///< --sizing-field VOLUME (max cell size per voxel), empty if none
   bool quiet = false;                   ///< --quiet: no progress and no summary, errors and warnings only
   bool strict = false;                  ///< --strict: any warning (lost label, volume off) makes exit code 1

@@ -85,6 +85,7 @@ std::shared_ptr<const Sizing_grid> data_sizing(const Domain& domain, double h,
   if constexpr (Has_voxel_grid<Domain>::value) {
     Sizing_grid_options o;
     o.min_cell_size = h;
+    o.feature_scale = params.feature_scale_;
     if (params.max_cell_size_ > 0) o.max_cell_size = std::max(h, params.max_cell_size_);
     o.grading_rate = params.grading_rate_;
     o.sizing_field = params.sizing_field_;
