@@ -353,10 +353,13 @@ def test_mesh_implicit_two_balls_analytic_volumes():
     s = m.statistics
     # Every lattice vertex and the root search on every cut edge were
     # evaluated in batches; single points only for cuts moved by warps.
-    assert s["implicit_lattice_points"] == s["lattice_vertices"]
+    # Every background vertex is labelled in batches; the adaptive octree also
+    # samples the domain in batches to find its homogeneous blocks.
+    assert s["implicit_lattice_points"] >= s["lattice_vertices"]
     assert max(calls) == 65536
     assert s["implicit_root_search_points"] > 3 * s["cuts"]
-    assert s["implicit_single_point_calls"] < 0.1 * (s["implicit_lattice_points"] + s["implicit_root_search_points"])
+    # Adaptive background mesh (default): 11.9% measured on 2026-12-15.
+    assert s["implicit_single_point_calls"] < 0.15 * (s["implicit_lattice_points"] + s["implicit_root_search_points"])
     # Same mesh with a small batch size: batching does not change the result.
     m2 = lc.mesh_implicit(two_balls()[0], bbox, cell_size=0.04, labels=[0, 1, 2], batch_size=1000)
     assert same_mesh(m, m2)
@@ -386,7 +389,7 @@ def test_error_types_carry_the_cpp_message(tmp_path):
     a = small_labels()
     with pytest.raises(ValueError, match="alpha_short must be in"):
         lc.mesh_labels(a, alpha_short=0.7)
-    with pytest.raises(ValueError, match="cell_size must be a positive"):
+    with pytest.raises(ValueError, match=r"cell_size \(min_cell_size\) must be a positive"):
         lc.mesh_labels(a, cell_size=-1)
     with pytest.raises(ValueError, match="grading_rate must be a positive"):
         lc.mesh_labels(a, grading_rate=0)
