@@ -22,12 +22,14 @@
 #include <CGAL/IO/write_VTU.h>
 #include <CGAL/IO/write_cleaved_mesh_3.h>
 #include <CGAL/IO/write_gmsh.h>
+#include <CGAL/IO/write_meshb.h>
 #include <CGAL/IO/write_surfaces.h>
 #include <CGAL/IO/write_tetgen.h>
 #include <CGAL/Indicator_volumes_cleaving_domain_3.h>
 #include <CGAL/Labeled_image_cleaving_domain_3.h>
 #include <CGAL/Lattice_cleaving_3/IO/atomic_file.h>
 #include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
+#include <CGAL/Lattice_cleaving_3/IO/write_mesh_files.h>
 #include <CGAL/Lattice_cleaving_3/check_mesh.h>
 #include <CGAL/Lattice_cleaving_3/internal/BCC_lattice_3.h>
 #include <CGAL/Lattice_cleaving_3/sizing_field.h>
@@ -41,6 +43,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <locale>
 #include <memory>
@@ -338,35 +341,33 @@ void check_writable(const std::string& path) {
     throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
 }
 
-/// Writes `mesh` to `path`, format by extension exactly as cleave3 -o does;
-/// returns the files written (TetGen: .node and .ele).
-std::vector<std::string> write_mesh(const Mesh& mesh, const std::string& path) {
-  const std::string l = lower(path);
-  auto write = [&](const std::string& file, auto&& writer) {
-    LC::IO::write_file_atomically(file, [&](std::ostream& os) {
-      Interruptible_buffer buffer(os.rdbuf());
-      std::ostream out(&buffer);
-      if (!writer(out) || !out.flush())
-        throw std::runtime_error("cannot write '" + file + "' (writer failed)");
-    });
-  };
-  if (ends_with(l, ".node") || ends_with(l, ".ele")) {
-    const std::string stem = path.substr(0, path.find_last_of('.'));
-    const std::vector<std::string> files = {stem + ".node", stem + ".ele"};
-    for (const auto& f : files) check_writable(f);
-    write(files[0], [&](std::ostream& os) { return CGAL::IO::write_TETGEN_node(os, mesh); });
-    write(files[1], [&](std::ostream& os) { return CGAL::IO::write_TETGEN_ele(os, mesh); });
-    return files;
-  }
-  if (!ends_with(l, ".mesh") && !ends_with(l, ".vtu") && !ends_with(l, ".msh"))
+/// Writes `mesh` to `path`, format by extension exactly as cleave3 -o does
+/// (LC::IO::write_mesh_files, with cleave3's --ascii); returns the files
+/// written (TetGen: .node and .ele; .vtm: its two .vtu blocks and itself).
+std::vector<std::string> write_mesh(const Mesh& mesh, const std::string& path, bool ascii,
+                                    const std::string& vtu_compression) {
+  if (LC::IO::mesh_file_format(path) == LC::IO::Mesh_file_format::unknown)
     throw std::invalid_argument(
         "unknown output format '" + path +
-        "' (use .mesh, .vtu, .msh, .node or .ele; write_surfaces(dir) for OFF surfaces)");
-  check_writable(path);
-  if (ends_with(l, ".mesh")) write(path, [&](std::ostream& os) { return CGAL::IO::write_MEDIT(os, mesh); });
-  if (ends_with(l, ".vtu")) write(path, [&](std::ostream& os) { return CGAL::IO::write_VTU(os, mesh); });
-  if (ends_with(l, ".msh")) write(path, [&](std::ostream& os) { return CGAL::IO::write_GMSH(os, mesh); });
-  return {path};
+        "' (use .mesh, .meshb, .vtu, .vtm, .msh, .node or .ele; write_surfaces(dir) for OFF surfaces)");
+  LC::IO::Mesh_output_options options;
+  options.ascii = ascii;
+  if (vtu_compression == "zlib")
+    options.vtu_binary = CGAL::IO::VTU_encoding::zlib;
+  else if (vtu_compression == "none")
+    options.vtu_binary = CGAL::IO::VTU_encoding::raw;
+  else
+    throw std::invalid_argument("vtu_compression must be 'zlib' or 'none', not '" + vtu_compression + "'");
+  for (const auto& f : LC::IO::mesh_output_files(path)) check_writable(f);
+  return LC::IO::write_mesh_files(
+      path, mesh, options, [](const std::string& file, const std::function<bool(std::ostream&)>& writer) {
+        LC::IO::write_file_atomically(file, [&](std::ostream& os) {
+          Interruptible_buffer buffer(os.rdbuf());
+          std::ostream out(&buffer);
+          if (!writer(out) || !out.flush())
+            throw std::runtime_error("cannot write '" + file + "' (writer failed)");
+        });
+      });
 }
 
 py::list to_list(const std::vector<std::string>& v) {
@@ -1226,16 +1227,19 @@ PYBIND11_MODULE(_core, m) {
           "every tetrahedron (the histogram of cleave3 --histogram)")
       .def(
           "write",
-          [](const Py_mesh& self, py::object path) {
+          [](const Py_mesh& self, py::object path, bool ascii, const std::string& vtu_compression) {
             const std::string p = fspath(path);
             return to_list(translating(PyExc_OSError, [&] {
               py::gil_scoped_release nogil;
-              return write_mesh(self.mesh, p);
+              return write_mesh(self.mesh, p, ascii, vtu_compression);
             }));
           },
-          py::arg("path"),
-          "Writes the mesh, format by extension as cleave3 -o (.mesh, .vtu, .msh, .node/.ele); atomic. "
-          "Returns the files written.")
+          py::arg("path"), py::kw_only(), py::arg("ascii") = false, py::arg("vtu_compression") = "zlib",
+          "Writes the mesh, format by extension as cleave3 -o (.mesh medit text, .meshb medit binary, .vtu, "
+          ".vtm (tetrahedra + interface triangles), .msh Gmsh 4.1, .node/.ele TetGen); atomic. "
+          ".vtu/.vtm/.msh "
+          "are binary unless ascii=True (cleave3 --ascii); vtu_compression 'zlib' or 'none' (cleave3 "
+          "--vtu-compression). Returns the files written.")
       .def(
           "write_surfaces",
           [](const Py_mesh& self, py::object directory) {

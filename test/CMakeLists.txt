@@ -41,8 +41,9 @@ add_test(NAME cleave3_cli
 set_tests_properties(cleave3_cli PROPERTIES TIMEOUT 60)
 
 # Input and output formats end to end (every reader gives the same mesh;
-# meshio reads .mesh .vtu .msh .node/.ele and the OFF surfaces back), and
-# Gmsh opens our .msh and .mesh (optional: skipped without gmsh).
+# meshio reads .mesh .meshb .vtu .vtm .msh .node/.ele and the OFF surfaces
+# back), Gmsh opens our .msh and .mesh (optional: skipped without gmsh), VTK
+# our .vtu and .vtm (optional: skipped without python3-vtk9).
 if(LC3_SYSTEM_PYTHON)
   add_test(NAME cleave3_formats_meshio
     COMMAND ${LC3_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_formats_meshio.py
@@ -52,6 +53,11 @@ if(LC3_SYSTEM_PYTHON)
     COMMAND ${LC3_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_gmsh.py
             $<TARGET_FILE:cleave3> ${CMAKE_SOURCE_DIR}/test/data/cleaver_mickey.nrrd ${CMAKE_CURRENT_BINARY_DIR}/gmsh)
   set_tests_properties(cleave3_gmsh PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+  # VTK (python3-vtk9) reads our .vtu and .vtm in every encoding (skipped without it).
+  add_test(NAME cleave3_vtk
+    COMMAND ${LC3_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_vtk.py
+            $<TARGET_FILE:cleave3> ${CMAKE_SOURCE_DIR}/test/data/cleaver_mickey.nrrd ${CMAKE_CURRENT_BINARY_DIR}/vtk)
+  set_tests_properties(cleave3_vtk PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
 
   # Bad input: exit code 2, one "cleave3: " error line naming the file, no
   # output or temporary file left. One CTest test per case.

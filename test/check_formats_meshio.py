@@ -5,10 +5,13 @@
 #    NIfTI-1 .nii.gz, MetaImage .mha / .mhd+.raw / .mhd+.zraw with MSB data,
 #    VTK legacy ASCII and BINARY, with a non-trivial spacing and origin) and
 #    checks that cleave3 gives byte-identical medit files for all of them.
-# 2. Meshes it into every output format (.mesh .vtu .msh .node/.ele and
-#    --surfaces) and reads each back with Debian's meshio: same points,
-#    tetrahedra, materials, and the Gmsh physical groups / OFF surfaces match
-#    the medit triangles and their patch table.
+# 2. Meshes it into every output format (.mesh .meshb .vtu .vtm .msh
+#    .node/.ele and --surfaces; .vtu/.vtm/.msh binary by default, with
+#    --ascii, and VTU raw with --vtu-compression none) and reads each back
+#    with Debian's meshio: same points (bit-exact between the binary files
+#    and the 17-digit text ones), tetrahedra, materials, and the Gmsh
+#    physical groups / .meshb refs / interface .vtu / OFF surfaces match the
+#    medit triangles and their patch table.
 # 3. Indicator volumes (-I): three float fields written here; the mesh has
 #    materials 1..3 in the order given.
 #
@@ -158,8 +161,14 @@ for name, src in inputs.items():
 
 # ---------------------------------------------------------------- outputs
 base = path("all")
-run(inputs["nrrd"], "-o", base + ".mesh", "-o", base + ".vtu", "-o", base + ".msh", "-o", base + ".node",
-    "--surfaces", path("surfaces"), "--quiet")
+run(inputs["nrrd"], "-o", base + ".mesh", "-o", base + ".meshb", "-o", base + ".vtu", "-o", base + ".vtm",
+    "-o", base + ".msh", "-o", base + ".node", "--surfaces", path("surfaces"), "--quiet")
+run(inputs["nrrd"], "-o", path("text.vtu"), "-o", path("text.vtm"), "-o", path("text.msh"), "--ascii", "--quiet")
+run(inputs["nrrd"], "-o", path("raw.vtu"), "-o", path("raw.vtm"), "--vtu-compression", "none", "--quiet")
+for name, head in [("all.vtu", b'compressor="vtkZLibDataCompressor"'), ("raw.vtu", b'<AppendedData encoding="raw">'),
+                   ("text.vtu", b'format="ascii"'), ("all.msh", b"4.1 1 8"), ("text.msh", b"4.1 0 8")]:
+    expect(f"{name} is written as expected", head in open(path(name), "rb").read(4096), True)
+expect("raw.vtu has no compressor", b"compressor" in open(path("raw.vtu"), "rb").read(4096), False)
 medit = meshio.read(base + ".mesh", file_format="medit")
 med = {c.type: c.data for c in medit.cells}
 refs = {c.type: r for c, r in zip(medit.cells, medit.cell_data["medit:ref"])}
@@ -177,13 +186,43 @@ hi = np.array(origin) + (np.array([nx, ny, nz]) - 0.5) * np.array(spacing)
 expect("mesh bounding box min (spacing and origin honoured)", np.allclose(medit.points.min(0), lo, atol=1e-4), True)
 expect("mesh bounding box max", np.allclose(medit.points.max(0), hi, atol=1e-4), True)
 
-vtu = meshio.read(base + ".vtu")
-expect("vtu cell types", [c.type for c in vtu.cells], ["tetra"])
-expect("vtu points", len(vtu.points), len(medit.points))
-expect("vtu coordinates", np.allclose(vtu.points, medit.points, atol=1e-5), True)
-expect("vtu tetrahedra", vtu.cells[0].data.tolist(), tets.tolist())
-expect("vtu material", np.asarray(vtu.cell_data["material"][0]).tolist(), tet_mat.tolist())
-expect("vtu material dtype", str(np.asarray(vtu.cell_data["material"][0]).dtype), "int32")
+exact_points = meshio.read(path("text.vtu")).points  # 17 significant digits: the doubles themselves
+for name in ["all.vtu", "text.vtu", "raw.vtu", "all_tetrahedra.vtu", "text_tetrahedra.vtu", "raw_tetrahedra.vtu"]:
+    vtu = meshio.read(path(name))
+    expect(f"{name} cell types", [c.type for c in vtu.cells], ["tetra"])
+    expect(f"{name} points", len(vtu.points), len(medit.points))
+    expect(f"{name} coordinates (bit-exact)", np.array_equal(vtu.points, exact_points), True)
+    expect(f"{name} coordinates", np.allclose(vtu.points, medit.points, atol=1e-5), True)
+    expect(f"{name} tetrahedra", vtu.cells[0].data.tolist(), tets.tolist())
+    expect(f"{name} material", np.asarray(vtu.cell_data["material"][0]).tolist(), tet_mat.tolist())
+    expect(f"{name} material dtype", str(np.asarray(vtu.cell_data["material"][0]).dtype), "int32")
+
+# .meshb: the ASCII medit content, bit-exact coordinates.
+mb = meshio.read(base + ".meshb")
+mbc = {c.type: c.data for c in mb.cells}
+mbr = {c.type: r for c, r in zip(mb.cells, mb.cell_data["medit:ref"])}
+expect("meshb version word", struct.unpack("<ii", open(base + ".meshb", "rb").read(8)), (1, 3))
+expect("meshb coordinates (bit-exact)", np.array_equal(mb.points, exact_points), True)
+expect("meshb tetrahedra", mbc["tetra"].tolist(), tets.tolist())
+expect("meshb tetrahedron refs = materials", np.asarray(mbr["tetra"]).tolist(), tet_mat.tolist())
+expect("meshb triangles", mbc["triangle"].tolist(), tris.tolist())
+expect("meshb triangle refs = patch ids", np.asarray(mbr["triangle"]).tolist(), tri_ref.tolist())
+
+# .vtm: the interface triangles, with their material pairs.
+for name in ["all_interfaces.vtu", "text_interfaces.vtu", "raw_interfaces.vtu"]:
+    iv = meshio.read(path(name))
+    expect(f"{name} cell types", [c.type for c in iv.cells], ["triangle"])
+    vid = np.asarray(iv.point_data["vertex"])
+    expect(f"{name} points are mesh vertices", np.array_equal(iv.points, exact_points[vid]), True)
+    expect(f"{name} triangles = medit triangles", vid[iv.cells[0].data].tolist(), tris.tolist())
+    expect(f"{name} interface = medit ref", np.asarray(iv.cell_data["interface"][0]).tolist(), tri_ref.tolist())
+    pairs = np.asarray(iv.cell_data["materials"][0])
+    expect(f"{name} materials = the patch table's pair",
+           [tuple(sorted(p)) for p in pairs.tolist()], [patches[int(r)] for r in tri_ref])
+for name in ["all.vtm", "text.vtm", "raw.vtm"]:
+    stem = name[:-4]
+    expect(f"{name} names its blocks", re.findall(r'file="([^"]+)"', open(path(name)).read()),
+           [stem + "_tetrahedra.vtu", stem + "_interfaces.vtu"])
 
 tg = meshio.read(base + ".node")
 expect("tetgen points", len(tg.points), len(medit.points))
@@ -193,36 +232,37 @@ expect("tetgen region attribute", np.asarray(tg.cell_data["tetgen:ref"][0]).toli
 tg2 = meshio.read(base + ".ele")
 expect("tetgen via .ele", len(tg2.cells[0].data), len(tets))
 
-msh = meshio.read(base + ".msh")
-expect("msh points", len(msh.points), len(medit.points))
-expect("msh coordinates", np.allclose(msh.points, medit.points, atol=1e-12), True)
-names = {(int(v[0]), int(v[1])): k for k, v in msh.field_data.items()}
-per_material, per_patch = {}, {}
-tet_rows = []
-for block, phys in zip(msh.cells, msh.cell_data["gmsh:physical"]):
-    tags = set(np.asarray(phys).tolist())
-    expect(f"one physical tag per {block.type} block", len(tags), 1)
-    dim = 3 if block.type == "tetra" else 2
-    name = names.get((tags.pop(), dim), "?")
-    if block.type == "tetra":
-        m = re.fullmatch(r"material_(-?\d+)", name)
-        expect(f"name of a 3D physical group", bool(m), True)
-        if m:
-            per_material[int(m.group(1))] = per_material.get(int(m.group(1)), 0) + len(block.data)
-            tet_rows += [tuple(sorted(t)) + (int(m.group(1)),) for t in block.data.tolist()]
-    else:
-        expect("msh surface element type", block.type, "triangle")
-        m = re.fullmatch(r"(?:interface_(-?\d+)_(-?\d+)|boundary_(-?\d+))", name)
-        expect(f"name of a 2D physical group ({name})", bool(m), True)
-        if m:
-            key = (int(m.group(1)), int(m.group(2))) if m.group(1) else (-1, int(m.group(3)))
-            per_patch[key] = per_patch.get(key, 0) + len(block.data)
-want_material = {int(k): int(v) for k, v in zip(*np.unique(tet_mat, return_counts=True))}
-expect("msh tetrahedra per material", per_material, want_material)
-expect("msh tetrahedra (as sets, with material)", sorted(tet_rows),
-       sorted(tuple(sorted(t)) + (int(m),) for t, m in zip(tets.tolist(), tet_mat.tolist())))
-want_patch = {patches[int(k)]: int(v) for k, v in zip(*np.unique(tri_ref, return_counts=True))}
-expect("msh triangles per interface", per_patch, want_patch)
+for msh_name in ["all.msh", "text.msh"]:
+    msh = meshio.read(path(msh_name))
+    expect(f"{msh_name} points", len(msh.points), len(medit.points))
+    expect(f"{msh_name} coordinates", np.array_equal(msh.points, exact_points), True)
+    names = {(int(v[0]), int(v[1])): k for k, v in msh.field_data.items()}
+    per_material, per_patch = {}, {}
+    tet_rows = []
+    for block, phys in zip(msh.cells, msh.cell_data["gmsh:physical"]):
+        tags = set(np.asarray(phys).tolist())
+        expect(f"{msh_name}: one physical tag per {block.type} block", len(tags), 1)
+        dim = 3 if block.type == "tetra" else 2
+        name = names.get((tags.pop(), dim), "?")
+        if block.type == "tetra":
+            m = re.fullmatch(r"material_(-?\d+)", name)
+            expect(f"{msh_name}: name of a 3D physical group", bool(m), True)
+            if m:
+                per_material[int(m.group(1))] = per_material.get(int(m.group(1)), 0) + len(block.data)
+                tet_rows += [tuple(sorted(t)) + (int(m.group(1)),) for t in block.data.tolist()]
+        else:
+            expect(f"{msh_name} surface element type", block.type, "triangle")
+            m = re.fullmatch(r"(?:interface_(-?\d+)_(-?\d+)|boundary_(-?\d+))", name)
+            expect(f"{msh_name}: name of a 2D physical group ({name})", bool(m), True)
+            if m:
+                key = (int(m.group(1)), int(m.group(2))) if m.group(1) else (-1, int(m.group(3)))
+                per_patch[key] = per_patch.get(key, 0) + len(block.data)
+    want_material = {int(k): int(v) for k, v in zip(*np.unique(tet_mat, return_counts=True))}
+    expect(f"{msh_name} tetrahedra per material", per_material, want_material)
+    expect(f"{msh_name} tetrahedra (as sets, with material)", sorted(tet_rows),
+           sorted(tuple(sorted(t)) + (int(m),) for t, m in zip(tets.tolist(), tet_mat.tolist())))
+    want_patch = {patches[int(k)]: int(v) for k, v in zip(*np.unique(tri_ref, return_counts=True))}
+    expect(f"{msh_name} triangles per interface", per_patch, want_patch)
 
 surface_total = 0
 for (a, b), count in want_patch.items():
@@ -268,4 +308,5 @@ if failures:
     print("FAIL:\n  " + "\n  ".join(failures))
     sys.exit(1)
 print(f"meshio {meshio.__version__}: {len(inputs)} input formats give identical meshes; "
-      f".mesh .vtu .msh .node/.ele and {len(want_patch)} OFF surfaces read back consistently; -I OK")
+      f".mesh .meshb .vtu .vtm .msh (binary, zlib/raw and ASCII) .node/.ele and {len(want_patch)} OFF surfaces "
+      "read back consistently; -I OK")

@@ -1,8 +1,12 @@
 #!/usr/bin/python3
-# Gmsh itself opens the .msh (4.1) and .mesh (medit) files that cleave3
-# writes: `gmsh -check FILE` passes without errors, and `gmsh FILE -0 -o
-# OUT.msh` re-exports a mesh with the same numbers of nodes, tetrahedra and
-# triangles (read back with meshio, or counted in the file).
+# Gmsh itself opens the .msh (4.1, binary by default and ASCII with
+# --ascii) and .mesh (medit) files that cleave3 writes: `gmsh -check FILE`
+# passes without errors, and `gmsh FILE -0 -o OUT.msh` re-exports a mesh with
+# the same numbers of nodes, tetrahedra and triangles (counted in the file).
+# The binary medit .meshb cannot be checked here: Gmsh's medit reader
+# (GModel::readMESH) is text-only in every version; meshio reads .meshb in
+# check_formats_meshio.py, and it must hold the same mesh as the .mesh
+# Gmsh reads.
 #
 # Optional: skipped (exit 77) when gmsh is not installed. The Debian package
 # `gmsh` pulls in OpenCASCADE (~40 MB download, ~150 MB installed), so
@@ -51,12 +55,16 @@ def counts_msh41(path):
 base = os.path.join(work, "g")
 r = subprocess.run([cleave3, source, "-o", base + ".msh", "-o", base + ".mesh", "--cell-size", "2", "--quiet"],
                    capture_output=True, text=True)
-if r.returncode != 0:
-    print("FAIL: cleave3:", r.stderr)
+r2 = subprocess.run([cleave3, source, "-o", base + "_ascii.msh", "--ascii", "--cell-size", "2", "--quiet"],
+                    capture_output=True, text=True)
+if r.returncode != 0 or r2.returncode != 0:
+    print("FAIL: cleave3:", r.stderr, r2.stderr)
     sys.exit(1)
-want = counts_msh41(base + ".msh")
-for ext in (".msh", ".mesh"):
-    src = base + ext
+if b"4.1 1 8" not in open(base + ".msh", "rb").read(64):
+    failures.append(f"{base}.msh is not a binary MSH 4.1 file")
+want = counts_msh41(base + "_ascii.msh")
+for src in (base + ".msh", base + "_ascii.msh", base + ".mesh"):
+    ext = os.path.basename(src)[1:]
     c = subprocess.run([gmsh, "-check", src], capture_output=True, text=True, timeout=120)
     log = c.stdout + c.stderr
     if c.returncode != 0 or re.search(r"^Error", log, re.M):
@@ -64,7 +72,7 @@ for ext in (".msh", ".mesh"):
     m = re.search(r"(\d+) nodes", log)
     if not m or int(m.group(1)) != want[0]:
         failures.append(f"gmsh -check {src}: node count {m.group(1) if m else '?'} != {want[0]}")
-    out = os.path.join(work, "reexport" + ext.replace(".", "_") + ".msh")
+    out = os.path.join(work, "reexport_" + ext.replace(".", "_") + ".msh")
     e = subprocess.run([gmsh, src, "-0", "-o", out, "-format", "msh41"], capture_output=True, text=True, timeout=120)
     log = e.stdout + e.stderr
     if e.returncode != 0 or re.search(r"^Error", log, re.M) or not os.path.exists(out):
@@ -77,4 +85,5 @@ for ext in (".msh", ".mesh"):
 if failures:
     print("FAIL:\n  " + "\n  ".join(failures))
     sys.exit(1)
-print(f"gmsh ({gmsh}) opened {base}.msh and {base}.mesh: {want[0]} nodes, {want[1]} tetrahedra, {want[2]} triangles")
+print(f"gmsh ({gmsh}) opened {base}.msh (binary), {base}_ascii.msh and {base}.mesh: {want[0]} nodes, "
+      f"{want[1]} tetrahedra, {want[2]} triangles (.meshb: not readable by gmsh, see the header)")

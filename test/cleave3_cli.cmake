@@ -58,6 +58,22 @@ expect(2 "option --threads: '0' is not a number of threads" ${mickey} -o ${WORK_
 expect(2 "option --threads: 'two' is not a number of threads" ${mickey} -o ${WORK_DIR}/x.mesh --threads two)
 expect(2 "option --strip: '1,,2' is not a comma-separated list" ${mickey} -o ${WORK_DIR}/x.mesh --strip 1,,2)
 expect(2 "option -I needs one file per material" -I -o ${WORK_DIR}/x.mesh)
+
+# Output encodings (issue #13): --ascii, --vtu-compression, .meshb and .vtm.
+expect(0 "--ascii.*--vtu-compression C" --help)
+expect(2 "option --vtu-compression: 'lz4' is not zlib or none" ${mickey} -o ${WORK_DIR}/x.vtu --vtu-compression lz4)
+expect(2 "option --vtu-compression needs a value" ${mickey} -o ${WORK_DIR}/x.vtu --vtu-compression)
+expect(2 "output file '.*y_tetrahedra.vtu' given twice" ${mickey} -o ${WORK_DIR}/y.vtm -o ${WORK_DIR}/y_tetrahedra.vtu)
+expect(0 "wrote .*enc_tetrahedra.vtu.*wrote .*enc_interfaces.vtu.*wrote .*enc.vtm.*wrote .*enc.meshb"
+       ${mickey} -o ${WORK_DIR}/enc.vtm -o ${WORK_DIR}/enc.meshb --cell-size 4)
+file(READ ${WORK_DIR}/enc.meshb meshb_head LIMIT 8 HEX)
+if(NOT meshb_head STREQUAL "0100000003000000")
+  message(SEND_ERROR ".meshb must start with the int32 words 1 and 3 (version 3), not ${meshb_head}")
+endif()
+file(READ ${WORK_DIR}/enc_tetrahedra.vtu vtu_head LIMIT 400)
+if(NOT vtu_head MATCHES "compressor=\"vtkZLibDataCompressor\"")
+  message(SEND_ERROR "the default .vtu must be zlib-compressed binary:\n${vtu_head}")
+endif()
 expect(2 "give either a label volume INPUT or indicator volumes with -I" ${mickey} -I a.nrrd b.nrrd -o ${WORK_DIR}/x.mesh)
 expect(2 "output file '.*x.node' given twice" ${mickey} -o ${WORK_DIR}/x.node -o ${WORK_DIR}/x.ele)
 expect(2 "--open-boundary only goes with --check" ${mickey} -o ${WORK_DIR}/x.mesh --open-boundary)

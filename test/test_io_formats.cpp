@@ -3,40 +3,44 @@
 //
 // MetaImage and VTK legacy readers, the physical-memory guard,
 // CGAL::Indicator_volumes_cleaving_domain_3, strip_materials() and the
-// VTU / Gmsh / TetGen / OFF-surface writers.
+// VTU / Gmsh / TetGen / OFF-surface writers, ASCII and binary (.meshb,
+// appended raw and zlib VTU, Gmsh 4.1 binary) byte by byte.
 
-#include "test_support.h"
+#include <CGAL/Cleaving_criteria_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/write_VTU.h>
 #include <CGAL/IO/write_cleaved_mesh_3.h>
 #include <CGAL/IO/write_gmsh.h>
+#include <CGAL/IO/write_meshb.h>
 #include <CGAL/IO/write_surfaces.h>
 #include <CGAL/IO/write_tetgen.h>
-#include <CGAL/Cleaving_criteria_3.h>
 #include <CGAL/Indicator_volumes_cleaving_domain_3.h>
 #include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
+#include <CGAL/Lattice_cleaving_3/IO/write_mesh_files.h>
 #include <CGAL/Lattice_cleaving_3/check_mesh.h>
 #include <CGAL/Lattice_cleaving_3/reference_meshes.h>
 #include <CGAL/Lattice_cleaving_3/strip_materials.h>
 #include <CGAL/make_cleaved_mesh_3.h>
+#include "test_support.h"
 
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <random>
 #include <set>
 #include <sstream>
 #include <string>
-#include <sys/stat.h>
 #include <type_traits>
-#include <unistd.h>
 #include <vector>
 
 #ifndef LC3_SHARED_DATA_DIR
@@ -63,7 +67,9 @@ void spit(const std::string& p, const std::vector<unsigned char>& b) {
   out.write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
 }
 void append(std::vector<unsigned char>& b, const std::string& s) { b.insert(b.end(), s.begin(), s.end()); }
-std::vector<unsigned char> bytes_of(const std::string& s) { return std::vector<unsigned char>(s.begin(), s.end()); }
+std::vector<unsigned char> bytes_of(const std::string& s) {
+  return std::vector<unsigned char>(s.begin(), s.end());
+}
 
 std::vector<unsigned char> zlib_compress(const std::vector<unsigned char>& in) {
   uLongf n = compressBound(uLong(in.size()));
@@ -85,8 +91,10 @@ std::vector<T> volume() {
       for (std::size_t i = 0; i < dims[0]; ++i) {
         long long x = (long long)((i * 7 + j * 3 + k * 11) % 13);
         if (std::is_signed<T>::value) x -= 6;
-        if (sizeof(T) >= 4 && std::is_integral<T>::value) x *= 100003;
-        else if (sizeof(T) == 2) x *= 1001;
+        if (sizeof(T) >= 4 && std::is_integral<T>::value)
+          x *= 100003;
+        else if (sizeof(T) == 2)
+          x *= 1001;
         v.push_back(T(x));
       }
   return v;
@@ -95,12 +103,12 @@ std::vector<T> volume() {
 std::string mha_header(const std::string& type, bool msb, bool compressed, const std::string& data_file,
                        const std::string& extra = "") {
   std::ostringstream s;
-  s << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = " << (msb ? "True" : "False")
-    << "\nCompressedData = " << (compressed ? "True" : "False")
+  s << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = "
+    << (msb ? "True" : "False") << "\nCompressedData = " << (compressed ? "True" : "False")
     << "\nTransformMatrix = 1 0 0 0 1 0 0 0 1\nOffset = 1.5 -2 3.25\nCenterOfRotation = 0 0 0\n"
        "AnatomicalOrientation = RAI\nElementSpacing = 0.5 2 1.25\nDimSize = "
-    << dims[0] << " " << dims[1] << " " << dims[2] << "\n" << extra << "ElementType = " << type
-    << "\nElementDataFile = " << data_file << "\n";
+    << dims[0] << " " << dims[1] << " " << dims[2] << "\n"
+    << extra << "ElementType = " << type << "\nElementDataFile = " << data_file << "\n";
   return s.str();
 }
 
@@ -115,7 +123,8 @@ void expect_volume(const LC::Label_image& img, const std::string& what) {
   EXPECT_DOUBLE_EQ(img.origin[1], -2.0) << what;
   EXPECT_DOUBLE_EQ(img.origin[2], 3.25) << what;
   ASSERT_EQ(img.labels.size(), v.size()) << what;
-  for (std::size_t i = 0; i < v.size(); ++i) ASSERT_EQ(img.labels[i], std::int32_t(v[i])) << what << " voxel " << i;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    ASSERT_EQ(img.labels[i], std::int32_t(v[i])) << what << " voxel " << i;
 }
 
 template <class T>
@@ -153,10 +162,10 @@ void vtk_roundtrip(const std::string& type) {
   const std::vector<T> v = volume<T>();
   for (int binary = 0; binary < 2; ++binary) {
     std::ostringstream h;
-    h << "# vtk DataFile Version 3.0\nwritten by test_io_formats\n" << (binary ? "BINARY" : "ASCII")
-      << "\nDATASET STRUCTURED_POINTS\nDIMENSIONS " << dims[0] << " " << dims[1] << " " << dims[2]
-      << "\nSPACING 0.5 2 1.25\nORIGIN 1.5 -2 3.25\nPOINT_DATA " << v.size() << "\nSCALARS labels " << type
-      << " 1\nLOOKUP_TABLE default\n";
+    h << "# vtk DataFile Version 3.0\nwritten by test_io_formats\n"
+      << (binary ? "BINARY" : "ASCII") << "\nDATASET STRUCTURED_POINTS\nDIMENSIONS " << dims[0] << " "
+      << dims[1] << " " << dims[2] << "\nSPACING 0.5 2 1.25\nORIGIN 1.5 -2 3.25\nPOINT_DATA " << v.size()
+      << "\nSCALARS labels " << type << " 1\nLOOKUP_TABLE default\n";
     std::vector<unsigned char> file = bytes_of(h.str());
     if (binary) {
       const auto b = to_bytes(v, true);
@@ -222,7 +231,8 @@ TEST(ReadMetaImage, ScalarFieldsAndAsciiData) {
   const auto vb = to_bytes(volume<std::uint8_t>(), false);
   raw.insert(raw.end(), vb.begin(), vb.end());
   spit(tmp().file("skip.raw"), raw);
-  spit(tmp().file("skip.mhd"), bytes_of(mha_header("MET_UCHAR", false, false, "skip.raw", "HeaderSize = -1\n")));
+  spit(tmp().file("skip.mhd"),
+       bytes_of(mha_header("MET_UCHAR", false, false, "skip.raw", "HeaderSize = -1\n")));
   expect_volume<std::uint8_t>(LC::read_label_image(tmp().file("skip.mhd")), "HeaderSize -1");
 }
 
@@ -255,24 +265,37 @@ TEST(ReadMetaImage, Errors) {
     s.replace(at, from.size(), to);
     return s;
   };
-  EXPECT_NE(mha(h, {good.begin(), good.begin() + 7}).find("truncated data: expected 120 bytes, got 7"), std::string::npos);
-  EXPECT_NE(mha(with("MET_USHORT", "MET_LONG"), good).find("unsupported MetaImage ElementType 'MET_LONG'"), std::string::npos);
+  EXPECT_NE(mha(h, {good.begin(), good.begin() + 7}).find("truncated data: expected 120 bytes, got 7"),
+            std::string::npos);
+  EXPECT_NE(mha(with("MET_USHORT", "MET_LONG"), good).find("unsupported MetaImage ElementType 'MET_LONG'"),
+            std::string::npos);
   EXPECT_NE(mha(with("NDims = 3", "NDims = 2"), good).find("bad dimension count"), std::string::npos);
-  EXPECT_NE(mha(with("DimSize = 5 4 3", "DimSize = 5 4"), good).find("bad dimension count"), std::string::npos);
-  EXPECT_NE(mha(with("DimSize = 5 4 3", "DimSize = 5 0 3"), good).find("zero image dimension"), std::string::npos);
-  EXPECT_NE(mha(with("DimSize = 5 4 3", "DimSize = 5 x 3"), good).find("malformed MetaImage field DimSize"), std::string::npos);
-  EXPECT_NE(mha(with("ElementSpacing = 0.5 2 1.25", "ElementSpacing = 0.5 0 1.25"), good).find("spacing is zero"), std::string::npos);
+  EXPECT_NE(mha(with("DimSize = 5 4 3", "DimSize = 5 4"), good).find("bad dimension count"),
+            std::string::npos);
+  EXPECT_NE(mha(with("DimSize = 5 4 3", "DimSize = 5 0 3"), good).find("zero image dimension"),
+            std::string::npos);
+  EXPECT_NE(mha(with("DimSize = 5 4 3", "DimSize = 5 x 3"), good).find("malformed MetaImage field DimSize"),
+            std::string::npos);
+  EXPECT_NE(
+      mha(with("ElementSpacing = 0.5 2 1.25", "ElementSpacing = 0.5 0 1.25"), good).find("spacing is zero"),
+      std::string::npos);
   EXPECT_NE(mha(with("ObjectType = Image", "ObjectType = Mesh"), good).find("ObjectType"), std::string::npos);
-  EXPECT_NE(mha(with("ElementDataFile = LOCAL", "ElementDataFile = LIST"), good).find("multi-file"), std::string::npos);
-  EXPECT_NE(mha(with("ElementDataFile = LOCAL", "ElementDataFile = nothere.raw"), good).find("no such file"), std::string::npos);
+  EXPECT_NE(mha(with("ElementDataFile = LOCAL", "ElementDataFile = LIST"), good).find("multi-file"),
+            std::string::npos);
+  EXPECT_NE(mha(with("ElementDataFile = LOCAL", "ElementDataFile = nothere.raw"), good).find("no such file"),
+            std::string::npos);
   EXPECT_NE(mha(with("ElementDataFile = LOCAL\n", ""), {}).find("no ElementDataFile"), std::string::npos);
-  EXPECT_NE(mha(with("ElementDataFile = LOCAL\n", ""), good).find("malformed MetaImage header line"), std::string::npos);
-  EXPECT_NE(mha(with("BinaryDataByteOrderMSB = False", "BinaryDataByteOrderMSB = maybe"), good).find("expected True or False"),
+  EXPECT_NE(mha(with("ElementDataFile = LOCAL\n", ""), good).find("malformed MetaImage header line"),
             std::string::npos);
-  EXPECT_NE(mha(with("DimSize = 5 4 3", "DimSize = 4000 4000 4000"), good).find("too large for memory"), std::string::npos);
-  EXPECT_NE(mha(with("ElementType = MET_USHORT", "ElementNumberOfChannels = 3\nElementType = MET_USHORT"), good)
-                .find("vector images"),
+  EXPECT_NE(mha(with("BinaryDataByteOrderMSB = False", "BinaryDataByteOrderMSB = maybe"), good)
+                .find("expected True or False"),
             std::string::npos);
+  EXPECT_NE(mha(with("DimSize = 5 4 3", "DimSize = 4000 4000 4000"), good).find("too large for memory"),
+            std::string::npos);
+  EXPECT_NE(
+      mha(with("ElementType = MET_USHORT", "ElementNumberOfChannels = 3\nElementType = MET_USHORT"), good)
+          .find("vector images"),
+      std::string::npos);
   // Corrupt and truncated zlib data.
   const std::string hz = with("CompressedData = False", "CompressedData = True");
   auto z = zlib_compress(good);
@@ -309,13 +332,17 @@ TEST(ReadVTK, Errors) {
     return error_of(p);
   };
   const std::string head = "# vtk DataFile Version 3.0\nt\nBINARY\nDATASET STRUCTURED_POINTS\n";
-  const std::string body = "DIMENSIONS 5 4 3\nSPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA 60\nSCALARS s unsigned_char 1\nLOOKUP_TABLE default\n";
+  const std::string body =
+      "DIMENSIONS 5 4 3\nSPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA 60\nSCALARS s unsigned_char 1\nLOOKUP_TABLE "
+      "default\n";
   const auto data = to_bytes(volume<std::uint8_t>(), true);
   EXPECT_EQ(vtk(head + body, data), "(no error)");
-  EXPECT_NE(vtk(head + body, {data.begin(), data.begin() + 10}).find("truncated data: expected 60 bytes, got 10"),
-            std::string::npos);
-  EXPECT_NE(vtk("# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n").find("only STRUCTURED_POINTS"),
-            std::string::npos);
+  EXPECT_NE(
+      vtk(head + body, {data.begin(), data.begin() + 10}).find("truncated data: expected 60 bytes, got 10"),
+      std::string::npos);
+  EXPECT_NE(
+      vtk("# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n").find("only STRUCTURED_POINTS"),
+      std::string::npos);
   EXPECT_NE(vtk("hello\n").find("not a VTK legacy file"), std::string::npos);
   EXPECT_NE(vtk("# vtk DataFile Version 3.0\nt\nXML\n").find("expected ASCII or BINARY"), std::string::npos);
   std::string b2 = body;
@@ -327,14 +354,18 @@ TEST(ReadVTK, Errors) {
   b2 = body;
   b2.replace(b2.find("unsigned_char"), 13, "bit");
   EXPECT_NE(vtk(head + b2, data).find("unsupported VTK scalar type 'bit'"), std::string::npos);
-  EXPECT_NE(vtk(head + "DIMENSIONS 5 4 3\nCELL_DATA 24\n").find("CELL_DATA is not supported"), std::string::npos);
+  EXPECT_NE(vtk(head + "DIMENSIONS 5 4 3\nCELL_DATA 24\n").find("CELL_DATA is not supported"),
+            std::string::npos);
   EXPECT_NE(vtk(head + "DIMENSIONS 5 4\n").find("DIMENSIONS"), std::string::npos);
-  EXPECT_NE(vtk(head + "DIMENSIONS 5 4 3\nSPACING 1 0 1\nPOINT_DATA 60\nSCALARS s char\n", data).find("spacing is zero"),
+  EXPECT_NE(vtk(head + "DIMENSIONS 5 4 3\nSPACING 1 0 1\nPOINT_DATA 60\nSCALARS s char\n", data)
+                .find("spacing is zero"),
             std::string::npos);
-  EXPECT_NE(vtk(head + "DIMENSIONS 5 4 3\nPOINT_DATA 60\nCOLOR_SCALARS c 3\n").find("unsupported VTK attribute"),
-            std::string::npos);
+  EXPECT_NE(
+      vtk(head + "DIMENSIONS 5 4 3\nPOINT_DATA 60\nCOLOR_SCALARS c 3\n").find("unsupported VTK attribute"),
+      std::string::npos);
   EXPECT_NE(vtk(head + "DIMENSIONS 5 4 3\nPOINT_DATA 60\n").find("no SCALARS"), std::string::npos);
-  EXPECT_NE(vtk(head + "DIMENSIONS 5 4 3\nFROBNICATE 2\n").find("unknown VTK keyword 'FROBNICATE'"), std::string::npos);
+  EXPECT_NE(vtk(head + "DIMENSIONS 5 4 3\nFROBNICATE 2\n").find("unknown VTK keyword 'FROBNICATE'"),
+            std::string::npos);
 }
 
 TEST(ReadImage, FormatSniffedWithoutExtension) {
@@ -345,7 +376,8 @@ TEST(ReadImage, FormatSniffedWithoutExtension) {
   spit(tmp().file("noext_mha.img3d"), mha);
   expect_volume<std::uint8_t>(LC::read_label_image(tmp().file("noext_mha.img3d")), "sniffed mha");
   std::vector<unsigned char> vtk = bytes_of(
-      "# vtk DataFile Version 2.0\nx\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 5 4 3\nSPACING 0.5 2 1.25\n"
+      "# vtk DataFile Version 2.0\nx\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 5 4 3\nSPACING 0.5 2 "
+      "1.25\n"
       "ORIGIN 1.5 -2 3.25\nPOINT_DATA 60\nSCALARS s unsigned_char\nLOOKUP_TABLE default\n");
   vtk.insert(vtk.end(), b.begin(), b.end());
   spit(tmp().file("noext_vtk.img3d"), vtk);
@@ -359,7 +391,8 @@ TEST(ReadImage, RefusesImagesLargerThanPhysicalMemory) {
   // decoded data + labels. Nothing is allocated either way (the file is tiny).
   const std::size_t n = 1290;
   const double need = double(n) * n * n * 12;
-  std::string h = "NRRD0004\ntype: double\ndimension: 3\nsizes: 1290 1290 1290\nendian: little\nencoding: raw\n\n";
+  std::string h =
+      "NRRD0004\ntype: double\ndimension: 3\nsizes: 1290 1290 1290\nendian: little\nencoding: raw\n\n";
   spit(tmp().file("huge.nrrd"), bytes_of(h + std::string(64, '\0')));
   const std::string e = error_of(tmp().file("huge.nrrd"));
   if (need > mem)
@@ -370,8 +403,8 @@ TEST(ReadImage, RefusesImagesLargerThanPhysicalMemory) {
   const std::size_t side = std::size_t(std::cbrt(mem / 5.0)) + 2;  // uint8 + int32 per voxel
   if (double(side) * side * side <= double(std::size_t(LC3_MAX_IMAGE_VOXELS))) {
     const std::string s = std::to_string(side);
-    spit(tmp().file("huge8.nrrd"),
-         bytes_of("NRRD0004\ntype: uchar\ndimension: 3\nsizes: " + s + " " + s + " " + s + "\nencoding: raw\n\n"));
+    spit(tmp().file("huge8.nrrd"), bytes_of("NRRD0004\ntype: uchar\ndimension: 3\nsizes: " + s + " " + s +
+                                            " " + s + "\nencoding: raw\n\n"));
     EXPECT_NE(error_of(tmp().file("huge8.nrrd")).find("too large for memory"), std::string::npos);
   }
 }
@@ -405,7 +438,9 @@ LC::Scalar_image field(std::array<std::size_t, 3> d, std::array<double, 3> sp, s
   return s;
 }
 
-float linear_a(std::size_t i, std::size_t j, std::size_t k) { return float(i) + 2.f * float(j) - 0.5f * float(k); }
+float linear_a(std::size_t i, std::size_t j, std::size_t k) {
+  return float(i) + 2.f * float(j) - 0.5f * float(k);
+}
 float linear_b(std::size_t i, std::size_t j, std::size_t k) { return 3.f - float(i) + float(j * k % 3); }
 float constant(std::size_t, std::size_t, std::size_t) { return 0.25f; }
 
@@ -470,8 +505,8 @@ TEST(IndicatorVolumesDomain, MaterialAtIsTheExactArgmaxWithTiesToTheSmallestInde
   const int mats[4] = {3, 1, 0, 2};
   for (int n = 0; n < 4000; ++n) {
     // Half random points, half on a half-voxel grid (exact ties).
-    const Point p = n % 2 ? Point(u(rng), u(rng), u(rng))
-                          : Point(0.5 * grid(rng), 0.375 * grid(rng), 0.75 * grid(rng));
+    const Point p =
+        n % 2 ? Point(u(rng), u(rng), u(rng)) : Point(0.5 * grid(rng), 0.375 * grid(rng), 0.75 * grid(rng));
     double f[4];
     for (int m = 0; m < 4; ++m) f[m] = dom.indicator(m, p);
     int best = 0;
@@ -506,11 +541,13 @@ TEST(IndicatorVolumesDomain, RejectsBadVolumesNamingTheFile) {
             "b.nrrd: voxel (1, 2, 1) has the value NaN: indicator volumes must be finite everywhere");
   LC::Scalar_image inf = b;
   inf.values[0] = -std::numeric_limits<float>::infinity();
-  EXPECT_NE(error({inf, a}, {"x.nii", "y.nii"}).find("x.nii: voxel (0, 0, 0) has the value -Inf"), std::string::npos);
+  EXPECT_NE(error({inf, a}, {"x.nii", "y.nii"}).find("x.nii: voxel (0, 0, 0) has the value -Inf"),
+            std::string::npos);
   LC::Scalar_image other = field({{4, 3, 3}}, sp, org, constant);
-  EXPECT_EQ(error({a, other}, {"one.nrrd", "two.nrrd"}),
-            "indicator volumes 'one.nrrd' (4x3x2 voxels) and 'two.nrrd' (4x3x3 voxels) differ in size: all volumes "
-            "must have the same dims");
+  EXPECT_EQ(
+      error({a, other}, {"one.nrrd", "two.nrrd"}),
+      "indicator volumes 'one.nrrd' (4x3x2 voxels) and 'two.nrrd' (4x3x3 voxels) differ in size: all volumes "
+      "must have the same dims");
   LC::Scalar_image shifted = field(d, sp, {{0.5, 0, 0}}, constant);
   EXPECT_NE(error({a, shifted}, {"one.nrrd", "two.nrrd"}).find("different voxel grids"), std::string::npos);
   EXPECT_NE(error({}, {}).find("no indicator volume"), std::string::npos);
@@ -652,9 +689,11 @@ TEST(Writers, VtuGmshTetgenContent) {
   ASSERT_TRUE(CGAL::IO::write_GMSH(msh, mesh));
   ASSERT_TRUE(CGAL::IO::write_TETGEN(node, ele, mesh));
   const std::size_t nv = mesh.points.size(), nt = mesh.tetrahedra.size(), ntri = mesh.triangles.size();
-  EXPECT_NE(vtu.str().find("NumberOfPoints=\"" + std::to_string(nv) + "\" NumberOfCells=\"" + std::to_string(nt)),
+  EXPECT_NE(
+      vtu.str().find("NumberOfPoints=\"" + std::to_string(nv) + "\" NumberOfCells=\"" + std::to_string(nt)),
+      std::string::npos);
+  EXPECT_NE(vtu.str().find("<DataArray type=\"Int32\" Name=\"material\" format=\"ascii\">"),
             std::string::npos);
-  EXPECT_NE(vtu.str().find("<DataArray type=\"Int32\" Name=\"material\" format=\"ascii\">"), std::string::npos);
 
   // Gmsh: sections, physical names, entity and element counts.
   std::istringstream in(msh.str());
@@ -668,8 +707,10 @@ TEST(Writers, VtuGmshTetgenContent) {
       after[section] = "";
       continue;
     }
-    if (after[section].empty()) after[section] = line;
-    else if (section == "$PhysicalNames") names.push_back(line);
+    if (after[section].empty())
+      after[section] = line;
+    else if (section == "$PhysicalNames")
+      names.push_back(line);
   }
   EXPECT_EQ(after["$MeshFormat"], "4.1 0 8");
   EXPECT_EQ(after["$PhysicalNames"], "5");  // 2 materials + {-1,4} {-1,9} {4,9}
@@ -702,6 +743,406 @@ TEST(Writers, VtuGmshTetgenContent) {
   EXPECT_FALSE(CGAL::IO::write_GMSH(none, bad));
   EXPECT_FALSE(CGAL::IO::write_TETGEN_ele(none, bad));
   EXPECT_TRUE(none.str().empty());
+}
+
+// ---------------------------------------------------------------- binary writers
+
+namespace {
+
+/// Reads native-endian numbers (the writers write the host's byte order)
+/// and text lines from a byte string.
+struct Byte_reader {
+  const std::string& s;
+  std::size_t at = 0;
+  template <class T>
+  T get() {
+    T v{};
+    if (at + sizeof(T) > s.size()) {
+      ADD_FAILURE() << "read past the end at " << at;
+      at = s.size();
+      return v;
+    }
+    std::memcpy(&v, s.data() + at, sizeof(T));
+    at += sizeof(T);
+    return v;
+  }
+  std::string line() {
+    const std::size_t end = std::min(s.find('\n', at), s.size());
+    std::string l = s.substr(at, end - at);
+    at = std::min(end + 1, s.size());
+    return l;
+  }
+  bool starts(const std::string& text) const { return s.compare(at, text.size(), text) == 0; }
+};
+
+template <class T>
+std::string bytes_of(const std::vector<T>& v) {
+  return std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+
+/// The bytes of the appended DataArray `name` of a binary VTU file,
+/// decompressed if the file says vtkZLibDataCompressor; also its type.
+std::string vtu_appended_array(const std::string& file, const std::string& name, std::string* type) {
+  const std::size_t tag = file.find("Name=\"" + name + "\"");
+  if (tag == std::string::npos) {
+    ADD_FAILURE() << "no DataArray " << name;
+    return {};
+  }
+  const std::size_t element = file.rfind("<DataArray", tag);
+  const std::size_t t = file.find("type=\"", element) + 6;
+  *type = file.substr(t, file.find('"', t) - t);
+  const std::size_t o = file.find("offset=\"", tag) + 8;
+  const std::uint64_t offset = std::stoull(file.substr(o, file.find('"', o) - o));
+  const std::size_t data = file.find('_', file.find("<AppendedData encoding=\"raw\">")) + 1;
+  const bool zlib = file.find("compressor=\"vtkZLibDataCompressor\"") < data;
+  Byte_reader r{file, std::size_t(data + offset)};
+  if (!zlib) {
+    const std::uint64_t n = r.get<std::uint64_t>();
+    return file.substr(r.at, n);
+  }
+  const std::uint64_t blocks = r.get<std::uint64_t>(), block_size = r.get<std::uint64_t>();
+  const std::uint64_t last = r.get<std::uint64_t>();
+  std::vector<std::uint64_t> sizes;
+  for (std::uint64_t b = 0; b < blocks; ++b) sizes.push_back(r.get<std::uint64_t>());
+  std::string out;
+  for (std::uint64_t b = 0; b < blocks; ++b) {
+    std::string block(b + 1 == blocks && last != 0 ? last : block_size, '\0');
+    uLongf n = uLongf(block.size());
+    EXPECT_EQ(uncompress(reinterpret_cast<Bytef*>(&block[0]), &n,
+                         reinterpret_cast<const Bytef*>(file.data() + r.at), uLong(sizes[b])),
+              Z_OK);
+    EXPECT_EQ(n, block.size());
+    out += block;
+    r.at += sizes[b];
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(BinaryWriters, MeshbFollowsTheGmfLayoutInVersions2And3) {
+  const Mesh mesh = nested_mesh();
+  const auto patches = LC::internal::medit_patches(mesh.triangle_materials);
+  for (int version : {2, 3}) {
+    SCOPED_TRACE("version " + std::to_string(version));
+    std::ostringstream os;
+    ASSERT_TRUE(CGAL::IO::write_MESHB(os, mesh, version));
+    const std::string s = os.str();
+    Byte_reader r{s};
+    EXPECT_EQ(r.get<std::int32_t>(), 1);
+    EXPECT_EQ(r.get<std::int32_t>(), version);
+    // Each keyword: code, then the offset of the next keyword.
+    auto keyword = [&](std::int32_t code) {
+      EXPECT_EQ(r.get<std::int32_t>(), code);
+      return version >= 3 ? r.get<std::int64_t>() : std::int64_t(r.get<std::int32_t>());
+    };
+    std::int64_t next = keyword(3);
+    EXPECT_EQ(r.get<std::int32_t>(), 3);
+    EXPECT_EQ(std::size_t(next), r.at);
+    next = keyword(4);
+    ASSERT_EQ(r.get<std::int32_t>(), std::int32_t(mesh.points.size()));
+    for (const auto& p : mesh.points) {
+      EXPECT_EQ(r.get<double>(), p.x());
+      EXPECT_EQ(r.get<double>(), p.y());
+      EXPECT_EQ(r.get<double>(), p.z());
+      EXPECT_EQ(r.get<std::int32_t>(), 0);
+    }
+    EXPECT_EQ(std::size_t(next), r.at);
+    next = keyword(8);
+    ASSERT_EQ(r.get<std::int32_t>(), std::int32_t(mesh.tetrahedra.size()));
+    for (std::size_t t = 0; t < mesh.tetrahedra.size(); ++t) {
+      for (auto v : mesh.tetrahedra[t]) EXPECT_EQ(r.get<std::int32_t>(), std::int32_t(v + 1));
+      EXPECT_EQ(r.get<std::int32_t>(), mesh.materials[t]);
+    }
+    EXPECT_EQ(std::size_t(next), r.at);
+    next = keyword(6);
+    ASSERT_EQ(r.get<std::int32_t>(), std::int32_t(mesh.triangles.size()));
+    std::set<std::int32_t> refs;
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+      for (auto v : mesh.triangles[i]) EXPECT_EQ(r.get<std::int32_t>(), std::int32_t(v + 1));
+      const std::int32_t ref = r.get<std::int32_t>();
+      ASSERT_GE(ref, 1);
+      ASSERT_LE(std::size_t(ref), patches.size());
+      const auto& ab = mesh.triangle_materials[i];
+      EXPECT_EQ(patches[std::size_t(ref - 1)],
+                (std::array<std::int32_t, 2>{std::min(ab[0], ab[1]), std::max(ab[0], ab[1])}));
+      refs.insert(ref);
+    }
+    EXPECT_EQ(refs.size(), patches.size());
+    EXPECT_EQ(std::size_t(next), r.at);
+    EXPECT_EQ(keyword(54), 0);
+    EXPECT_EQ(r.at, s.size());
+  }
+  // The triangle refs are the ASCII file's.
+  std::ostringstream ascii;
+  ASSERT_TRUE(CGAL::IO::write_MEDIT(ascii, mesh));
+  EXPECT_NE(ascii.str().find("# patch " + std::to_string(patches.size()) + " = materials"),
+            std::string::npos);
+
+  std::ostringstream none;
+  EXPECT_FALSE(CGAL::IO::write_MESHB(none, mesh, 1));  // float32 coordinates: refused
+  EXPECT_FALSE(CGAL::IO::write_MESHB(none, mesh, 4));
+  Mesh bad = mesh;
+  bad.triangle_materials.pop_back();
+  EXPECT_FALSE(CGAL::IO::write_MESHB(none, bad));
+  EXPECT_TRUE(none.str().empty());
+}
+
+TEST(BinaryWriters, VtuAppendedRawAndZlibHoldTheMeshArrays) {
+  const Mesh mesh = nested_mesh();
+  std::vector<double> points;
+  for (const auto& p : mesh.points) points.insert(points.end(), {p.x(), p.y(), p.z()});
+  std::vector<std::int32_t> connectivity, offsets;
+  for (std::size_t t = 0; t < mesh.tetrahedra.size(); ++t) {
+    for (auto v : mesh.tetrahedra[t]) connectivity.push_back(std::int32_t(v));
+    offsets.push_back(std::int32_t(4 * (t + 1)));
+  }
+  const std::vector<std::uint8_t> types(mesh.tetrahedra.size(), 10);
+  std::string ascii_header;
+  for (auto encoding : {CGAL::IO::VTU_encoding::raw, CGAL::IO::VTU_encoding::zlib}) {
+    const bool zlib = encoding == CGAL::IO::VTU_encoding::zlib;
+    SCOPED_TRACE(zlib ? "zlib" : "raw");
+    std::ostringstream os;
+    // Level 9 and a block size below the array sizes are exercised through
+    // the compressor test below; here the default (level 1, 1 MiB blocks).
+    ASSERT_TRUE(CGAL::IO::write_VTU(os, mesh, encoding));
+    const std::string f = os.str();
+    EXPECT_NE(f.find(LC::IO::internal::host_is_little_endian() ? "byte_order=\"LittleEndian\""
+                                                               : "byte_order=\"BigEndian\""),
+              std::string::npos);
+    EXPECT_EQ(f.find("compressor=\"vtkZLibDataCompressor\"") != std::string::npos, zlib);
+    EXPECT_NE(f.find("NumberOfPoints=\"" + std::to_string(mesh.points.size()) + "\" NumberOfCells=\"" +
+                     std::to_string(mesh.tetrahedra.size()) + "\""),
+              std::string::npos);
+    const std::string tail = "\n  </AppendedData>\n</VTKFile>\n";
+    EXPECT_EQ(f.substr(f.size() - tail.size()), tail);
+    std::string type;
+    EXPECT_EQ(vtu_appended_array(f, "Points", &type), bytes_of(points));
+    EXPECT_EQ(type, "Float64");
+    EXPECT_EQ(vtu_appended_array(f, "connectivity", &type), bytes_of(connectivity));
+    EXPECT_EQ(type, "Int32");
+    EXPECT_EQ(vtu_appended_array(f, "offsets", &type), bytes_of(offsets));
+    EXPECT_EQ(vtu_appended_array(f, "types", &type), bytes_of(types));
+    EXPECT_EQ(type, "UInt8");
+    EXPECT_EQ(vtu_appended_array(f, "material", &type), bytes_of(mesh.materials));
+    EXPECT_EQ(type, "Int32");
+  }
+  // Interface triangles: compact vertices, the pairs, the patch ids.
+  const auto patches = LC::internal::medit_patches(mesh.triangle_materials);
+  std::ostringstream os;
+  ASSERT_TRUE(CGAL::IO::write_VTU_interfaces(os, mesh, CGAL::IO::VTU_encoding::zlib));
+  const std::string f = os.str();
+  std::string type;
+  const std::string vertex = vtu_appended_array(f, "vertex", &type);
+  const std::string conn = vtu_appended_array(f, "connectivity", &type);
+  const std::string pairs = vtu_appended_array(f, "materials", &type);
+  const std::string ids = vtu_appended_array(f, "interface", &type);
+  ASSERT_EQ(conn.size(), 12 * mesh.triangles.size());
+  ASSERT_EQ(pairs.size(), 8 * mesh.triangles.size());
+  ASSERT_EQ(ids.size(), 4 * mesh.triangles.size());
+  std::vector<std::int32_t> V(vertex.size() / 4), C(mesh.triangles.size() * 3), P(2 * mesh.triangles.size()),
+      I(mesh.triangles.size());
+  std::memcpy(V.data(), vertex.data(), vertex.size());
+  std::memcpy(C.data(), conn.data(), conn.size());
+  std::memcpy(P.data(), pairs.data(), pairs.size());
+  std::memcpy(I.data(), ids.data(), ids.size());
+  EXPECT_TRUE(std::is_sorted(V.begin(), V.end()));
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(std::uint32_t(V[std::size_t(C[3 * i + std::size_t(k)])]), mesh.triangles[i][std::size_t(k)]);
+    EXPECT_EQ(P[2 * i], mesh.triangle_materials[i][0]);
+    EXPECT_EQ(P[2 * i + 1], mesh.triangle_materials[i][1]);
+    const auto& ab = mesh.triangle_materials[i];
+    EXPECT_EQ(patches[std::size_t(I[i] - 1)],
+              (std::array<std::int32_t, 2>{std::min(ab[0], ab[1]), std::max(ab[0], ab[1])}));
+  }
+  EXPECT_NE(f.find("<CellData Scalars=\"interface\">"), std::string::npos);
+  EXPECT_NE(f.find("<PointData>"), std::string::npos);
+  // ASCII interfaces: the same counts, inline.
+  std::ostringstream text;
+  ASSERT_TRUE(CGAL::IO::write_VTU_interfaces(text, mesh));
+  EXPECT_NE(text.str().find("NumberOfPoints=\"" + std::to_string(V.size()) + "\" NumberOfCells=\"" +
+                            std::to_string(mesh.triangles.size()) + "\""),
+            std::string::npos);
+  EXPECT_EQ(text.str().find("AppendedData"), std::string::npos);
+}
+
+TEST(BinaryWriters, ZlibBlocksFollowVtkZLibDataCompressor) {
+  // 2.5 blocks of 1000 bytes: three blocks, the last one of 500 bytes; a
+  // value straddling a block boundary (8-byte doubles, 1000 = 125 * 8, so
+  // a 4-byte int first shifts them).
+  LC::IO::internal::Zlib_block_compressor z(9, 1000);
+  std::string expected;
+  const std::int32_t first = 7;
+  z.put(first);
+  expected.append(reinterpret_cast<const char*>(&first), 4);
+  for (int i = 0; i < 312; ++i) {
+    const double d = i * 0.5;
+    z.put(d);
+    expected.append(reinterpret_cast<const char*>(&d), 8);
+  }
+  ASSERT_EQ(expected.size(), 2500u);
+  const auto out = z.finish();
+  const std::string s(out.begin(), out.end());
+  Byte_reader r{s};
+  EXPECT_EQ(r.get<std::uint64_t>(), 3u);
+  EXPECT_EQ(r.get<std::uint64_t>(), 1000u);
+  EXPECT_EQ(r.get<std::uint64_t>(), 500u);
+  std::uint64_t sizes[3] = {r.get<std::uint64_t>(), r.get<std::uint64_t>(), r.get<std::uint64_t>()};
+  std::string back;
+  for (int b = 0; b < 3; ++b) {
+    std::string block(b == 2 ? 500 : 1000, '\0');
+    uLongf n = uLongf(block.size());
+    ASSERT_EQ(uncompress(reinterpret_cast<Bytef*>(&block[0]), &n,
+                         reinterpret_cast<const Bytef*>(s.data() + r.at), uLong(sizes[b])),
+              Z_OK);
+    back += block;
+    r.at += sizes[b];
+  }
+  EXPECT_EQ(r.at, s.size());
+  EXPECT_EQ(back, expected);
+  // Threads compress batches of blocks in parallel: the same bytes.
+  for (unsigned threads : {2u, 3u, 8u}) {
+    LC::IO::internal::Zlib_block_compressor zt(9, 1000, threads);
+    zt.bytes(expected.data(), expected.size());
+    EXPECT_EQ(zt.finish(), out) << threads << " threads";
+  }
+  // Empty array: no block.
+  LC::IO::internal::Zlib_block_compressor e;
+  EXPECT_EQ(e.finish().size(), 24u);
+}
+
+TEST(BinaryWriters, GmshBinaryHasTheAsciiFilesContent) {
+  const Mesh mesh = nested_mesh();
+  std::ostringstream text_os, bin_os;
+  ASSERT_TRUE(CGAL::IO::write_GMSH(text_os, mesh));
+  ASSERT_TRUE(CGAL::IO::write_GMSH_binary(bin_os, mesh));
+  const std::string text = text_os.str(), bin = bin_os.str();
+  Byte_reader r{bin};
+  EXPECT_EQ(r.line(), "$MeshFormat");
+  EXPECT_EQ(r.line(), "4.1 1 8");
+  EXPECT_EQ(r.get<std::int32_t>(), 1);
+  EXPECT_EQ(r.line(), "");
+  EXPECT_EQ(r.line(), "$EndMeshFormat");
+  // $Comments and $PhysicalNames: the ASCII file's text.
+  const std::size_t names_begin = text.find("$Comments"), names_end = text.find("$Entities");
+  EXPECT_EQ(bin.substr(r.at, names_end - names_begin), text.substr(names_begin, names_end - names_begin));
+  r.at += names_end - names_begin;
+  EXPECT_EQ(r.line(), "$Entities");
+  // The ASCII file, token by token, drives the binary reading.
+  std::istringstream t(text.substr(text.find("$Entities")));
+  std::string word;
+  t >> word;
+  auto text_size = [&] {
+    std::uint64_t v;
+    t >> v;
+    return v;
+  };
+  auto text_int = [&] {
+    std::int64_t v;
+    t >> v;
+    return v;
+  };
+  auto text_real = [&] {
+    double v;
+    t >> v;
+    return v;
+  };
+  std::uint64_t counts[4];
+  for (auto& c : counts) {
+    c = text_size();
+    EXPECT_EQ(r.get<std::uint64_t>(), c);
+  }
+  for (std::uint64_t e = 0; e < counts[2] + counts[3]; ++e) {
+    EXPECT_EQ(r.get<std::int32_t>(), text_int());  // tag
+    for (int c = 0; c < 6; ++c) EXPECT_DOUBLE_EQ(r.get<double>(), text_real());
+    const std::uint64_t nphys = text_size();
+    EXPECT_EQ(r.get<std::uint64_t>(), nphys);
+    for (std::uint64_t k = 0; k < nphys; ++k) EXPECT_EQ(r.get<std::int32_t>(), text_int());
+    EXPECT_EQ(r.get<std::uint64_t>(), text_size());  // no bounding entities
+  }
+  EXPECT_EQ(r.line(), "");
+  EXPECT_EQ(r.line(), "$EndEntities");
+  t >> word;
+  EXPECT_EQ(word, "$EndEntities");
+  t >> word;
+  EXPECT_EQ(r.line(), "$Nodes");
+  std::uint64_t header[4];
+  for (auto& h : header) {
+    h = text_size();
+    EXPECT_EQ(r.get<std::uint64_t>(), h);
+  }
+  EXPECT_EQ(header[1], mesh.points.size());
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(r.get<std::int32_t>(), text_int());
+  const std::uint64_t nv = text_size();
+  EXPECT_EQ(r.get<std::uint64_t>(), nv);
+  for (std::uint64_t i = 0; i < nv; ++i) EXPECT_EQ(r.get<std::uint64_t>(), text_size());
+  for (std::uint64_t i = 0; i < nv; ++i) {
+    const auto& p = mesh.points[i];
+    for (double c : {p.x(), p.y(), p.z()}) {
+      EXPECT_EQ(r.get<double>(), c);  // bit-exact
+      EXPECT_EQ(text_real(), c);      // 17 digits
+    }
+  }
+  EXPECT_EQ(r.line(), "");
+  EXPECT_EQ(r.line(), "$EndNodes");
+  t >> word >> word;
+  EXPECT_EQ(r.line(), "$Elements");
+  for (auto& h : header) {
+    h = text_size();
+    EXPECT_EQ(r.get<std::uint64_t>(), h);
+  }
+  EXPECT_EQ(header[1], mesh.tetrahedra.size() + mesh.triangles.size());
+  for (std::uint64_t b = 0; b < header[0]; ++b) {
+    for (int k = 0; k < 2; ++k) EXPECT_EQ(r.get<std::int32_t>(), text_int());
+    const std::int64_t type = text_int();
+    EXPECT_EQ(r.get<std::int32_t>(), type);
+    const std::uint64_t n = text_size();
+    EXPECT_EQ(r.get<std::uint64_t>(), n);
+    for (std::uint64_t e = 0; e < n * (type == 4 ? 5 : 4); ++e)
+      EXPECT_EQ(r.get<std::uint64_t>(), text_size());
+  }
+  EXPECT_EQ(r.line(), "");
+  EXPECT_EQ(r.line(), "$EndElements");
+  EXPECT_EQ(r.at, bin.size());
+  t >> word;
+  EXPECT_EQ(word, "$EndElements");
+}
+
+TEST(BinaryWriters, OutputFilesByExtension) {
+  using LC::IO::Mesh_file_format;
+  EXPECT_EQ(LC::IO::mesh_file_format("a/b.MESHB"), Mesh_file_format::medit_binary);
+  EXPECT_EQ(LC::IO::mesh_file_format("b.mesh"), Mesh_file_format::medit);
+  EXPECT_EQ(LC::IO::mesh_file_format("b.Vtm"), Mesh_file_format::vtm);
+  EXPECT_EQ(LC::IO::mesh_file_format("b.vtk"), Mesh_file_format::unknown);
+  EXPECT_EQ(LC::IO::mesh_output_files("d/head.vtm"),
+            (std::vector<std::string>{"d/head_tetrahedra.vtu", "d/head_interfaces.vtu", "d/head.vtm"}));
+  EXPECT_EQ(LC::IO::mesh_output_files("d.x/head.ele"),
+            (std::vector<std::string>{"d.x/head.node", "d.x/head.ele"}));
+  // Written through the caller's function, in that order; the .vtm names
+  // its blocks relative to itself.
+  const Mesh mesh = nested_mesh();
+  std::vector<std::string> order;
+  std::string vtm;
+  LC::IO::Mesh_output_options ascii;
+  ascii.ascii = true;
+  const auto files =
+      LC::IO::write_mesh_files("some/dir/head.vtm", mesh, ascii,
+                               [&](const std::string& file, const std::function<bool(std::ostream&)>& w) {
+                                 std::ostringstream os;
+                                 EXPECT_TRUE(w(os));
+                                 order.push_back(file);
+                                 if (file == "some/dir/head.vtm")
+                                   vtm = os.str();
+                                 else
+                                   EXPECT_NE(os.str().find("format=\"ascii\""), std::string::npos);
+                               });
+  EXPECT_EQ(order, files);
+  EXPECT_NE(vtm.find("<DataSet index=\"0\" name=\"tetrahedra\" file=\"head_tetrahedra.vtu\"/>"),
+            std::string::npos);
+  EXPECT_NE(vtm.find("<DataSet index=\"1\" name=\"interfaces\" file=\"head_interfaces.vtu\"/>"),
+            std::string::npos);
+  EXPECT_THROW(LC::IO::write_mesh_files("x.stl", mesh), std::invalid_argument);
 }
 
 TEST(Writers, InterfaceSurfacesAreOrientedAndEncloseTheMaterialVolumes) {

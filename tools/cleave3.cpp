@@ -53,10 +53,17 @@ const char* const usage_text =
     "of one material (same voxel grid; any voxel type); material i (1..n, in the order given)\n"
     "is where volume i is largest (trilinear interpolation between voxel centres).\n"
     "  -o, --output FILE   mesh file to write, format by extension (can be repeated):\n"
-    "                        .mesh medit (tetrahedron ref = material label)\n"
-    "                        .vtu  VTK XML, cell data \"material\"\n"
-    "                        .msh  Gmsh 4.1, a physical group per material and per interface\n"
+    "                        .mesh  medit ASCII (tetrahedron ref = material label)\n"
+    "                        .meshb medit binary (libMeshb version 3), same content\n"
+    "                        .vtu   VTK XML, cell data \"material\" (binary, zlib-compressed)\n"
+    "                        .vtm   VTK multiblock: STEM_tetrahedra.vtu and STEM_interfaces.vtu\n"
+    "                               (interface triangles, cell data \"materials\" a b)\n"
+    "                        .msh   Gmsh 4.1 (binary), a physical group per material and per\n"
+    "                               interface\n"
     "                        .node/.ele  TetGen (both files written; region attribute = material)\n"
+    "  --ascii             write .vtu, .vtm and .msh as text (default: binary; .mesh is always\n"
+    "                      text and .meshb always binary)\n"
+    "  --vtu-compression C binary VTU data: zlib (default) or none (raw, larger, faster)\n"
     "  -I F1 F2 ...        indicator volumes (instead of INPUT), at least two\n"
     "  --surfaces DIR      write the interface surfaces into DIR, one OFF file per material pair:\n"
     "                      surface_A_B.off (A < B), surface_A_outside.off on the domain boundary\n"
@@ -103,6 +110,7 @@ const char* const usage_text =
     "Examples:\n"
     "  cleave3 labels.nii.gz -o labels.mesh\n"
     "  cleave3 labels.nrrd -o head.vtu -o head.msh --cell-size 2 --report head.json\n"
+    "  cleave3 labels.nrrd -o head.meshb -o head.vtm --ascii\n"
     "  cleave3 labels.nrrd -o organs.mesh --strip 0 --surfaces organs_surfaces/\n"
     "  cleave3 -I c1.nii.gz c2.nii.gz c3.nii.gz -o tissues.node --threads 2 --quiet\n"
     "  cleave3 labels.mha -o labels.mesh --histogram angles.csv --plot angles.png\n"
@@ -230,8 +238,22 @@ int main(int argc, char** argv) {
       if (!value(&o)) return exit_usage;
       if (cleave3::output_format(o) == Cleave3_format::unknown)
         return usage_error("unknown output format '" + o +
-                           "' (use .mesh, .vtu, .msh, .node or .ele; --surfaces DIR for OFF surfaces)");
+                           "' (use .mesh, .meshb, .vtu, .vtm, .msh, .node or .ele; --surfaces DIR for OFF "
+                           "surfaces)");
       options.outputs.push_back(o);
+      meshing_flags = true;
+    } else if (a == "--ascii") {
+      options.output_options.ascii = true;
+      meshing_flags = true;
+    } else if (a == "--vtu-compression") {
+      std::string c;
+      if (!value(&c)) return exit_usage;
+      if (c == "zlib")
+        options.output_options.vtu_binary = CGAL::IO::VTU_encoding::zlib;
+      else if (c == "none")
+        options.output_options.vtu_binary = CGAL::IO::VTU_encoding::raw;
+      else
+        return usage_error("option --vtu-compression: '" + c + "' is not zlib or none");
       meshing_flags = true;
     } else if (a == "--surfaces") {
       if (!path_option(&options.surfaces)) return exit_usage;
@@ -317,7 +339,7 @@ int main(int argc, char** argv) {
   if (!have_indicators && positional.empty()) return usage_error("no input file");
   if (positional.size() > 1) return usage_error("more than one input file ('" + positional[1] + "')");
   if (options.outputs.empty() && options.surfaces.empty())
-    return usage_error("no output file (-o OUTPUT.mesh|.vtu|.msh|.node, or --surfaces DIR)");
+    return usage_error("no output file (-o OUTPUT.mesh|.meshb|.vtu|.vtm|.msh|.node, or --surfaces DIR)");
   std::set<std::string> seen;
   for (const auto& o : options.outputs)
     for (const auto& f : cleave3::output_files(o))

@@ -8,18 +8,22 @@
 #ifndef LC3_TOOLS_CLEAVE3_OPTIONS_H
 #define LC3_TOOLS_CLEAVE3_OPTIONS_H
 
+#include <CGAL/Lattice_cleaving_3/IO/mesh_file_formats.h>
+
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 /// Mesh file formats chosen by the -o extension.
-enum class Cleave3_format { medit, vtu, gmsh, tetgen, unknown };
+using Cleave3_format = CGAL::Lattice_cleaving_3::IO::Mesh_file_format;
 
 struct Cleave3_options {
   std::string input;                    ///< label volume; empty when indicator volumes are given
   std::vector<std::string> indicators;  ///< -I: one scalar volume per material (materials 1..n)
-  std::vector<std::string> outputs;     ///< -o files (.mesh, .vtu, .msh, .node/.ele)
+  std::vector<std::string> outputs;     ///< -o files (.mesh, .meshb, .vtu, .vtm, .msh, .node/.ele)
+  /// --ascii (text .vtu/.vtm/.msh), --vtu-compression none|zlib (binary VTU data)
+  CGAL::Lattice_cleaving_3::IO::Mesh_output_options output_options;
   std::string surfaces;                 ///< --surfaces directory, empty if not asked
   std::optional<double> cell_size;      ///< --cell-size, > 0; unset: smallest voxel spacing
   std::optional<double> alpha_short;    ///< --alpha-short, in (0, 0.5); unset: library default

@@ -5,13 +5,9 @@
 
 #include "cleave3_plot.h"
 
-#include <CGAL/IO/write_VTU.h>
-#include <CGAL/IO/write_cleaved_mesh_3.h>
-#include <CGAL/IO/write_gmsh.h>
 #include <CGAL/IO/write_surfaces.h>
-#include <CGAL/IO/write_tetgen.h>
 #include <CGAL/Lattice_cleaving_3/IO/atomic_file.h>
-#include <CGAL/Lattice_cleaving_3/IO/text_utilities.h>
+#include <CGAL/Lattice_cleaving_3/IO/write_mesh_files.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -29,9 +25,6 @@
 namespace cleave3 {
 
 namespace {
-
-using CGAL::Lattice_cleaving_3::IO::internal::ends_with;
-using CGAL::Lattice_cleaving_3::IO::internal::lower;
 
 /// Throws unless `path` can be created: its directory exists and it is not
 /// itself a directory.
@@ -109,7 +102,8 @@ void write_meshing_report(std::ostream& os, const Cleave3_options& o, const Run_
        {std::make_pair("background_tetrahedra_per_level", &s.background_tetrahedra_per_level),
         std::make_pair("background_leaves_per_level", &s.background_leaves_per_level)}) {
     os << "  \"" << key << "\": [";
-    for (unsigned l = 0; l <= s.octree_levels && l < counts->size(); ++l) os << (l ? ", " : "") << (*counts)[l];
+    for (unsigned l = 0; l <= s.octree_levels && l < counts->size(); ++l)
+      os << (l ? ", " : "") << (*counts)[l];
     os << "],\n";
   }
   CGAL::Lattice_cleaving_3::internal::write_materials_json(os, r.materials);
@@ -122,18 +116,11 @@ void write_meshing_report(std::ostream& os, const Cleave3_options& o, const Run_
 }  // namespace
 
 Cleave3_format output_format(const std::string& path) {
-  const std::string l = lower(path);
-  if (ends_with(l, ".mesh")) return Cleave3_format::medit;
-  if (ends_with(l, ".vtu")) return Cleave3_format::vtu;
-  if (ends_with(l, ".msh")) return Cleave3_format::gmsh;
-  if (ends_with(l, ".node") || ends_with(l, ".ele")) return Cleave3_format::tetgen;
-  return Cleave3_format::unknown;
+  return CGAL::Lattice_cleaving_3::IO::mesh_file_format(path);
 }
 
 std::vector<std::string> output_files(const std::string& path) {
-  if (output_format(path) != Cleave3_format::tetgen) return {path};
-  const std::string stem = path.substr(0, path.find_last_of('.'));
-  return {stem + ".node", stem + ".ele"};
+  return CGAL::Lattice_cleaving_3::IO::mesh_output_files(path);
 }
 
 void check_outputs_writable(const Cleave3_options& o) {
@@ -153,30 +140,10 @@ void check_outputs_writable(const Cleave3_options& o) {
 std::vector<std::string> write_mesh_outputs(const Cleave3_options& o, const Mesh& mesh) {
   namespace LC = CGAL::Lattice_cleaving_3;
   for (const auto& out : o.outputs) {
-    auto write = [&](const std::string& path, auto&& writer) {
-      LC::IO::write_file_atomically(path, [&](std::ostream& os) {
-        if (!writer(os)) throw std::runtime_error("cannot write '" + path + "' (writer failed)");
-      });
-    };
-    switch (output_format(out)) {
-      case Cleave3_format::medit:
-        write(out, [&](std::ostream& os) { return CGAL::IO::write_MEDIT(os, mesh); });
-        break;
-      case Cleave3_format::vtu:
-        write(out, [&](std::ostream& os) { return CGAL::IO::write_VTU(os, mesh); });
-        break;
-      case Cleave3_format::gmsh:
-        write(out, [&](std::ostream& os) { return CGAL::IO::write_GMSH(os, mesh); });
-        break;
-      case Cleave3_format::tetgen: {
-        const auto files = output_files(out);
-        write(files[0], [&](std::ostream& os) { return CGAL::IO::write_TETGEN_node(os, mesh); });
-        write(files[1], [&](std::ostream& os) { return CGAL::IO::write_TETGEN_ele(os, mesh); });
-        break;
-      }
-      default:
-        throw Error("unknown output format '" + out + "'");
-    }
+    if (output_format(out) == Cleave3_format::unknown) throw Error("unknown output format '" + out + "'");
+    auto options = o.output_options;
+    options.threads = o.threads;  // 0: the library default, as for meshing
+    LC::IO::write_mesh_files(out, mesh, options);
   }
   if (o.surfaces.empty()) return {};
   return CGAL::IO::write_interface_surfaces(o.surfaces, mesh);

@@ -151,21 +151,40 @@ def test_non_numeric_labels_are_rejected():
 # ---------------------------------------------------- the same files as cleave3
 
 
-@pytest.mark.parametrize("extension", [".mesh", ".vtu", ".msh", ".node"])
-def test_same_bytes_as_cleave3(tmp_path, cleave3, extension):
+@pytest.mark.parametrize("extension,flags", [
+    (".mesh", []), (".meshb", []), (".vtu", []), (".vtu", ["--ascii"]), (".vtu", ["--vtu-compression", "none"]),
+    (".vtm", []), (".vtm", ["--ascii"]), (".msh", []), (".msh", ["--ascii"]), (".node", [])])
+def test_same_bytes_as_cleave3(tmp_path, cleave3, extension, flags):
     out_c = tmp_path / ("c3" + extension)
     out_p = tmp_path / ("py" + extension)
-    subprocess.run([cleave3, str(MICKEY), "-o", str(out_c), "--cell-size", "2", "--quiet"], check=True)
+    subprocess.run([cleave3, str(MICKEY), "-o", str(out_c), "--cell-size", "2", "--quiet", *flags], check=True)
     m = lc.mesh_file(MICKEY, cell_size=2.0)
-    written = m.write(out_p)
+    kwargs = {}
+    if "--ascii" in flags:
+        kwargs["ascii"] = True
+    if "none" in flags:
+        kwargs["vtu_compression"] = "none"
+    written = m.write(out_p, **kwargs)
     if extension == ".node":
         assert written == [str(tmp_path / "py.node"), str(tmp_path / "py.ele")]
         pairs = [("c3.node", "py.node"), ("c3.ele", "py.ele")]
+    elif extension == ".vtm":
+        assert written == [str(tmp_path / "py_tetrahedra.vtu"), str(tmp_path / "py_interfaces.vtu"), str(out_p)]
+        pairs = [("c3_tetrahedra.vtu", "py_tetrahedra.vtu"), ("c3_interfaces.vtu", "py_interfaces.vtu")]
+        # The .vtm names its blocks after its own stem.
+        assert out_c.read_bytes().replace(b'"c3_', b'"py_') == out_p.read_bytes()
     else:
         assert written == [str(out_p)]
         pairs = [(out_c.name, out_p.name)]
     for c, p in pairs:
         assert (tmp_path / c).read_bytes() == (tmp_path / p).read_bytes(), c
+
+
+def test_write_vtu_compression_is_checked(tmp_path):
+    m = lc.mesh_file(MICKEY, cell_size=4.0)
+    with pytest.raises(ValueError, match="vtu_compression"):
+        m.write(tmp_path / "x.vtu", vtu_compression="lz4")
+    assert not (tmp_path / "x.vtu").exists()
 
 
 def test_same_bytes_as_cleave3_from_numpy_and_with_criteria(tmp_path, cleave3):

@@ -1,20 +1,203 @@
 // Copyright (c) 2026 Lattice Cleaving 3 contributors.
 // SPDX-License-Identifier: MIT
 //
-// VTK XML unstructured grid (.vtu, ASCII) output of CGAL::Cleaved_mesh_3,
-// readable by ParaView, VTK and meshio. See doc/io_formats.md.
+// VTK XML unstructured grid (.vtu) output of CGAL::Cleaved_mesh_3: ASCII,
+// or appended binary data (raw or zlib-compressed); the tetrahedra, and the
+// interface triangles in a second grid, tied together by a multiblock .vtm.
+// Readable by ParaView, VTK and meshio. See doc/io_formats.md.
 
 #ifndef CGAL_IO_WRITE_VTU_H
 #define CGAL_IO_WRITE_VTU_H
 
 #include <CGAL/Cleaved_mesh_3.h>
 #include <CGAL/IO/write_cleaved_mesh_3.h>
+#include <CGAL/Lattice_cleaving_3/IO/binary_output.h>
+#include <CGAL/Lattice_cleaving_3/IO/mesh_file_formats.h>
 #include <CGAL/number_utils.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
+#include <limits>
 #include <ostream>
+#include <string>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 namespace CGAL {
+namespace Lattice_cleaving_3 {
+namespace internal {
+
+/// One DataArray of a VTU piece: its section (`Points`, `Cells`,
+/// `PointData`, `CellData`), VTK type, name, components, number of values,
+/// and `emit(sink)`, which gives the values one by one to `sink.put()`.
+template <class Emit>
+struct Vtu_array {
+  const char* section;
+  const char* type;
+  std::string name;
+  int components;
+  std::uint64_t values;
+  Emit emit;
+};
+
+template <class T>
+constexpr const char* vtk_type_name() {
+  if (std::is_same<T, double>::value) return "Float64";
+  if (std::is_same<T, std::int64_t>::value) return "Int64";
+  if (std::is_same<T, std::int32_t>::value) return "Int32";
+  if (std::is_same<T, std::uint8_t>::value) return "UInt8";
+  return "unknown";
+}
+
+template <class T, class Emit>
+Vtu_array<Emit> vtu_array(const char* section, std::string name, int components, std::uint64_t values,
+                          Emit emit) {
+  return {section, vtk_type_name<T>(), std::move(name), components, values, std::move(emit)};
+}
+
+inline std::size_t vtk_type_size(const char* type) {
+  const std::string t = type;
+  return t == "Float64" || t == "Int64" ? 8 : t == "Int32" ? 4 : 1;
+}
+
+/// ASCII sink: numbers separated by spaces, `per_line` per line.
+class Vtu_ascii_sink {
+ public:
+  Vtu_ascii_sink(Medit_writer& w, std::uint64_t per_line) : w_(w), per_line_(per_line) {}
+  void put(double v) {
+    w_.real(v);
+    next();
+  }
+  void put(std::uint8_t v) {
+    w_.integer(unsigned(v));
+    next();
+  }
+  template <class Int>
+  void put(Int v) {
+    w_.integer(v);
+    next();
+  }
+  void end() {
+    if (count_ % per_line_ != 0) w_.put('\n');
+  }
+
+ private:
+  void next() {
+    ++count_;
+    w_.put(count_ % per_line_ == 0 ? '\n' : ' ');
+  }
+  Medit_writer& w_;
+  std::uint64_t per_line_;
+  std::uint64_t count_ = 0;
+};
+
+/// Writes one VTK XML UnstructuredGrid piece made of `arrays` (grouped by
+/// section in the order given): inline ASCII, or appended raw or
+/// zlib-compressed binary data (`header_type="UInt64"`, host byte order).
+template <class... Emit>
+bool write_vtu_piece(std::ostream& os, const std::string& comment, std::uint64_t points, std::uint64_t cells,
+                     const std::string& cell_scalars, int format /* 0 ascii, 1 raw, 2 zlib */, int level,
+                     unsigned threads, Vtu_array<Emit>&... arrays) {
+  using Lattice_cleaving_3::IO::internal::Binary_writer;
+  using Lattice_cleaving_3::IO::internal::Zlib_block_compressor;
+  constexpr std::size_t n = sizeof...(Emit);
+  const char* sections[n] = {arrays.section...};
+  // zlib: every array compressed first, since the header gives the offsets.
+  std::vector<std::vector<unsigned char>> blobs;
+  std::uint64_t offsets[n + 1] = {0};
+  if (format == 2) {
+    blobs.reserve(n);
+    auto compress = [&](auto& a) {
+      Zlib_block_compressor z(level, std::size_t(1) << 20, threads);
+      a.emit(z);
+      blobs.push_back(z.finish());
+    };
+    (compress(arrays), ...);
+    for (std::size_t i = 0; i < n; ++i) offsets[i + 1] = offsets[i] + blobs[i].size();
+  } else if (format == 1) {
+    const std::uint64_t bytes[n] = {arrays.values * vtk_type_size(arrays.type)...};
+    for (std::size_t i = 0; i < n; ++i) offsets[i + 1] = offsets[i] + 8 + bytes[i];
+  }
+  const bool little = Lattice_cleaving_3::IO::internal::host_is_little_endian();
+  {
+    Medit_writer w(os);
+    w.text("<?xml version=\"1.0\"?>\n<!-- ");
+    w.text(comment.c_str());
+    w.text(" -->\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"");
+    w.text(format == 0 || little ? "LittleEndian" : "BigEndian");
+    w.text("\" header_type=\"UInt64\"");
+    if (format == 2) w.text(" compressor=\"vtkZLibDataCompressor\"");
+    w.text(">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"");
+    w.integer(points);
+    w.text("\" NumberOfCells=\"");
+    w.integer(cells);
+    w.text("\">\n");
+    std::size_t index = 0;
+    auto element = [&](auto& a) {
+      const std::size_t i = index++;
+      if (i == 0 || std::string(sections[i - 1]) != a.section) {
+        w.text("      <");
+        w.text(a.section);
+        if (std::string(a.section) == "CellData" && !cell_scalars.empty()) {
+          w.text(" Scalars=\"");
+          w.text(cell_scalars.c_str());
+          w.put('"');
+        }
+        w.text(">\n");
+      }
+      w.text("        <DataArray type=\"");
+      w.text(a.type);
+      w.text("\" Name=\"");
+      w.text(a.name.c_str());
+      w.put('"');
+      if (a.components != 1) {
+        w.text(" NumberOfComponents=\"");
+        w.integer(a.components);
+        w.put('"');
+      }
+      if (format == 0) {
+        w.text(" format=\"ascii\">\n");
+        Vtu_ascii_sink sink(w, a.components == 1 ? 16 : std::uint64_t(a.components));
+        a.emit(sink);
+        sink.end();
+        w.text("        </DataArray>\n");
+      } else {
+        w.text(" format=\"appended\" offset=\"");
+        w.integer(offsets[i]);
+        w.text("\"/>\n");
+      }
+      if (i + 1 == n || std::string(sections[i + 1]) != a.section) {
+        w.text("      </");
+        w.text(a.section);
+        w.text(">\n");
+      }
+    };
+    (element(arrays), ...);
+    w.text("    </Piece>\n  </UnstructuredGrid>\n");
+    if (format != 0) w.text("  <AppendedData encoding=\"raw\">\n   _");
+    w.flush();
+  }
+  if (format == 2) {
+    for (const auto& b : blobs) os.write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
+  } else if (format == 1) {
+    Binary_writer b(os);
+    auto raw = [&](auto& a) {
+      b.put(std::uint64_t(a.values * vtk_type_size(a.type)));
+      a.emit(b);
+    };
+    (raw(arrays), ...);
+  }
+  if (format != 0) os << "\n  </AppendedData>\n";
+  os << "</VTKFile>\n";
+  return static_cast<bool>(os);
+}
+
+}  // namespace internal
+}  // namespace Lattice_cleaving_3
+
 namespace IO {
 
 /// Writes `mesh` as a VTK XML UnstructuredGrid with `format="ascii"` data
@@ -78,6 +261,164 @@ bool write_VTU(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
     w.text("        </DataArray>\n      </CellData>\n");
     w.text("    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
   }
+  return static_cast<bool>(os);
+}
+
+// VTU_encoding (ascii, raw, zlib): <CGAL/Lattice_cleaving_3/IO/mesh_file_formats.h>.
+
+/// Writes `mesh` as a VTK XML UnstructuredGrid with the given encoding:
+/// `VTU_encoding::ascii` is write_VTU(os, mesh) above. The binary encodings
+/// hold the same arrays with the narrowest exact types: `Points` Float64,
+/// `connectivity` and `offsets` Int32 (Int64 only when an index or offset
+/// exceeds 2^31 - 1), `types` UInt8 (10), CellData `material` Int32.
+/// `zlib_level` (1 fastest .. 9 smallest) applies to `VTU_encoding::zlib`,
+/// whose 1 MiB blocks are compressed by `threads` threads (the bytes do not
+/// depend on it).
+/// Returns false, writing nothing, if the mesh arrays have inconsistent
+/// sizes, and false if the stream fails.
+template <class K>
+bool write_VTU(std::ostream& os, const Cleaved_mesh_3<K>& mesh, VTU_encoding encoding, int zlib_level = 1,
+               unsigned threads = 1) {
+  if (encoding == VTU_encoding::ascii) return write_VTU(os, mesh);
+  if (mesh.materials.size() != mesh.tetrahedra.size()) return false;
+  namespace LI = Lattice_cleaving_3::internal;
+  const std::uint64_t nv = mesh.points.size(), nt = mesh.tetrahedra.size();
+  const std::uint64_t int32_max = std::uint64_t(std::numeric_limits<std::int32_t>::max());
+  const bool wide = nv > int32_max || 4 * nt > int32_max;
+  auto go = [&](auto index_type) {
+    using I = decltype(index_type);
+    auto points = LI::vtu_array<double>("Points", "Points", 3, 3 * nv, [&](auto& s) {
+      for (const auto& p : mesh.points) {
+        s.put(double(CGAL::to_double(p.x())));
+        s.put(double(CGAL::to_double(p.y())));
+        s.put(double(CGAL::to_double(p.z())));
+      }
+    });
+    auto connectivity = LI::vtu_array<I>("Cells", "connectivity", 1, 4 * nt, [&](auto& s) {
+      for (const auto& t : mesh.tetrahedra)
+        for (auto v : t) s.put(I(v));
+    });
+    auto offsets = LI::vtu_array<I>("Cells", "offsets", 1, nt, [&](auto& s) {
+      for (std::uint64_t t = 0; t < nt; ++t) s.put(I(4 * (t + 1)));
+    });
+    auto types = LI::vtu_array<std::uint8_t>("Cells", "types", 1, nt, [&](auto& s) {
+      for (std::uint64_t t = 0; t < nt; ++t) s.put(std::uint8_t(10));
+    });
+    auto material = LI::vtu_array<std::int32_t>("CellData", "material", 1, nt, [&](auto& s) {
+      for (auto m : mesh.materials) s.put(std::int32_t(m));
+    });
+    return LI::write_vtu_piece(os, "Written by Lattice Cleaving 3. CellData \"material\" = material label.",
+                               nv, nt, "material", encoding == VTU_encoding::raw ? 1 : 2, zlib_level, threads,
+                               points, connectivity, offsets, types, material);
+  };
+  return wide ? go(std::int64_t()) : go(std::int32_t());
+}
+
+/// Writes the interface and boundary triangles of `mesh` as a VTK XML
+/// UnstructuredGrid of triangles (VTK_TRIANGLE = 5), in the given encoding:
+/// `Points` are the mesh vertices the triangles use (increasing mesh index
+/// order), PointData `vertex` their 0-based index in the mesh (and in the
+/// tetrahedra's .vtu); each triangle in the mesh's vertex order, so its
+/// normal points from `a` into `b` of CellData `materials` (Int32, 2
+/// components: the stored pair `a b`, -1 = outside), and CellData
+/// `interface` (Int32), the 1-based patch id of the unordered pair, numbered
+/// as the medit triangle references. Returns false, writing nothing, if the
+/// triangle arrays have inconsistent sizes, and false if the stream fails.
+template <class K>
+bool write_VTU_interfaces(std::ostream& os, const Cleaved_mesh_3<K>& mesh,
+                          VTU_encoding encoding = VTU_encoding::ascii, int zlib_level = 1,
+                          unsigned threads = 1) {
+  if (mesh.triangle_materials.size() != mesh.triangles.size()) return false;
+  namespace LI = Lattice_cleaving_3::internal;
+  const auto patches = LI::medit_patches(mesh.triangle_materials);
+  const std::uint64_t nf = mesh.triangles.size();
+  std::vector<std::uint32_t> used;
+  used.reserve(3 * mesh.triangles.size());
+  for (const auto& f : mesh.triangles) used.insert(used.end(), f.begin(), f.end());
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  for (auto v : used)
+    if (v >= mesh.points.size()) return false;
+  std::vector<std::uint32_t> local(used.empty() ? 0 : std::size_t(used.back()) + 1, 0);
+  for (std::size_t i = 0; i < used.size(); ++i) local[used[i]] = std::uint32_t(i);
+  const std::uint64_t nv = used.size();
+  const std::uint64_t int32_max = std::uint64_t(std::numeric_limits<std::int32_t>::max());
+  const bool wide = mesh.points.size() > int32_max || 3 * nf > int32_max;
+  auto go = [&](auto index_type) {
+    using I = decltype(index_type);
+    auto points = LI::vtu_array<double>("Points", "Points", 3, 3 * nv, [&](auto& s) {
+      for (auto v : used) {
+        const auto& p = mesh.points[v];
+        s.put(double(CGAL::to_double(p.x())));
+        s.put(double(CGAL::to_double(p.y())));
+        s.put(double(CGAL::to_double(p.z())));
+      }
+    });
+    auto vertex = LI::vtu_array<I>("PointData", "vertex", 1, nv, [&](auto& s) {
+      for (auto v : used) s.put(I(v));
+    });
+    auto connectivity = LI::vtu_array<I>("Cells", "connectivity", 1, 3 * nf, [&](auto& s) {
+      for (const auto& f : mesh.triangles)
+        for (auto v : f) s.put(I(local[v]));
+    });
+    auto offsets = LI::vtu_array<I>("Cells", "offsets", 1, nf, [&](auto& s) {
+      for (std::uint64_t i = 0; i < nf; ++i) s.put(I(3 * (i + 1)));
+    });
+    auto types = LI::vtu_array<std::uint8_t>("Cells", "types", 1, nf, [&](auto& s) {
+      for (std::uint64_t i = 0; i < nf; ++i) s.put(std::uint8_t(5));
+    });
+    auto materials = LI::vtu_array<std::int32_t>("CellData", "materials", 2, 2 * nf, [&](auto& s) {
+      for (const auto& ab : mesh.triangle_materials) {
+        s.put(std::int32_t(ab[0]));
+        s.put(std::int32_t(ab[1]));
+      }
+    });
+    auto interface_id = LI::vtu_array<std::int32_t>("CellData", "interface", 1, nf, [&](auto& s) {
+      for (const auto& ab : mesh.triangle_materials) {
+        const std::array<std::int32_t, 2> key = {std::min(ab[0], ab[1]), std::max(ab[0], ab[1])};
+        s.put(std::int32_t(std::lower_bound(patches.begin(), patches.end(), key) - patches.begin() + 1));
+      }
+    });
+    const int format = encoding == VTU_encoding::ascii ? 0 : encoding == VTU_encoding::raw ? 1 : 2;
+    return LI::write_vtu_piece(
+        os,
+        "Written by Lattice Cleaving 3. Interface triangles: CellData \"materials\" = "
+        "the materials a b on both sides (normal from a into b, -1 = outside), "
+        "\"interface\" = patch id of the pair as in the medit file, PointData \"vertex\" = "
+        "0-based vertex index in the tetrahedral mesh.",
+        nv, nf, "interface", format, zlib_level, threads, points, vertex, connectivity, offsets, types,
+        materials, interface_id);
+  };
+  return wide ? go(std::int64_t()) : go(std::int32_t());
+}
+
+/// Writes a VTK XML multiblock file (`.vtm`) whose blocks are the given
+/// `(name, file)` pairs, `file` relative to the .vtm's directory (as VTK
+/// resolves it). Returns false if the stream fails.
+inline bool write_VTM(std::ostream& os, const std::vector<std::pair<std::string, std::string>>& blocks) {
+  auto escape = [](const std::string& in) {
+    std::string out;
+    for (char c : in) {
+      if (c == '&')
+        out += "&amp;";
+      else if (c == '"')
+        out += "&quot;";
+      else if (c == '<')
+        out += "&lt;";
+      else if (c == '>')
+        out += "&gt;";
+      else
+        out += c;
+    }
+    return out;
+  };
+  os << "<?xml version=\"1.0\"?>\n"
+        "<VTKFile type=\"vtkMultiBlockDataSet\" version=\"1.0\" byte_order=\"LittleEndian\" "
+        "header_type=\"UInt64\">\n  <vtkMultiBlockDataSet>\n";
+  for (std::size_t i = 0; i < blocks.size(); ++i)
+    os << "    <DataSet index=\"" << i << "\" name=\"" << escape(blocks[i].first) << "\" file=\""
+       << escape(blocks[i].second) << "\"/>\n";
+  os << "  </vtkMultiBlockDataSet>\n</VTKFile>\n";
   return static_cast<bool>(os);
 }
 

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Lattice Cleaving 3 contributors.
 // SPDX-License-Identifier: MIT
 //
-// Gmsh MSH 4.1 (ASCII) output of CGAL::Cleaved_mesh_3: one volume entity and
+// Gmsh MSH 4.1 (ASCII and binary) output of CGAL::Cleaved_mesh_3: one volume entity and
 // physical group per material, one surface entity and physical group per
 // interface (unordered material pair). See doc/io_formats.md.
 
@@ -10,6 +10,7 @@
 
 #include <CGAL/Cleaved_mesh_3.h>
 #include <CGAL/IO/write_cleaved_mesh_3.h>
+#include <CGAL/Lattice_cleaving_3/IO/binary_output.h>
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
@@ -21,6 +22,122 @@
 #include <vector>
 
 namespace CGAL {
+
+namespace Lattice_cleaving_3 {
+namespace internal {
+
+/// What the ASCII and binary Gmsh writers share: the materials and pairs
+/// (ascending), the elements grouped by entity, the bounding boxes and the
+/// points as doubles.
+template <class K>
+struct Gmsh_layout {
+  using Material = typename Cleaved_mesh_3<K>::Material;
+  using Box = std::array<double, 6>;
+  std::vector<Material> labels;
+  std::vector<std::array<std::int32_t, 2>> patches;
+  std::size_t nm = 0, np = 0;
+  std::vector<std::size_t> tet_start, tri_start;
+  std::vector<std::uint32_t> tet_of, tri_of;
+  std::vector<Box> vbox, sbox;
+  std::vector<std::array<double, 3>> P;
+
+  /// False if the mesh arrays have inconsistent sizes.
+  bool build(const Cleaved_mesh_3<K>& mesh) {
+    if (mesh.materials.size() != mesh.tetrahedra.size() ||
+        mesh.triangle_materials.size() != mesh.triangles.size())
+      return false;
+    labels.assign(mesh.materials.begin(), mesh.materials.end());
+    std::sort(labels.begin(), labels.end());
+    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    patches = Lattice_cleaving_3::internal::medit_patches(mesh.triangle_materials);
+    nm = labels.size();
+    np = patches.size();
+    auto material_index = [&](Material m) {
+      return std::size_t(std::lower_bound(labels.begin(), labels.end(), m) - labels.begin());
+    };
+    auto patch_index = [&](const std::array<Material, 2>& ab) {
+      const std::array<std::int32_t, 2> key = {std::min(ab[0], ab[1]), std::max(ab[0], ab[1])};
+      return std::size_t(std::lower_bound(patches.begin(), patches.end(), key) - patches.begin());
+    };
+
+    // Elements grouped by entity (counting sort, stable).
+    tet_start.assign(nm + 1, 0);
+    tri_start.assign(np + 1, 0);
+    tet_of.resize(mesh.tetrahedra.size());
+    tri_of.resize(mesh.triangles.size());
+    for (Material m : mesh.materials) ++tet_start[material_index(m) + 1];
+    for (const auto& ab : mesh.triangle_materials) ++tri_start[patch_index(ab) + 1];
+    for (std::size_t i = 0; i < nm; ++i) tet_start[i + 1] += tet_start[i];
+    for (std::size_t j = 0; j < np; ++j) tri_start[j + 1] += tri_start[j];
+    {
+      std::vector<std::size_t> fill(tet_start.begin(), tet_start.end() - 1);
+      for (std::size_t t = 0; t < mesh.tetrahedra.size(); ++t)
+        tet_of[fill[material_index(mesh.materials[t])]++] = std::uint32_t(t);
+      std::vector<std::size_t> fill2(tri_start.begin(), tri_start.end() - 1);
+      for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
+        tri_of[fill2[patch_index(mesh.triangle_materials[i])]++] = std::uint32_t(i);
+    }
+    // Bounding boxes of the entities.
+    const double inf = std::numeric_limits<double>::infinity();
+    const Box empty = {inf, inf, inf, -inf, -inf, -inf};
+    vbox.assign(nm, empty);
+    sbox.assign(np, empty);
+    P.resize(mesh.points.size());
+    for (std::size_t i = 0; i < P.size(); ++i)
+      P[i] = {CGAL::to_double(mesh.points[i].x()), CGAL::to_double(mesh.points[i].y()),
+              CGAL::to_double(mesh.points[i].z())};
+    auto grow = [&](Box& b, std::uint32_t v) {
+      for (int c = 0; c < 3; ++c) {
+        b[std::size_t(c)] = std::min(b[std::size_t(c)], P[v][std::size_t(c)]);
+        b[std::size_t(c) + 3] = std::max(b[std::size_t(c) + 3], P[v][std::size_t(c)]);
+      }
+    };
+    for (std::size_t t = 0; t < mesh.tetrahedra.size(); ++t)
+      for (auto v : mesh.tetrahedra[t]) grow(vbox[material_index(mesh.materials[t])], v);
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
+      for (auto v : mesh.triangles[i]) grow(sbox[patch_index(mesh.triangle_materials[i])], v);
+    for (auto* boxes : {&vbox, &sbox})
+      for (auto& b : *boxes)
+        if (b[0] > b[3]) b = {0, 0, 0, 0, 0, 0};
+    return true;
+  }
+  std::size_t material_index(Material m) const {
+    return std::size_t(std::lower_bound(labels.begin(), labels.end(), m) - labels.begin());
+  }
+  std::size_t patch_index(const std::array<Material, 2>& ab) const {
+    const std::array<std::int32_t, 2> key = {std::min(ab[0], ab[1]), std::max(ab[0], ab[1])};
+    return std::size_t(std::lower_bound(patches.begin(), patches.end(), key) - patches.begin());
+  }
+};
+
+/// `$MeshFormat` aside, the text sections shared by both encodings:
+/// `$Comments` and `$PhysicalNames`.
+template <class K>
+std::string gmsh_names_sections(const Gmsh_layout<K>& L) {
+  using Material = typename Gmsh_layout<K>::Material;
+  constexpr Material outside = Cleaved_mesh_3<K>::outside_material;
+  auto name_of = [&](Material m) { return m == outside ? std::string("outside") : std::to_string(m); };
+  std::string s =
+      "$Comments\nWritten by Lattice Cleaving 3. Physical group material_L: tetrahedra of material label "
+      "L; interface_A_B / boundary_A: triangles between materials A and B / A and the "
+      "outside.\n$EndComments\n$PhysicalNames\n";
+  s += std::to_string(L.nm + L.np) + "\n";
+  for (std::size_t i = 0; i < L.nm; ++i)
+    s += "3 " + std::to_string(i + 1) + " \"material_" + name_of(L.labels[i]) + "\"\n";
+  for (std::size_t j = 0; j < L.np; ++j) {
+    s += "2 " + std::to_string(L.nm + j + 1);
+    if (L.patches[j][0] == outside)
+      s += " \"boundary_" + name_of(L.patches[j][1]) + "\"\n";
+    else
+      s += " \"interface_" + name_of(L.patches[j][0]) + "_" + name_of(L.patches[j][1]) + "\"\n";
+  }
+  s += "$EndPhysicalNames\n";
+  return s;
+}
+
+}  // namespace internal
+}  // namespace Lattice_cleaving_3
+
 namespace IO {
 
 /// Writes `mesh` as a Gmsh MSH 4.1 ASCII file:
@@ -45,96 +162,18 @@ namespace IO {
 /// have inconsistent sizes, and false if the stream fails.
 template <class K>
 bool write_GMSH(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
-  using Material = typename Cleaved_mesh_3<K>::Material;
-  constexpr Material outside = Cleaved_mesh_3<K>::outside_material;
-  if (mesh.materials.size() != mesh.tetrahedra.size() ||
-      mesh.triangle_materials.size() != mesh.triangles.size())
-    return false;
-  std::vector<Material> labels(mesh.materials.begin(), mesh.materials.end());
-  std::sort(labels.begin(), labels.end());
-  labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
-  const auto patches = Lattice_cleaving_3::internal::medit_patches(mesh.triangle_materials);
-  const std::size_t nm = labels.size(), np = patches.size();
-  auto material_index = [&](Material m) {
-    return std::size_t(std::lower_bound(labels.begin(), labels.end(), m) - labels.begin());
-  };
-  auto patch_index = [&](const std::array<Material, 2>& ab) {
-    const std::array<std::int32_t, 2> key = {std::min(ab[0], ab[1]), std::max(ab[0], ab[1])};
-    return std::size_t(std::lower_bound(patches.begin(), patches.end(), key) - patches.begin());
-  };
-
-  // Elements grouped by entity (counting sort, stable).
-  std::vector<std::size_t> tet_start(nm + 1, 0), tri_start(np + 1, 0);
-  std::vector<std::uint32_t> tet_of(mesh.tetrahedra.size()), tri_of(mesh.triangles.size());
-  for (Material m : mesh.materials) ++tet_start[material_index(m) + 1];
-  for (const auto& ab : mesh.triangle_materials) ++tri_start[patch_index(ab) + 1];
-  for (std::size_t i = 0; i < nm; ++i) tet_start[i + 1] += tet_start[i];
-  for (std::size_t j = 0; j < np; ++j) tri_start[j + 1] += tri_start[j];
-  {
-    std::vector<std::size_t> fill(tet_start.begin(), tet_start.end() - 1);
-    for (std::size_t t = 0; t < mesh.tetrahedra.size(); ++t)
-      tet_of[fill[material_index(mesh.materials[t])]++] = std::uint32_t(t);
-    std::vector<std::size_t> fill2(tri_start.begin(), tri_start.end() - 1);
-    for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
-      tri_of[fill2[patch_index(mesh.triangle_materials[i])]++] = std::uint32_t(i);
-  }
-  // Bounding boxes of the entities.
-  using Box = std::array<double, 6>;
-  const double inf = std::numeric_limits<double>::infinity();
-  const Box empty = {inf, inf, inf, -inf, -inf, -inf};
-  std::vector<Box> vbox(nm, empty), sbox(np, empty);
-  std::vector<std::array<double, 3>> P(mesh.points.size());
-  for (std::size_t i = 0; i < P.size(); ++i)
-    P[i] = {CGAL::to_double(mesh.points[i].x()), CGAL::to_double(mesh.points[i].y()),
-            CGAL::to_double(mesh.points[i].z())};
-  auto grow = [&](Box& b, std::uint32_t v) {
-    for (int c = 0; c < 3; ++c) {
-      b[std::size_t(c)] = std::min(b[std::size_t(c)], P[v][std::size_t(c)]);
-      b[std::size_t(c) + 3] = std::max(b[std::size_t(c) + 3], P[v][std::size_t(c)]);
-    }
-  };
-  for (std::size_t t = 0; t < mesh.tetrahedra.size(); ++t)
-    for (auto v : mesh.tetrahedra[t]) grow(vbox[material_index(mesh.materials[t])], v);
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
-    for (auto v : mesh.triangles[i]) grow(sbox[patch_index(mesh.triangle_materials[i])], v);
-  for (auto* boxes : {&vbox, &sbox})
-    for (auto& b : *boxes)
-      if (b[0] > b[3]) b = {0, 0, 0, 0, 0, 0};
-
+  Lattice_cleaving_3::internal::Gmsh_layout<K> L;
+  if (!L.build(mesh)) return false;
+  const std::size_t nm = L.nm, np = L.np;
+  const auto &tet_start = L.tet_start, &tri_start = L.tri_start;
+  const auto &tet_of = L.tet_of, &tri_of = L.tri_of;
+  const auto &vbox = L.vbox, &sbox = L.sbox;
+  const auto& P = L.P;
+  using Box = typename Lattice_cleaving_3::internal::Gmsh_layout<K>::Box;
   {
     Lattice_cleaving_3::internal::Medit_writer w(os);
-    auto name_of = [&](Material m) { return m == outside ? std::string("outside") : std::to_string(m); };
     w.text("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
-    w.text(
-        "$Comments\nWritten by Lattice Cleaving 3. Physical group material_L: tetrahedra of material label "
-        "L; "
-        "interface_A_B / boundary_A: triangles between materials A and B / A and the "
-        "outside.\n$EndComments\n");
-    w.text("$PhysicalNames\n");
-    w.integer(nm + np);
-    w.put('\n');
-    for (std::size_t i = 0; i < nm; ++i) {
-      w.text("3 ");
-      w.integer(i + 1);
-      w.text(" \"material_");
-      w.text(name_of(labels[i]).c_str());
-      w.text("\"\n");
-    }
-    for (std::size_t j = 0; j < np; ++j) {
-      w.text("2 ");
-      w.integer(nm + j + 1);
-      if (patches[j][0] == outside) {
-        w.text(" \"boundary_");
-        w.text(name_of(patches[j][1]).c_str());
-      } else {
-        w.text(" \"interface_");
-        w.text(name_of(patches[j][0]).c_str());
-        w.put('_');
-        w.text(name_of(patches[j][1]).c_str());
-      }
-      w.text("\"\n");
-    }
-    w.text("$EndPhysicalNames\n");
+    w.text(Lattice_cleaving_3::internal::gmsh_names_sections(L).c_str());
     w.text("$Entities\n0 0 ");
     w.integer(np);
     w.put(' ');
@@ -231,6 +270,98 @@ bool write_GMSH(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
       }
     }
     w.text("$EndElements\n");
+  }
+  return static_cast<bool>(os);
+}
+
+/// Writes `mesh` as a Gmsh MSH 4.1 binary file (`$MeshFormat` `4.1 1 8`,
+/// then the int 1 that tells the byte order: the host's): the same sections,
+/// groups, entities, tags and element order as the ASCII write_GMSH() above,
+/// with the binary layout of the format: `$PhysicalNames` stays text;
+/// `$Entities`, `$Nodes` and `$Elements` hold `size_t` (8-byte) counts and
+/// tags, `int` (4-byte) entity tags, dimensions and types, and `double`
+/// coordinates and boxes. Returns false, writing nothing, if the mesh arrays
+/// have inconsistent sizes, and false if the stream fails.
+template <class K>
+bool write_GMSH_binary(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
+  Lattice_cleaving_3::internal::Gmsh_layout<K> L;
+  if (!L.build(mesh)) return false;
+  const std::size_t nm = L.nm, np = L.np;
+  {
+    Lattice_cleaving_3::IO::internal::Binary_writer w(os);
+    using Size = std::uint64_t;  // size_t of the format
+    using Int = std::int32_t;    // int of the format
+    w.text("$MeshFormat\n4.1 1 8\n");
+    w.put(Int(1));
+    w.text("\n$EndMeshFormat\n");
+    w.text(Lattice_cleaving_3::internal::gmsh_names_sections(L));
+    w.text("$Entities\n");
+    w.put(Size(0));
+    w.put(Size(0));
+    w.put(Size(np));
+    w.put(Size(nm));
+    for (std::size_t j = 0; j < np; ++j) {
+      w.put(Int(j + 1));
+      for (double c : L.sbox[j]) w.put(c);
+      w.put(Size(1));
+      w.put(Int(nm + j + 1));
+      w.put(Size(0));  // bounding curves
+    }
+    for (std::size_t i = 0; i < nm; ++i) {
+      w.put(Int(i + 1));
+      for (double c : L.vbox[i]) w.put(c);
+      w.put(Size(1));
+      w.put(Int(i + 1));
+      w.put(Size(0));  // bounding surfaces
+    }
+    w.text("\n$EndEntities\n");
+    const std::size_t nv = L.P.size();
+    w.text("$Nodes\n");
+    w.put(Size(nv > 0 ? 1 : 0));
+    w.put(Size(nv));
+    w.put(Size(nv > 0 ? 1 : 0));
+    w.put(Size(nv));
+    if (nv > 0) {
+      w.put(Int(3));
+      w.put(Int(1));
+      w.put(Int(0));
+      w.put(Size(nv));
+      for (std::size_t i = 0; i < nv; ++i) w.put(Size(i + 1));
+      for (const auto& p : L.P) {
+        w.put(p[0]);
+        w.put(p[1]);
+        w.put(p[2]);
+      }
+    }
+    w.text("\n$EndNodes\n");
+    const std::size_t ne = mesh.tetrahedra.size() + mesh.triangles.size();
+    w.text("$Elements\n");
+    w.put(Size(nm + np));
+    w.put(Size(ne));
+    w.put(Size(ne > 0 ? 1 : 0));
+    w.put(Size(ne));
+    Size tag = 1;
+    for (std::size_t i = 0; i < nm; ++i) {
+      w.put(Int(3));
+      w.put(Int(i + 1));
+      w.put(Int(4));
+      w.put(Size(L.tet_start[i + 1] - L.tet_start[i]));
+      for (std::size_t k = L.tet_start[i]; k < L.tet_start[i + 1]; ++k) {
+        w.put(tag++);
+        for (auto v : mesh.tetrahedra[L.tet_of[k]]) w.put(Size(v) + 1);
+      }
+    }
+    for (std::size_t j = 0; j < np; ++j) {
+      w.put(Int(2));
+      w.put(Int(j + 1));
+      w.put(Int(2));
+      w.put(Size(L.tri_start[j + 1] - L.tri_start[j]));
+      for (std::size_t k = L.tri_start[j]; k < L.tri_start[j + 1]; ++k) {
+        w.put(tag++);
+        for (auto v : mesh.triangles[L.tri_of[k]]) w.put(Size(v) + 1);
+      }
+    }
+    w.text("\n$EndElements\n");
   }
   return static_cast<bool>(os);
 }
