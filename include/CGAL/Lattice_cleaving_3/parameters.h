@@ -47,6 +47,10 @@ BOOST_PARAMETER_NAME((progress, tag) progress_)
 BOOST_PARAMETER_NAME((statistics, tag) statistics_)
 BOOST_PARAMETER_NAME((memory_limit, tag) memory_limit_)
 
+// The optional quality pass after cleaving (Lattice_cleaving_3/improve_quality.h):
+// improve_quality = true, or = a Lattice_cleaving_3::Quality_options.
+BOOST_PARAMETER_NAME((improve_quality, tag) improve_quality_)
+
 CGAL_PRAGMA_DIAG_POP
 // clang-format on
 

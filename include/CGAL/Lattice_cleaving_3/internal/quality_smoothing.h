@@ -1,0 +1,845 @@
+// Copyright (c) 2026 Lattice Cleaving 3 contributors.
+// SPDX-License-Identifier: MIT
+//
+// The engine of improve_quality() (doc/quality.md): constrained,
+// optimisation-based vertex smoothing of a Cleaved_mesh_3 that never changes
+// the connectivity, the tetrahedron labels or the interface triangles, and
+// accepts a vertex move only when every tetrahedron around the vertex stays
+// positively oriented under the exact orientation predicate of EPICK.
+//
+// Vertex classes (from the labels of the incident tetrahedra and the box):
+//  - free: all incident tetrahedra of one material, not on the box: moves in
+//    3D (the union of its star is unchanged, so no volume changes);
+//  - box face / box edge: one material, on one (two) box planes: slides in
+//    that plane (along that line), the box coordinates kept exactly;
+//  - interface: two materials whose interface faces around the vertex form
+//    one disk, not on the box: slides on the interface, i.e. every candidate
+//    position is projected onto the current interface fan; the volume this
+//    sweeps is charged to a per-material budget;
+//  - fixed: box corners, triple lines and quadruple points (three or more
+//    materials), interface vertices on the box, and anything non-manifold.
+
+#ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_QUALITY_SMOOTHING_H
+#define CGAL_LATTICE_CLEAVING_3_INTERNAL_QUALITY_SMOOTHING_H
+
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Cleaved_mesh_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Lattice_cleaving_3/mesh_faces.h>
+#include <CGAL/Lattice_cleaving_3/quality.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Lattice_cleaving_3 {
+namespace internal {
+
+using Q_vec = std::array<double, 3>;
+
+inline Q_vec q_add(const Q_vec& a, const Q_vec& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+inline Q_vec q_scale(const Q_vec& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
+inline double q_norm(const Q_vec& a) { return std::sqrt(dot(a, a)); }
+
+/// Signed volume of (a, b, c, d), positive for a positively oriented tetrahedron.
+inline double q_volume(const Q_vec& a, const Q_vec& b, const Q_vec& c, const Q_vec& d) {
+  return dot(cross(sub(b, a), sub(c, a)), sub(d, a)) / 6.0;
+}
+
+/// Closest point to p on the triangle (a, b, c) (Ericson, Real-Time Collision
+/// Detection, 5.1.5).
+inline Q_vec closest_point_on_triangle(const Q_vec& p, const Q_vec& a, const Q_vec& b, const Q_vec& c) {
+  const Q_vec ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Q_vec bp = sub(p, b);
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return q_add(a, q_scale(ab, d1 / (d1 - d3)));
+  const Q_vec cp = sub(p, c);
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return q_add(a, q_scale(ac, d2 / (d2 - d6)));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return q_add(b, q_scale(sub(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6))));
+  const double denom = 1.0 / (va + vb + vc);
+  const double v = vb * denom, w = vc * denom;
+  return q_add(a, q_add(q_scale(ab, v), q_scale(ac, w)));
+}
+
+/// Scores of a set of tetrahedra: the smallest and largest dihedral angle
+/// and the worst "badness-free" angle value g (see Quality_smoother::g()).
+struct Star_score {
+  double g = std::numeric_limits<double>::infinity();
+  double min = std::numeric_limits<double>::infinity();
+  double max = -std::numeric_limits<double>::infinity();
+  std::uint32_t worst_tet = 0;  ///< position in the star of the worst angle
+  int worst_edge = 0;
+  double g2 = std::numeric_limits<double>::infinity();  ///< second worst (another tet or edge)
+  std::uint32_t second_tet = 0;
+  int second_edge = -1;
+  std::uint32_t bad = 0;  ///< tetrahedra with an angle outside the targets
+};
+
+enum class Vertex_class : std::int8_t {
+  unknown = -1,
+  fixed = 0,
+  free = 1,
+  box_face = 2,
+  box_edge = 3,
+  interface = 4,
+  curve = 5
+};
+
+/// Settings of the engine (filled from Quality_options by improve_quality()).
+struct Smoothing_settings {
+  double min_target = 30.0;
+  double max_target = 130.0;
+  unsigned max_passes = 8;
+  double max_relative_volume_change = 1e-3;
+  bool move_interface_vertices = true;
+  bool move_box_vertices = true;
+  CGAL::Bbox_3 box;
+};
+
+/// Counters of one run of the engine.
+struct Smoothing_result {
+  double min_before = 0, max_before = 0, min_after = 0, max_after = 0;
+  std::size_t bad_before = 0, bad_after = 0;
+  std::size_t moves = 0, vertices_moved = 0, passes = 0, visits = 0;
+  std::size_t fixed_visits = 0;  ///< visits of vertices that may not move
+  double max_relative_swept_volume = 0;
+  double max_relative_volume_change = 0;
+  std::map<int, double> volume_before, volume_after;
+};
+
+template <class K>
+class Quality_smoother {
+ public:
+  using Mesh = Cleaved_mesh_3<K>;
+  using Index = std::uint32_t;
+  using Epoint = CGAL::Epick::Point_3;
+
+  Quality_smoother(Mesh& mesh, const Smoothing_settings& s) : mesh_(mesh), s_(s) {
+    // g(angle) = min(angle, c (180 - angle)): both kinds of bad angle on one
+    // scale, so that min_target and max_target map to the same value.
+    c_ = s_.min_target / std::max(1e-9, 180.0 - s_.max_target);
+    g_target_ = s_.min_target;
+    constexpr double deg = 3.14159265358979323846 / 180.0;
+    cos_min_target_ = std::cos(s_.min_target * deg);
+    cos_max_target_ = std::cos(s_.max_target * deg);
+  }
+
+  Smoothing_result run() {
+    Smoothing_result r;
+    const std::size_t nv = mesh_.points.size(), nt = mesh_.tetrahedra.size();
+    if (nt == 0) return r;
+    p_.resize(nv);
+    for (std::size_t v = 0; v < nv; ++v) p_[v] = to_double_point(mesh_.points[v]);
+    box_lo_ = {s_.box.xmin(), s_.box.ymin(), s_.box.zmin()};
+    box_hi_ = {s_.box.xmax(), s_.box.ymax(), s_.box.zmax()};
+    r.volume_before = material_volumes();
+    for (const auto& mv : r.volume_before) {
+      budget_[mv.first] = s_.max_relative_volume_change * std::abs(mv.second);
+      used_[mv.first] = 0;
+    }
+    tet_g_.resize(nt);
+    screen_all(&r.min_before, &r.max_before, &r.bad_before);
+    if (r.bad_before == 0) {
+      r.min_after = r.min_before, r.max_after = r.max_before;
+      r.volume_after = r.volume_before;
+      return r;
+    }
+    build_incidence();
+    // The global extremes never get worse.
+    min_guard_ = r.min_before;
+    max_guard_ = r.max_before;
+    classes_.assign(nv, Vertex_class::unknown);
+    std::vector<char> moved(nv, 0);
+
+    for (unsigned pass = 0; pass < s_.max_passes; ++pass) {
+      // Vertices of the bad tetrahedra, worst first (ties by index: the
+      // order, and so the result, is fixed).
+      std::vector<std::pair<float, Index>> queue;
+      std::vector<float> worst(nv, std::numeric_limits<float>::infinity());
+      for (std::size_t t = 0; t < nt; ++t) {
+        if (!(tet_g_[t] < g_target_)) continue;
+        for (Index v : mesh_.tetrahedra[t]) worst[v] = std::min(worst[v], tet_g_[t]);
+      }
+      for (std::size_t v = 0; v < nv; ++v)
+        if (worst[v] < std::numeric_limits<float>::infinity()) queue.emplace_back(worst[v], Index(v));
+      std::sort(queue.begin(), queue.end());
+      std::size_t accepted = 0;
+      for (const auto& item : queue) {
+        ++r.visits;
+        const Index v = item.second;
+        const int m = optimise_vertex(v);
+        if (m < 0) {
+          ++r.fixed_visits;
+          continue;
+        }
+        if (m > 0) {
+          accepted += std::size_t(m);
+          moved[v] = 1;
+        }
+      }
+      ++r.passes;
+      r.moves += accepted;
+      if (accepted == 0) break;
+    }
+
+    for (std::size_t v = 0; v < nv; ++v)
+      if (moved[v]) {
+        ++r.vertices_moved;
+        mesh_.points[v] = typename Mesh::Point_3(p_[v][0], p_[v][1], p_[v][2]);
+      }
+    screen_all(&r.min_after, &r.max_after, &r.bad_after);
+    r.volume_after = material_volumes();
+    for (const auto& mv : r.volume_before) {
+      const double v0 = std::abs(mv.second);
+      if (v0 > 0) {
+        r.max_relative_volume_change =
+            std::max(r.max_relative_volume_change, std::abs(r.volume_after[mv.first] - mv.second) / v0);
+        r.max_relative_swept_volume = std::max(r.max_relative_swept_volume, used_[mv.first] / v0);
+      }
+    }
+    return r;
+  }
+
+ private:
+  double g(double angle) const { return std::min(angle, c_ * (180.0 - angle)); }
+
+  void build_incidence() {
+    const std::size_t nv = p_.size(), nt = mesh_.tetrahedra.size();
+    offsets_.assign(nv + 1, 0);
+    for (const auto& t : mesh_.tetrahedra)
+      for (Index v : t) ++offsets_[v + 1];
+    for (std::size_t v = 0; v < nv; ++v) offsets_[v + 1] += offsets_[v];
+    incident_.resize(offsets_[nv]);
+    std::vector<std::size_t> fill(offsets_.begin(), offsets_.end() - 1);
+    for (std::size_t t = 0; t < nt; ++t)
+      for (Index v : mesh_.tetrahedra[t]) incident_[fill[v]++] = Index(t);
+  }
+
+  std::map<int, double> material_volumes() const {
+    std::map<int, double> vol;
+    for (std::size_t t = 0; t < mesh_.tetrahedra.size(); ++t) {
+      const auto& c = mesh_.tetrahedra[t];
+      vol[mesh_.materials[t]] += q_volume(p_[c[0]], p_[c[1]], p_[c[2]], p_[c[3]]);
+    }
+    return vol;
+  }
+
+  /// Exact dihedral angles (the checker's formula) of tetrahedron t with
+  /// vertex v at q.
+  std::array<double, 6> angles(Index t, Index v, const Q_vec& q) const {
+    const auto& c = mesh_.tetrahedra[t];
+    std::array<const Q_vec*, 4> x;
+    for (int i = 0; i < 4; ++i) x[std::size_t(i)] = c[std::size_t(i)] == v ? &q : &p_[c[std::size_t(i)]];
+    return dihedral_angles(*x[0], *x[1], *x[2], *x[3]);
+  }
+
+  double edge_angle(Index t, int e, Index v, const Q_vec& q) const {
+    const auto& c = mesh_.tetrahedra[t];
+    std::array<const Q_vec*, 4> x;
+    for (int i = 0; i < 4; ++i) x[std::size_t(i)] = c[std::size_t(i)] == v ? &q : &p_[c[std::size_t(i)]];
+    const auto& ed = tetrahedron_edges[std::size_t(e)];
+    return dihedral_angle(*x[std::size_t(ed[0])], *x[std::size_t(ed[1])], *x[std::size_t(ed[2])],
+                          *x[std::size_t(ed[3])]);
+  }
+
+  float tet_score(Index t) const {
+    const auto& c = mesh_.tetrahedra[t];
+    const auto a = dihedral_angles(p_[c[0]], p_[c[1]], p_[c[2]], p_[c[3]]);
+    double w = std::numeric_limits<double>::infinity();
+    for (double x : a) w = std::min(w, g(x));
+    return float(w);
+  }
+
+  /// Screens every tetrahedron with the cheap face-normal cosines, computes
+  /// the checker's angles for the ones near or beyond the targets, fills
+  /// tet_g_ (infinity for good tetrahedra) and the global extremes.
+  void screen_all(double* mn, double* mx, std::size_t* bad) {
+    const std::size_t nt = mesh_.tetrahedra.size();
+    constexpr double deg = 3.14159265358979323846 / 180.0;
+    // A margin of 0.5 degree around the targets: the cosine screen and the
+    // checker's atan2 formula agree to far better than that.
+    const double cos_lo = std::cos((s_.min_target + 0.5) * deg);
+    const double cos_hi = std::cos((s_.max_target - 0.5) * deg);
+    double best_small = -2, best_large = 2;  // largest cos (smallest angle), smallest cos
+    std::size_t t_small = 0, t_large = 0;
+    *bad = 0;
+    for (std::size_t t = 0; t < nt; ++t) {
+      const auto& c = mesh_.tetrahedra[t];
+      const Q_vec &a = p_[c[0]], &b = p_[c[1]], &d = p_[c[2]], &e = p_[c[3]];
+      // Outward face normals (up to a common sign).
+      std::array<Q_vec, 4> n = {cross(sub(d, b), sub(e, b)), cross(sub(e, a), sub(d, a)),
+                                cross(sub(b, a), sub(e, a)), cross(sub(d, a), sub(b, a))};
+      std::array<double, 4> len;
+      for (std::size_t i = 0; i < 4; ++i) len[i] = q_norm(n[i]);
+      double cmax = -2, cmin = 2;
+      for (std::size_t i = 0; i < 4; ++i)
+        for (std::size_t j = i + 1; j < 4; ++j) {
+          const double l = len[i] * len[j];
+          const double cs = l > 0 ? -dot(n[i], n[j]) / l : 1.0;
+          cmax = std::max(cmax, cs);
+          cmin = std::min(cmin, cs);
+        }
+      if (cmax > best_small) best_small = cmax, t_small = t;
+      if (cmin < best_large) best_large = cmin, t_large = t;
+      if (cmax > cos_lo || cmin < cos_hi) {
+        tet_g_[t] = tet_score(Index(t));
+        if (tet_g_[t] < g_target_) {
+          const auto an = dihedral_angles(a, b, d, e);
+          const auto mm = std::minmax_element(an.begin(), an.end());
+          if (*mm.first < s_.min_target || *mm.second > s_.max_target) ++*bad;
+        }
+      } else {
+        tet_g_[t] = std::numeric_limits<float>::infinity();
+      }
+    }
+    // The extremes with the checker's formula, on the tetrahedra the
+    // screen found (and every tetrahedron the screen flagged).
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    auto consider = [&](std::size_t t) {
+      const auto& c = mesh_.tetrahedra[t];
+      const auto an = dihedral_angles(p_[c[0]], p_[c[1]], p_[c[2]], p_[c[3]]);
+      for (double x : an) lo = std::min(lo, x), hi = std::max(hi, x);
+    };
+    consider(t_small);
+    consider(t_large);
+    for (std::size_t t = 0; t < nt; ++t)
+      if (tet_g_[t] < std::numeric_limits<float>::infinity()) consider(t);
+    *mn = lo;
+    *mx = hi;
+  }
+
+  bool on_box(const Q_vec& x, std::size_t axis, double* value) const {
+    if (x[axis] == box_lo_[axis]) return *value = box_lo_[axis], true;
+    if (x[axis] == box_hi_[axis]) return *value = box_hi_[axis], true;
+    return false;
+  }
+
+  /// The faces around v: (a, b) with (v, a, b) oriented out of the tetrahedron
+  /// at position `tet` of the star.
+  struct Star_face {
+    Index lo, hi;  // sorted pair, the key
+    Index a, b;    // oriented
+    std::uint32_t tet;
+  };
+
+  /// An interface face (v, a, b) around v, oriented out of material m0 < m1.
+  struct Fan_face {
+    Index a, b;
+    int m0, m1;
+  };
+
+  /// Per-visit data of vertex v.
+  struct Star {
+    Index v = 0;
+    std::vector<Index> tets;
+    Vertex_class cls = Vertex_class::fixed;
+    std::size_t axis = 0;                  // box_face, curve on the box: fixed axis; box_edge: the free axis
+    bool keep_axis = false;                // curve: keep the coordinate `axis` exactly
+    std::vector<Fan_face> fan;             // every interface face around v
+    std::vector<int> materials;            // the labels around v
+    std::array<Index, 2> ends = {{0, 0}};  // curve: the two neighbours along the curve
+    std::vector<Index> neighbours;         // for the Laplacian target and the step length
+  };
+
+  /// Classifies v and fills its star; returns false for a fixed vertex.
+  bool make_star(Index v, Star* st) {
+    if (classes_[v] == Vertex_class::fixed) return false;
+    st->v = v;
+    st->tets.assign(incident_.begin() + std::ptrdiff_t(offsets_[v]),
+                    incident_.begin() + std::ptrdiff_t(offsets_[v + 1]));
+    st->fan.clear();
+    st->neighbours.clear();
+    st->cls = Vertex_class::fixed;
+    std::vector<int>& labels = st->materials;
+    labels.clear();
+    for (Index t : st->tets) labels.push_back(mesh_.materials[t]);
+    std::sort(labels.begin(), labels.end());
+    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    auto fixed = [&]() {
+      classes_[v] = Vertex_class::fixed;
+      return false;
+    };
+    if (labels.size() > 3) return fixed();
+
+    std::vector<Star_face> faces;
+    faces.reserve(3 * st->tets.size());
+    for (std::uint32_t k = 0; k < st->tets.size(); ++k) {
+      const auto& c = mesh_.tetrahedra[st->tets[k]];
+      for (int f = 0; f < 4; ++f) {
+        if (c[std::size_t(f)] == v) continue;
+        const auto tri = tetrahedron_face({c[0], c[1], c[2], c[3]}, f);
+        std::size_t i = 0;  // rotate so that v comes first
+        while (tri[i] != v) ++i;
+        const Index a = tri[(i + 1) % 3], b = tri[(i + 2) % 3];
+        faces.push_back({std::min(a, b), std::max(a, b), a, b, k});
+      }
+    }
+    std::sort(faces.begin(), faces.end(), [](const Star_face& x, const Star_face& y) {
+      return std::tie(x.lo, x.hi, x.tet) < std::tie(y.lo, y.hi, y.tet);
+    });
+    bool boundary = false;
+    for (std::size_t i = 0; i < faces.size();) {
+      std::size_t j = i;
+      while (j < faces.size() && faces[j].lo == faces[i].lo && faces[j].hi == faces[i].hi) ++j;
+      if (j - i > 2) return fixed();
+      if (j - i == 1) {
+        // A boundary face: it must lie in a box plane.
+        boundary = true;
+        bool in_plane = false;
+        for (std::size_t axis = 0; axis < 3 && !in_plane; ++axis) {
+          double val;
+          if (on_box(p_[v], axis, &val) && p_[faces[i].a][axis] == val && p_[faces[i].b][axis] == val)
+            in_plane = true;
+        }
+        if (!in_plane) return fixed();
+      } else {
+        const int la = mesh_.materials[st->tets[faces[i].tet]];
+        const int lb = mesh_.materials[st->tets[faces[i + 1].tet]];
+        if (la != lb) {
+          const Star_face& f = la < lb ? faces[i] : faces[i + 1];  // oriented out of the lower label
+          st->fan.push_back({f.a, f.b, std::min(la, lb), std::max(la, lb)});
+        }
+      }
+      i = j;
+    }
+    for (const Star_face& f : faces) st->neighbours.push_back(f.lo), st->neighbours.push_back(f.hi);
+    std::sort(st->neighbours.begin(), st->neighbours.end());
+    st->neighbours.erase(std::unique(st->neighbours.begin(), st->neighbours.end()), st->neighbours.end());
+
+    std::size_t box_axes = 0, last_on = 0, last_off = 0;
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      double val;
+      if (on_box(p_[v], axis, &val))
+        ++box_axes, last_on = axis;
+      else
+        last_off = axis;
+    }
+    if (box_axes > 0 && !s_.move_box_vertices) return fixed();
+    if (labels.size() == 1) {
+      if (box_axes == 0) {
+        st->cls = Vertex_class::free;
+      } else {
+        if (box_axes == 3) return fixed();
+        st->cls = box_axes == 1 ? Vertex_class::box_face : Vertex_class::box_edge;
+        st->axis = box_axes == 1 ? last_on : last_off;
+        // Laplacian target from the neighbours on the same plane / line.
+        std::vector<Index> same;
+        for (Index w : st->neighbours) {
+          bool ok = true;
+          for (std::size_t axis = 0; axis < 3; ++axis) {
+            const bool fixed_axis = st->cls == Vertex_class::box_face ? axis == st->axis : axis != st->axis;
+            if (fixed_axis && p_[w][axis] != p_[v][axis]) ok = false;
+          }
+          if (ok) same.push_back(w);
+        }
+        st->neighbours.swap(same);
+      }
+      classes_[v] = st->cls;
+      return true;
+    }
+    if (!s_.move_interface_vertices) return fixed();
+
+    // The outer edges a -> b of the interface faces.
+    std::vector<std::array<Index, 2>> e;
+    for (const Fan_face& f : st->fan) e.push_back({f.a, f.b});
+    std::sort(e.begin(), e.end());
+    if (labels.size() == 2 && box_axes == 0 && !boundary) {
+      // A surface vertex: its interface faces form one disk, their outer
+      // edges one directed cycle.
+      for (std::size_t i = 1; i < e.size(); ++i)
+        if (e[i][0] == e[i - 1][0]) return fixed();
+      if (e.size() < 3) return fixed();
+      std::size_t steps = 0;
+      Index cur = e[0][1];
+      while (steps < e.size()) {
+        auto it = std::lower_bound(e.begin(), e.end(), std::array<Index, 2>{cur, 0});
+        if (it == e.end() || (*it)[0] != cur) return fixed();
+        cur = (*it)[1];
+        ++steps;
+        if (cur == e[0][1]) break;
+      }
+      if (steps != e.size() || cur != e[0][1]) return fixed();
+      st->cls = Vertex_class::interface;
+      st->neighbours.clear();
+      for (const auto& ab : e) st->neighbours.push_back(ab[0]);
+      classes_[v] = st->cls;
+      return true;
+    }
+
+    // A curve vertex: where an interface meets a box face (two materials,
+    // one box plane), or on a triple line (three materials, inside the box).
+    // It slides along the two edges of its curve.
+    std::vector<Index> ends;
+    if (labels.size() == 2 && box_axes == 1) {
+      // The interface faces form one open fan whose two end vertices lie on
+      // the same box plane as v.
+      std::vector<Index> outs, ins;
+      for (const auto& ab : e) outs.push_back(ab[0]), ins.push_back(ab[1]);
+      std::sort(ins.begin(), ins.end());
+      for (std::size_t i = 1; i < e.size(); ++i)
+        if (outs[i] == outs[i - 1]) return fixed();
+      for (std::size_t i = 1; i < ins.size(); ++i)
+        if (ins[i] == ins[i - 1]) return fixed();
+      Index start = 0, end = 0;
+      std::size_t starts = 0, endings = 0;
+      for (Index a : outs)
+        if (!std::binary_search(ins.begin(), ins.end(), a)) start = a, ++starts;
+      for (Index b : ins)
+        if (!std::binary_search(outs.begin(), outs.end(), b)) end = b, ++endings;
+      if (starts != 1 || endings != 1) return fixed();
+      std::size_t steps = 0;
+      Index cur = start;
+      while (cur != end && steps <= e.size()) {
+        auto it = std::lower_bound(e.begin(), e.end(), std::array<Index, 2>{cur, 0});
+        if (it == e.end() || (*it)[0] != cur) return fixed();
+        cur = (*it)[1];
+        ++steps;
+      }
+      if (cur != end || steps != e.size()) return fixed();
+      if (p_[start][last_on] != p_[v][last_on] || p_[end][last_on] != p_[v][last_on]) return fixed();
+      ends = {start, end};
+      st->keep_axis = true;
+      st->axis = last_on;
+    } else if (labels.size() == 3 && box_axes == 0 && !boundary) {
+      // The triple line: the edges (v, w) with three materials around them.
+      for (Index w : st->neighbours) {
+        std::array<int, 3> seen = {{0, 0, 0}};
+        for (Index t : st->tets) {
+          const auto& c = mesh_.tetrahedra[t];
+          if (c[0] != w && c[1] != w && c[2] != w && c[3] != w) continue;
+          for (std::size_t m = 0; m < 3; ++m)
+            if (mesh_.materials[t] == labels[m]) seen[m] = 1;
+        }
+        if (seen[0] + seen[1] + seen[2] == 3) ends.push_back(w);
+      }
+      if (ends.size() != 2) return fixed();
+      st->keep_axis = false;
+    } else {
+      return fixed();
+    }
+    st->cls = Vertex_class::curve;
+    st->ends = {ends[0], ends[1]};
+    st->neighbours = ends;
+    classes_[v] = st->cls;
+    return true;
+  }
+
+  /// Moves a candidate onto the vertex's constraint.
+  Q_vec constrain(const Star& st, const Q_vec& q) const {
+    const Q_vec& x = p_[st.v];
+    switch (st.cls) {
+      case Vertex_class::box_face: {
+        Q_vec r = q;
+        r[st.axis] = x[st.axis];
+        return r;
+      }
+      case Vertex_class::box_edge: {
+        Q_vec r = x;
+        r[st.axis] = q[st.axis];
+        return r;
+      }
+      case Vertex_class::interface: {
+        Q_vec best = x;
+        double best_d = std::numeric_limits<double>::infinity();
+        for (const auto& f : st.fan) {
+          const Q_vec c = closest_point_on_triangle(q, x, p_[f.a], p_[f.b]);
+          const Q_vec d = sub(c, q);
+          const double dd = dot(d, d);
+          if (dd < best_d) best_d = dd, best = c;
+        }
+        // An axis-aligned planar fan stays exactly in its plane.
+        for (std::size_t axis = 0; axis < 3; ++axis) {
+          bool same = true;
+          for (const auto& f : st.fan)
+            if (p_[f.a][axis] != x[axis] || p_[f.b][axis] != x[axis]) same = false;
+          if (same) best[axis] = x[axis];
+        }
+        return best;
+      }
+      case Vertex_class::curve: {
+        Q_vec best = x;
+        double best_d = std::numeric_limits<double>::infinity();
+        for (Index w : st.ends) {
+          const Q_vec s = sub(p_[w], x);
+          const double ss = dot(s, s);
+          const double t = ss > 0 ? std::clamp(dot(sub(q, x), s) / ss, 0.0, 1.0) : 0.0;
+          const Q_vec c = q_add(x, q_scale(s, t));
+          const Q_vec d = sub(c, q);
+          const double dd = dot(d, d);
+          if (dd < best_d) best_d = dd, best = c;
+        }
+        for (std::size_t axis = 0; axis < 3; ++axis)
+          if ((st.keep_axis && axis == st.axis) ||
+              (p_[st.ends[0]][axis] == x[axis] && p_[st.ends[1]][axis] == x[axis]))
+            best[axis] = x[axis];
+        return best;
+      }
+      default:
+        return q;
+    }
+  }
+
+  /// Removes from d what the constraint forbids (the tangent part for an
+  /// interface vertex).
+  Q_vec project_direction(const Star& st, const Q_vec& d, const Q_vec& normal) const {
+    switch (st.cls) {
+      case Vertex_class::box_face: {
+        Q_vec r = d;
+        r[st.axis] = 0;
+        return r;
+      }
+      case Vertex_class::box_edge: {
+        Q_vec r = {0, 0, 0};
+        r[st.axis] = d[st.axis];
+        return r;
+      }
+      case Vertex_class::interface:
+        return sub(d, q_scale(normal, dot(d, normal)));
+      default:
+        return d;
+    }
+  }
+
+  /// The score of the star with v at q. Stops early, with g = -infinity,
+  /// as soon as an angle's g is at most `give_up` (the candidate cannot win).
+  ///
+  /// Works on the cosines of the dihedral angles (outward face normals): g
+  /// rises and then falls with the angle, so the worst g is at the smallest
+  /// or the largest angle and only the two smallest and two largest angles
+  /// need an acos. The extremes differ from the checker's atan2 formula by
+  /// rounding only; the guards leave a margin for that.
+  Star_score score(const Star& st, const Q_vec& q,
+                   double give_up = -std::numeric_limits<double>::infinity()) const {
+    constexpr double deg = 3.14159265358979323846 / 180.0;
+    Star_score s;
+    const bool early = give_up > -std::numeric_limits<double>::infinity();
+    const double cos_small = early ? std::cos(std::max(0.0, give_up) * deg) : 2.0;
+    const double cos_large = early ? std::cos(std::min(180.0, 180.0 - give_up / c_) * deg) : -2.0;
+    struct Extreme {
+      double cos;
+      std::uint32_t tet;
+      int edge;
+    };
+    Extreme hi1{-3, 0, -1}, hi2{-3, 0, -1}, lo1{3, 0, -1}, lo2{3, 0, -1};  // largest / smallest cosines
+    for (std::uint32_t k = 0; k < st.tets.size(); ++k) {
+      const auto& c = mesh_.tetrahedra[st.tets[k]];
+      std::array<const Q_vec*, 4> x;
+      for (std::size_t i = 0; i < 4; ++i) x[i] = c[i] == st.v ? &q : &p_[c[i]];
+      const Q_vec &a = *x[0], &b = *x[1], &d = *x[2], &e = *x[3];
+      const std::array<Q_vec, 4> n = {cross(sub(d, b), sub(e, b)), cross(sub(e, a), sub(d, a)),
+                                      cross(sub(b, a), sub(e, a)), cross(sub(d, a), sub(b, a))};
+      std::array<double, 4> len;
+      for (std::size_t i = 0; i < 4; ++i) len[i] = q_norm(n[i]);
+      bool bad = false;
+      for (int ed = 0; ed < 6; ++ed) {
+        const auto& te = tetrahedron_edges[std::size_t(ed)];
+        const std::size_t i = std::size_t(te[2]), j = std::size_t(te[3]);
+        const double l = len[i] * len[j];
+        const double cs = l > 0 ? std::clamp(-dot(n[i], n[j]) / l, -1.0, 1.0) : 1.0;
+        if (cs >= cos_small || cs <= cos_large) {
+          s.g = -std::numeric_limits<double>::infinity();
+          return s;
+        }
+        bad = bad || cs > cos_min_target_ || cs < cos_max_target_;
+        if (cs > hi2.cos) {
+          if (cs > hi1.cos)
+            hi2 = hi1, hi1 = {cs, k, ed};
+          else
+            hi2 = {cs, k, ed};
+        }
+        if (cs < lo2.cos) {
+          if (cs < lo1.cos)
+            lo2 = lo1, lo1 = {cs, k, ed};
+          else
+            lo2 = {cs, k, ed};
+        }
+      }
+      s.bad += bad ? 1 : 0;
+    }
+    if (hi1.edge < 0) return s;
+    s.min = std::acos(hi1.cos) / deg;
+    s.max = std::acos(lo1.cos) / deg;
+    // The two worst g among the four extreme angles.
+    std::array<Extreme, 4> ext = {hi1, hi2, lo1, lo2};
+    for (std::size_t i = 0; i < 4; ++i) {
+      const Extreme& x = ext[i];
+      if (x.edge < 0) continue;
+      bool seen = false;
+      for (std::size_t j = 0; j < i; ++j) seen = seen || (ext[j].tet == x.tet && ext[j].edge == x.edge);
+      if (seen) continue;
+      const double gx = g(std::acos(x.cos) / deg);
+      if (gx < s.g) {
+        s.g2 = s.g, s.second_tet = s.worst_tet, s.second_edge = s.worst_edge;
+        s.g = gx, s.worst_tet = x.tet, s.worst_edge = x.edge;
+      } else if (gx < s.g2) {
+        s.g2 = gx, s.second_tet = x.tet, s.second_edge = x.edge;
+      }
+    }
+    return s;
+  }
+
+  bool positive(const Star& st, const Q_vec& q) const {
+    const Epoint pq(q[0], q[1], q[2]);
+    for (Index t : st.tets) {
+      const auto& c = mesh_.tetrahedra[t];
+      std::array<Epoint, 4> x;
+      for (std::size_t i = 0; i < 4; ++i)
+        x[i] = c[i] == st.v ? pq : Epoint(p_[c[i]][0], p_[c[i]][1], p_[c[i]][2]);
+      if (CGAL::orientation(x[0], x[1], x[2], x[3]) != CGAL::POSITIVE) return false;
+    }
+    return true;
+  }
+
+  /// Volume swept by the interface faces of each material around v when v
+  /// moves from x to q (an upper bound of the symmetric difference of the
+  /// material's region before and after). Returns false when a material
+  /// would exceed its budget.
+  bool charge(const Star& st, const Q_vec& x, const Q_vec& q, std::array<double, 3>* swept) const {
+    *swept = {0, 0, 0};
+    auto slot = [&](int m) {
+      std::size_t i = 0;
+      while (st.materials[i] != m) ++i;
+      return i;
+    };
+    for (const auto& f : st.fan) {
+      const double s = std::abs(q_volume(x, q, p_[f.a], p_[f.b]));
+      (*swept)[slot(f.m0)] += s;
+      (*swept)[slot(f.m1)] += s;
+    }
+    for (std::size_t i = 0; i < st.materials.size(); ++i)
+      if (used_.at(st.materials[i]) + (*swept)[i] > budget_.at(st.materials[i])) return false;
+    return true;
+  }
+
+  /// Gradient of g at the angle (star tet k, edge e), by central differences.
+  Q_vec gradient(const Star& st, std::uint32_t k, int e, const Q_vec& x, double h) const {
+    Q_vec grad;
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      Q_vec a = x, b = x;
+      a[axis] += h;
+      b[axis] -= h;
+      grad[axis] = (g(edge_angle(st.tets[k], e, st.v, a)) - g(edge_angle(st.tets[k], e, st.v, b))) / (2 * h);
+    }
+    return grad;
+  }
+
+  /// Tries to improve the star of v. Returns -1 for a vertex that may not
+  /// move, else the number of accepted moves.
+  int optimise_vertex(Index v) {
+    Star& st = star_;
+    if (!make_star(v, &st)) return -1;
+    Q_vec x = p_[v];
+    if (!positive(st, x)) return 0;
+    int accepted = 0;
+    std::vector<Q_vec> candidates;
+    for (int iteration = 0; iteration < 4; ++iteration) {
+      const Star_score cur = score(st, x);
+      if (!(cur.g < g_target_)) break;
+      double lmin = std::numeric_limits<double>::infinity();
+      for (Index w : st.neighbours) lmin = std::min(lmin, q_norm(sub(p_[w], x)));
+      if (st.neighbours.empty() || !(lmin > 0)) break;
+      candidates.clear();
+      if (st.cls == Vertex_class::curve) {
+        for (Index w : st.ends)
+          for (double t : {0.4, 0.25, 0.15, 0.08, 0.04, 0.02})
+            candidates.push_back(q_add(x, q_scale(sub(p_[w], x), t)));
+      } else {
+        Q_vec normal = {0, 0, 0};
+        if (st.cls == Vertex_class::interface) {
+          for (const auto& f : st.fan) normal = q_add(normal, cross(sub(p_[f.a], x), sub(p_[f.b], x)));
+          const double nn = q_norm(normal);
+          if (!(nn > 0)) break;
+          normal = q_scale(normal, 1.0 / nn);
+        }
+        // Ascent direction of the worst angle, or the smallest combination
+        // of the two worst gradients when both are nearly active.
+        const double h = 1e-6 * lmin;
+        const Q_vec g1 = project_direction(st, gradient(st, cur.worst_tet, cur.worst_edge, x, h), normal);
+        Q_vec d = g1;
+        if (cur.second_edge >= 0 && cur.g2 - cur.g < 1.0) {
+          const Q_vec g2 = project_direction(st, gradient(st, cur.second_tet, cur.second_edge, x, h), normal);
+          const Q_vec diff = sub(g1, g2);
+          const double dd = dot(diff, diff);
+          const double lambda = dd > 0 ? std::clamp(dot(g1, diff) / dd, 0.0, 1.0) : 0.0;
+          d = sub(g1, q_scale(diff, lambda));  // min-norm point of [g1, g2]
+          if (!(q_norm(d) > 1e-12 * q_norm(g1))) d = g1;
+        }
+        const double dn = q_norm(d);
+        if (dn > 0)
+          for (double step : {0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.00625})
+            candidates.push_back(q_add(x, q_scale(d, step * lmin / dn)));
+      }
+      // Smart Laplacian.
+      Q_vec centre = {0, 0, 0};
+      for (Index w : st.neighbours) centre = q_add(centre, p_[w]);
+      centre = q_scale(centre, 1.0 / double(st.neighbours.size()));
+      for (double beta : {1.0, 0.5, 0.25}) candidates.push_back(q_add(x, q_scale(sub(centre, x), beta)));
+
+      Star_score best = cur;
+      Q_vec best_q = x;
+      std::array<double, 3> best_swept = {0, 0, 0};
+      bool found = false;
+      for (const Q_vec& c0 : candidates) {
+        const Q_vec q = constrain(st, c0);
+        if (q == x) continue;
+        const Star_score sc = score(st, q, best.g + 1e-9);
+        // A better worst angle, and at most one more bad tetrahedron in the
+        // star (without that slack, good moves are blocked; with none at all,
+        // high targets can multiply the bad tetrahedra).
+        if (!(sc.g > best.g + 1e-9) || sc.bad > cur.bad + 1) continue;
+        // The global extremes never get worse (with a margin for the
+        // rounding of the cosine formula).
+        if (sc.min < min_guard_ + 1e-7 || sc.max > max_guard_ - 1e-7) continue;
+        std::array<double, 3> swept;
+        if (!charge(st, x, q, &swept)) continue;
+        if (!positive(st, q)) continue;
+        best = sc, best_q = q, best_swept = swept, found = true;
+      }
+      if (!found) break;
+      x = best_q;
+      p_[v] = x;
+      for (std::size_t i = 0; i < st.materials.size(); ++i) used_[st.materials[i]] += best_swept[i];
+      for (Index t : st.tets) tet_g_[t] = tet_score(t);
+      ++accepted;
+    }
+    return accepted;
+  }
+
+  Mesh& mesh_;
+  Smoothing_settings s_;
+  double c_ = 1, g_target_ = 30;
+  double cos_min_target_ = 1, cos_max_target_ = -1;
+  double min_guard_ = 0, max_guard_ = 180;
+  Q_vec box_lo_{}, box_hi_{};
+  std::vector<Q_vec> p_;
+  std::vector<std::size_t> offsets_;
+  std::vector<Index> incident_;
+  std::vector<float> tet_g_;
+  std::vector<Vertex_class> classes_;
+  std::map<int, double> budget_, used_;
+  Star star_;  // reused by every visit
+};
+
+}  // namespace internal
+}  // namespace Lattice_cleaving_3
+}  // namespace CGAL
+
+#endif  // CGAL_LATTICE_CLEAVING_3_INTERNAL_QUALITY_SMOOTHING_H
