@@ -163,3 +163,8 @@ execute_process(COMMAND ${CLEAVE3} ${mickey} -o ${WORK_DIR}/fine.mesh --strip 5 
 if(NOT rc EQUAL 0 OR NOT err STREQUAL "")
   message(SEND_ERROR "--strict on labels within 10%: exit ${rc} (expected 0), stderr '${err}' (expected none)")
 endif()
+
+# The quality pass (issue #11): one summary line on stderr.
+expect(0 "--improve: dihedral angles \\[[0-9.]+, [0-9.]+\\] -> \\[[0-9.]+, [0-9.]+\\] degrees, [0-9]+ vertices moved"
+       ${mickey} -o ${WORK_DIR}/improved.mesh --improve --cell-size 2 --threads 1)
+expect(0 "--improve.*--threads N" --help)

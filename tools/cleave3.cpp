@@ -84,6 +84,9 @@ const char* const usage_text =
     "  --alpha-long B      violation threshold on the long (axis) lattice edges, in (0, 0.5)\n"
     "  --strip LABELS      remove these materials after meshing (comma list, e.g. 0 or 0,5);\n"
     "                      their interfaces with the kept materials become boundary triangles\n"
+    "  --improve           quality pass after cleaving: raises the worst dihedral angles by\n"
+    "                      vertex smoothing that keeps labels and interface triangles\n"
+    "                      (interface vertices slide on their interface, volumes kept to 0.1%)\n"
     "  --threads N         number of threads (default: all hardware threads, at most 8);\n"
     "                      the mesh does not depend on it\n"
     "  --report FILE       write a JSON report (sizes, dihedral angles, time, memory, materials)\n"
@@ -283,6 +286,9 @@ int main(int argc, char** argv) {
       options.quiet = true;
     } else if (a == "--strict") {
       options.strict = true;
+      meshing_flags = true;
+    } else if (a == "--improve") {
+      options.improve = true;
       meshing_flags = true;
     } else if (a == "--cell-size" || a == "--min-cell-size") {
       if (!number(&options.cell_size, false)) return exit_usage;

@@ -10,6 +10,8 @@
 #include "cleave3_outputs.h"
 #include "cleave3_plot.h"
 
+#include <CGAL/Lattice_cleaving_3/improve_quality.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -18,6 +20,20 @@
 #include <new>
 #include <string>
 #include <vector>
+
+namespace {
+
+std::string quality_summary(const CGAL::Lattice_cleaving_3::Quality_statistics& q) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "--improve: dihedral angles [%.2f, %.2f] -> [%.2f, %.2f] degrees, %zu vertices moved, "
+                "largest material volume change %.3f%%, %.1f s",
+                q.dihedral_min_before, q.dihedral_max_before, q.dihedral_min_after, q.dihedral_max_after,
+                q.vertices_moved, 100 * q.max_relative_volume_change, q.seconds);
+  return line;
+}
+
+}  // namespace
 
 int run_meshing(const Cleave3_options& options) {
   using namespace cleave3;
@@ -36,6 +52,11 @@ int run_meshing(const Cleave3_options& options) {
     CGAL::Lattice_cleaving_3::Cleaving_statistics stats;
     Input_summary input;
     Mesh mesh = mesh_input(options, criteria, progress, &stats, &context, &input);
+    if (options.improve) {
+      progress("improving quality", 0);
+      const auto q = CGAL::Lattice_cleaving_3::improve_quality(mesh);
+      progress.message(quality_summary(q));
+    }
     const Checked_mesh checked = check_and_strip(options, progress, &mesh);
     context.clear();
     // Never silently wrong: a lost or shrunken label is said on every run.

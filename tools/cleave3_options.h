@@ -41,6 +41,7 @@ struct Cleave3_options {
   std::string sizing_field;             ///< --sizing-field VOLUME (max cell size per voxel), empty if none
   bool quiet = false;                   ///< --quiet: no progress and no summary, errors and warnings only
   bool strict = false;                  ///< --strict: any warning (lost label, volume off) makes exit code 1
+  bool improve = false;                 ///< --improve: quality pass after cleaving (improve_quality.h)
 
   /// What the input is called in messages.
   std::string input_name() const {
