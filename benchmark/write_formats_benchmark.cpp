@@ -74,15 +74,15 @@ int main(int argc, char** argv) {
       CGAL::IO::VTU_encoding vtu;
     };
     const Case cases[] = {
-        {"medit ASCII", "m.mesh", true, CGAL::IO::VTU_encoding::zlib},
-        {"medit binary (.meshb v3)", "m.meshb", false, CGAL::IO::VTU_encoding::zlib},
-        {"VTU ASCII (--ascii)", "m_ascii.vtu", true, CGAL::IO::VTU_encoding::zlib},
-        {"VTU binary zlib (default)", "m_zlib.vtu", false, CGAL::IO::VTU_encoding::zlib},
-        {"VTU binary raw (--vtu-compression none)", "m_raw.vtu", false, CGAL::IO::VTU_encoding::raw},
-        {"Gmsh 4.1 ASCII (--ascii)", "m_ascii.msh", true, CGAL::IO::VTU_encoding::zlib},
-        {"Gmsh 4.1 binary (default)", "m_binary.msh", false, CGAL::IO::VTU_encoding::zlib},
-        {"VTM ASCII (--ascii)", "m_ascii.vtm", true, CGAL::IO::VTU_encoding::zlib},
-        {"VTM binary zlib (default)", "m_zlib.vtm", false, CGAL::IO::VTU_encoding::zlib},
+        {"medit ASCII", "m.mesh", true, CGAL::IO::VTU_encoding::raw},
+        {"medit binary (.meshb v3)", "m.meshb", false, CGAL::IO::VTU_encoding::raw},
+        {"VTU ASCII (--ascii)", "m_ascii.vtu", true, CGAL::IO::VTU_encoding::raw},
+        {"VTU binary raw (default)", "m_raw.vtu", false, CGAL::IO::VTU_encoding::raw},
+        {"VTU binary zlib (--vtu-compression zlib)", "m_zlib.vtu", false, CGAL::IO::VTU_encoding::zlib},
+        {"Gmsh 4.1 ASCII (--ascii)", "m_ascii.msh", true, CGAL::IO::VTU_encoding::raw},
+        {"Gmsh 4.1 binary (default)", "m_binary.msh", false, CGAL::IO::VTU_encoding::raw},
+        {"VTM ASCII (--ascii)", "m_ascii.vtm", true, CGAL::IO::VTU_encoding::raw},
+        {"VTM binary raw (default)", "m_raw.vtm", false, CGAL::IO::VTU_encoding::raw},
     };
     std::cout
         << "| format | file | atomic write, median (min-max) s | encoding only (/dev/null) s | size MB |\n";

@@ -1234,7 +1234,7 @@ PYBIND11_MODULE(_core, m) {
               return write_mesh(self.mesh, p, ascii, vtu_compression);
             }));
           },
-          py::arg("path"), py::kw_only(), py::arg("ascii") = false, py::arg("vtu_compression") = "zlib",
+          py::arg("path"), py::kw_only(), py::arg("ascii") = false, py::arg("vtu_compression") = "none",
           "Writes the mesh, format by extension as cleave3 -o (.mesh medit text, .meshb medit binary, .vtu, "
           ".vtm (tetrahedra + interface triangles), .msh Gmsh 4.1, .node/.ele TetGen); atomic. "
           ".vtu/.vtm/.msh "

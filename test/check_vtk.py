@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # VTK itself (Debian's python3-vtk9) reads the .vtu and .vtm files that
-# cleave3 writes, in every encoding: binary zlib (the default), binary raw
-# (--vtu-compression none) and ASCII (--ascii). vtkXMLUnstructuredGridReader
+# cleave3 writes, in every encoding: binary raw (the default), binary zlib
+# (--vtu-compression zlib) and ASCII (--ascii). vtkXMLUnstructuredGridReader
 # and vtkXMLMultiBlockDataReader report no error or warning (VTK's output
 # window, logged to a file); points, connectivity, cell types and the
 # "material" array are identical across the encodings (the ASCII file has 17
@@ -41,7 +41,7 @@ def path(name):
     return os.path.join(work, name)
 
 
-runs = {"zlib": [], "raw": ["--vtu-compression", "none"], "ascii": ["--ascii"]}
+runs = {"raw": [], "zlib": ["--vtu-compression", "zlib"], "ascii": ["--ascii"]}
 for name, flags in runs.items():
     r = subprocess.run([cleave3, source, "-o", path(name + ".vtu"), "-o", path(name + ".vtm"),
                         "-o", path(name + ".mesh"), "--cell-size", "2", "--quiet", *flags],

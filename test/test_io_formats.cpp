@@ -888,6 +888,146 @@ TEST(BinaryWriters, MeshbFollowsTheGmfLayoutInVersions2And3) {
   EXPECT_TRUE(none.str().empty());
 }
 
+TEST(BinaryWriters, MeshbReadsBackIntoTheSameMesh) {
+  const Mesh& mesh = nested_mesh();
+  std::ostringstream ascii;
+  ASSERT_TRUE(CGAL::IO::write_MEDIT(ascii, mesh));
+  Mesh from_ascii;
+  std::istringstream ai(ascii.str());
+  ASSERT_TRUE(CGAL::IO::read_MEDIT(ai, from_ascii));
+  for (int version : {2, 3}) {
+    std::ostringstream os;
+    ASSERT_TRUE(CGAL::IO::write_MESHB(os, mesh, version));
+    std::istringstream is(os.str());
+    Mesh back;
+    std::string error;
+    ASSERT_TRUE(CGAL::IO::read_MEDIT(is, back, &error)) << error;
+    EXPECT_EQ(back.points, mesh.points) << version;  // bit-exact
+    EXPECT_EQ(back.tetrahedra, mesh.tetrahedra);
+    EXPECT_EQ(back.materials, mesh.materials);
+    EXPECT_EQ(back.triangles, from_ascii.triangles);
+    EXPECT_EQ(back.triangle_materials, from_ascii.triangle_materials);
+  }
+}
+
+namespace {
+
+// A hand-made .meshb in either byte order, keyword by keyword.
+struct Meshb_builder {
+  int version;
+  bool swap;
+  std::string s;
+  template <class T>
+  void put(T v) {
+    char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));
+    if (swap) std::reverse(b, b + sizeof(T));
+    s.append(b, sizeof(T));
+  }
+  void integer(std::int64_t v) {
+    if (version == 4)
+      put(std::int64_t(v));
+    else
+      put(std::int32_t(v));
+  }
+  // Keyword header; the offset of the next keyword is patched by end().
+  std::size_t keyword(std::int32_t code) {
+    put(code);
+    const std::size_t at = s.size();
+    if (version >= 3)
+      put(std::int64_t(0));
+    else
+      put(std::int32_t(0));
+    return at;
+  }
+  void end(std::size_t header) {
+    Meshb_builder p{version, swap, {}};
+    if (version >= 3)
+      p.put(std::int64_t(s.size()));
+    else
+      p.put(std::int32_t(s.size()));
+    s.replace(header, p.s.size(), p.s);
+  }
+};
+
+std::string hand_made_meshb(int version, bool swap, bool hexahedra = false) {
+  Meshb_builder b{version, swap, {}};
+  b.put(std::int32_t(1));
+  b.put(std::int32_t(version));
+  std::size_t k = b.keyword(3);
+  b.put(std::int32_t(3));
+  b.end(k);
+  k = b.keyword(13);  // Corners: skipped
+  b.integer(1);
+  b.integer(2);
+  b.end(k);
+  k = b.keyword(4);
+  b.integer(4);
+  const double p[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (const auto& q : p) {
+    for (double c : q) {
+      if (version == 1)
+        b.put(float(c));
+      else
+        b.put(c);
+    }
+    b.integer(0);
+  }
+  b.end(k);
+  k = b.keyword(hexahedra ? 10 : 8);
+  b.integer(1);
+  for (int v : {1, 2, 3, 4}) b.integer(v);
+  b.integer(7);
+  b.end(k);
+  k = b.keyword(6);
+  b.integer(1);
+  for (int v : {1, 3, 2}) b.integer(v);
+  b.integer(1);
+  b.end(k);
+  b.keyword(54);
+  return b.s;
+}
+
+}  // namespace
+
+TEST(BinaryWriters, MeshbReaderVersionsByteOrdersAndErrors) {
+  for (int version : {1, 2, 3, 4})
+    for (bool swap : {false, true}) {
+      SCOPED_TRACE("version " + std::to_string(version) + (swap ? ", swapped" : ""));
+      std::istringstream is(hand_made_meshb(version, swap));
+      Mesh m;
+      std::string error;
+      ASSERT_TRUE(CGAL::IO::read_MEDIT(is, m, &error)) << error;
+      ASSERT_EQ(m.points.size(), 4u);
+      EXPECT_EQ(m.points[1], Point(1, 0, 0));
+      EXPECT_EQ(m.tetrahedra, (std::vector<Mesh::Tetrahedron>{{0, 1, 2, 3}}));
+      EXPECT_EQ(m.materials, (std::vector<std::int32_t>{7}));
+      ASSERT_EQ(m.triangles.size(), 1u);
+      EXPECT_EQ(m.triangle_materials[0], (Mesh::Material_pair{7, -1}));  // normal out of the tetrahedron
+    }
+  auto error_of = [](const std::string& data) {
+    std::istringstream is(data);
+    Mesh m;
+    std::string error;
+    EXPECT_FALSE(CGAL::IO::read_MEDIT(is, m, &error));
+    EXPECT_TRUE(m.points.empty());
+    return error;
+  };
+  const std::string good = hand_made_meshb(3, false);
+  EXPECT_NE(error_of(good.substr(0, good.size() - 40)).find("medit binary: truncated"), std::string::npos);
+  EXPECT_NE(error_of(hand_made_meshb(2, true, true)).find("unsupported element section 'Hexahedra'"),
+            std::string::npos);
+  std::string bad_version = good;
+  bad_version[4] = 9;
+  EXPECT_NE(error_of(bad_version).find("unsupported .meshb version 9"), std::string::npos);
+  std::string bad_index = good;
+  // The first tetrahedron vertex index (1) set to 0.
+  const std::size_t tet = bad_index.find(std::string("\x08\0\0\0", 4));
+  ASSERT_NE(tet, std::string::npos);
+  bad_index[tet + 4 + 8 + 4] = 0;
+  EXPECT_NE(error_of(bad_index).find("tetrahedron 1: vertex index 0 out of range"), std::string::npos);
+}
+
 TEST(BinaryWriters, VtuAppendedRawAndZlibHoldTheMeshArrays) {
   const Mesh mesh = nested_mesh();
   std::vector<double> points;

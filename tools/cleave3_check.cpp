@@ -5,7 +5,7 @@
 
 #include "cleave3_common.h"
 
-#include <CGAL/IO/write_cleaved_mesh_3.h>
+#include <CGAL/IO/read_medit.h>
 #include <CGAL/Lattice_cleaving_3/check_mesh.h>
 
 #include <cerrno>

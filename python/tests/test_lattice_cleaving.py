@@ -152,7 +152,7 @@ def test_non_numeric_labels_are_rejected():
 
 
 @pytest.mark.parametrize("extension,flags", [
-    (".mesh", []), (".meshb", []), (".vtu", []), (".vtu", ["--ascii"]), (".vtu", ["--vtu-compression", "none"]),
+    (".mesh", []), (".meshb", []), (".vtu", []), (".vtu", ["--ascii"]), (".vtu", ["--vtu-compression", "zlib"]),
     (".vtm", []), (".vtm", ["--ascii"]), (".msh", []), (".msh", ["--ascii"]), (".node", [])])
 def test_same_bytes_as_cleave3(tmp_path, cleave3, extension, flags):
     out_c = tmp_path / ("c3" + extension)
@@ -162,8 +162,8 @@ def test_same_bytes_as_cleave3(tmp_path, cleave3, extension, flags):
     kwargs = {}
     if "--ascii" in flags:
         kwargs["ascii"] = True
-    if "none" in flags:
-        kwargs["vtu_compression"] = "none"
+    if "zlib" in flags:
+        kwargs["vtu_compression"] = "zlib"
     written = m.write(out_p, **kwargs)
     if extension == ".node":
         assert written == [str(tmp_path / "py.node"), str(tmp_path / "py.ele")]

@@ -65,14 +65,18 @@ struct Gmsh_layout {
     tri_start.assign(np + 1, 0);
     tet_of.resize(mesh.tetrahedra.size());
     tri_of.resize(mesh.triangles.size());
-    for (Material m : mesh.materials) ++tet_start[material_index(m) + 1];
+    // Entity of each tetrahedron, looked up once.
+    std::vector<std::uint32_t> tet_entity(mesh.tetrahedra.size());
+    for (std::size_t t = 0; t < tet_entity.size(); ++t)
+      tet_entity[t] = std::uint32_t(material_index(mesh.materials[t]));
+    for (auto e : tet_entity) ++tet_start[e + 1];
     for (const auto& ab : mesh.triangle_materials) ++tri_start[patch_index(ab) + 1];
     for (std::size_t i = 0; i < nm; ++i) tet_start[i + 1] += tet_start[i];
     for (std::size_t j = 0; j < np; ++j) tri_start[j + 1] += tri_start[j];
     {
       std::vector<std::size_t> fill(tet_start.begin(), tet_start.end() - 1);
       for (std::size_t t = 0; t < mesh.tetrahedra.size(); ++t)
-        tet_of[fill[material_index(mesh.materials[t])]++] = std::uint32_t(t);
+        tet_of[fill[tet_entity[t]]++] = std::uint32_t(t);
       std::vector<std::size_t> fill2(tri_start.begin(), tri_start.end() - 1);
       for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
         tri_of[fill2[patch_index(mesh.triangle_materials[i])]++] = std::uint32_t(i);
@@ -92,10 +96,14 @@ struct Gmsh_layout {
         b[std::size_t(c) + 3] = std::max(b[std::size_t(c) + 3], P[v][std::size_t(c)]);
       }
     };
-    for (std::size_t t = 0; t < mesh.tetrahedra.size(); ++t)
-      for (auto v : mesh.tetrahedra[t]) grow(vbox[material_index(mesh.materials[t])], v);
-    for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
-      for (auto v : mesh.triangles[i]) grow(sbox[patch_index(mesh.triangle_materials[i])], v);
+    for (std::size_t t = 0; t < mesh.tetrahedra.size(); ++t) {
+      Box& b = vbox[tet_entity[t]];
+      for (auto v : mesh.tetrahedra[t]) grow(b, v);
+    }
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+      Box& b = sbox[patch_index(mesh.triangle_materials[i])];
+      for (auto v : mesh.triangles[i]) grow(b, v);
+    }
     for (auto* boxes : {&vbox, &sbox})
       for (auto& b : *boxes)
         if (b[0] > b[3]) b = {0, 0, 0, 0, 0, 0};

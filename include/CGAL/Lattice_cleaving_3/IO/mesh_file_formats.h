@@ -73,8 +73,9 @@ inline std::vector<std::string> mesh_output_files(const std::string& path) {
 /// say so); TetGen files are ASCII.
 struct Mesh_output_options {
   bool ascii = false;  ///< text instead of binary .vtu/.vtm/.msh
-  /// Encoding of binary VTU data: zlib-compressed (default) or raw.
-  CGAL::IO::VTU_encoding vtu_binary = CGAL::IO::VTU_encoding::zlib;
+  /// Encoding of binary VTU data: raw (default: the fastest to write) or
+  /// zlib-compressed (several times smaller, slower to write).
+  CGAL::IO::VTU_encoding vtu_binary = CGAL::IO::VTU_encoding::raw;
   int zlib_level = 1;  ///< 1 (fastest) .. 9 (smallest)
   /// Threads compressing VTU blocks (0: all hardware threads, at most 8);
   /// the bytes written do not depend on it.
