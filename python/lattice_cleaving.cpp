@@ -318,15 +318,6 @@ class Interruptible_buffer : public std::streambuf {
   std::size_t next_poll_ = std::size_t(4) << 20;
 };
 
-std::string lower(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 /// Same checks as cleave3 before writing: the directory exists, the path is
 /// no directory.
 void check_writable(const std::string& path) {
