@@ -167,6 +167,8 @@ class Quality_smoother {
     min_guard_ = r.min_before;
     max_guard_ = r.max_before;
     classes_.assign(nv, Vertex_class::unknown);
+    touched_.assign(nv, 0);
+    settled_.assign(nv, 0);
     std::vector<char> moved(nv, 0);
 
     for (unsigned pass = 0; pass < s_.max_passes; ++pass) {
@@ -183,8 +185,12 @@ class Quality_smoother {
       std::sort(queue.begin(), queue.end());
       std::size_t accepted = 0;
       for (const auto& item : queue) {
-        ++r.visits;
         const Index v = item.second;
+        // A vertex whose last visit ended without a possible move, and whose
+        // star has not changed since, would fail again (the volume budgets
+        // only shrink): skip it. This changes nothing in the result.
+        if (settled_[v] != 0 && touched_[v] <= settled_[v]) continue;
+        ++r.visits;
         const int m = optimise_vertex(v);
         if (m < 0) {
           ++r.fixed_visits;
@@ -752,7 +758,10 @@ class Quality_smoother {
     std::vector<Q_vec> candidates;
     for (int iteration = 0; iteration < 4; ++iteration) {
       const Star_score cur = score(st, x);
-      if (!(cur.g < g_target_)) break;
+      if (!(cur.g < g_target_)) {
+        settled_[v] = ++clock_;
+        break;
+      }
       double lmin = std::numeric_limits<double>::infinity();
       for (Index w : st.neighbours) lmin = std::min(lmin, q_norm(sub(p_[w], x)));
       if (st.neighbours.empty() || !(lmin > 0)) break;
@@ -813,9 +822,15 @@ class Quality_smoother {
         if (!positive(st, q)) continue;
         best = sc, best_q = q, best_swept = swept, found = true;
       }
-      if (!found) break;
+      if (!found) {
+        settled_[v] = ++clock_;
+        break;
+      }
       x = best_q;
       p_[v] = x;
+      ++clock_;
+      for (Index t : st.tets)
+        for (Index w : mesh_.tetrahedra[t]) touched_[w] = clock_;
       for (std::size_t i = 0; i < st.materials.size(); ++i) used_[st.materials[i]] += best_swept[i];
       for (Index t : st.tets) tet_g_[t] = tet_score(t);
       ++accepted;
@@ -836,6 +851,11 @@ class Quality_smoother {
   std::vector<Vertex_class> classes_;
   std::map<int, double> budget_, used_;
   Star star_;  // reused by every visit
+  // Move clock: touched_[w], the clock of the last move of a vertex sharing
+  // a tetrahedron with w; settled_[w], the clock when a visit of w ended
+  // without a possible move (0: never).
+  std::uint64_t clock_ = 0;
+  std::vector<std::uint64_t> touched_, settled_;
 };
 
 }  // namespace internal
