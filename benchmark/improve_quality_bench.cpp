@@ -59,6 +59,8 @@ int main(int argc, char** argv) {
       o.max_dihedral_target = x;
     else if (a == "--volume")
       o.max_relative_volume_change = x;
+    else if (a == "--flips")
+      o.flips = x != 0;
     else if (a == "--passes")
       o.max_passes = unsigned(x);
     else if (a == "--out")
@@ -98,8 +100,8 @@ int main(int argc, char** argv) {
   std::printf("tets outside the targets: %zu -> %zu; tets min < 10: %zu -> %zu; max > 170: %zu -> %zu\n",
               q.bad_tetrahedra_before, q.bad_tetrahedra_after, before.small_angle_tetrahedra,
               after.small_angle_tetrahedra, before.large_angle_tetrahedra, after.large_angle_tetrahedra);
-  std::printf("moves %zu, vertices moved %zu, visits %zu (fixed %zu), passes %zu\n", q.moves,
-              q.vertices_moved, q.visits, q.fixed_visits, q.passes);
+  std::printf("moves %zu, vertices moved %zu, visits %zu (fixed %zu), passes %zu, flips %zu\n", q.moves,
+              q.vertices_moved, q.visits, q.fixed_visits, q.passes, q.flips);
   std::printf("max relative volume change %.3e, max relative swept volume %.3e\n",
               q.max_relative_volume_change, q.max_relative_swept_volume);
   std::printf("valid %s, triangles valid %s, inverted %zu, flat %zu\n", after.valid() ? "yes" : "NO",
@@ -116,7 +118,7 @@ int main(int argc, char** argv) {
         worst = std::abs(a->dice() - e.dice()), worst_label = e.label;
     }
     std::printf(
-        "min Dice (labels >= 1000 voxels) before %.5f after %.5f; largest Dice change %.5f (label %d)\n",
+        "min Dice (labels >= 1000 voxels) before %.5f after %.5f; largest Dice change %.1e (label %d)\n",
         dice_before->min_dice(), dice_after.min_dice(), worst, int(worst_label));
   }
   print_histogram("before", before);

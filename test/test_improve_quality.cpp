@@ -95,10 +95,19 @@ void expect_pass_kept_promises(const Mesh& before, const Mesh& after, const LC::
   EXPECT_NEAR(q.dihedral_min_after, ra.dihedral_min, 1e-9) << name;
   EXPECT_NEAR(q.dihedral_max_after, ra.dihedral_max, 1e-9) << name;
 
-  // Connectivity, labels and interface triangles untouched.
+  // Connectivity and labels untouched without flips; interface triangles
+  // untouched always.
   EXPECT_EQ(after.points.size(), before.points.size());
-  EXPECT_TRUE(after.tetrahedra == before.tetrahedra) << name;
-  EXPECT_TRUE(after.materials == before.materials) << name;
+  if (q.flips == 0 || !o.flips) {
+    EXPECT_EQ(q.flips, 0u);
+    EXPECT_TRUE(after.tetrahedra == before.tetrahedra) << name;
+    EXPECT_TRUE(after.materials == before.materials) << name;
+  } else {
+    // 2-3 adds a tetrahedron, 3-2 removes one.
+    EXPECT_LE(after.tetrahedra.size(), before.tetrahedra.size() + q.flips) << name;
+    EXPECT_GE(after.tetrahedra.size() + q.flips, before.tetrahedra.size()) << name;
+    EXPECT_EQ(after.materials.size(), after.tetrahedra.size());
+  }
   EXPECT_TRUE(after.triangles == before.triangles) << name;
   EXPECT_TRUE(after.triangle_materials == before.triangle_materials) << name;
 
@@ -124,10 +133,11 @@ void expect_pass_kept_promises(const Mesh& before, const Mesh& after, const LC::
 
   std::printf(
       "%s: %zu tets, dihedral [%.3f, %.3f] -> [%.3f, %.3f], bad tets %zu -> %zu, %zu moves of %zu vertices "
-      "in %zu passes, max volume change %.2e, swept %.2e, %.3f s\n",
+      "in %zu passes, %zu flips, max volume change %.2e, swept %.2e, %.3f s\n",
       name.c_str(), after.tetrahedra.size(), q.dihedral_min_before, q.dihedral_max_before,
       q.dihedral_min_after, q.dihedral_max_after, q.bad_tetrahedra_before, q.bad_tetrahedra_after, q.moves,
-      q.vertices_moved, q.passes, q.max_relative_volume_change, q.max_relative_swept_volume, q.seconds);
+      q.vertices_moved, q.passes, q.flips, q.max_relative_volume_change, q.max_relative_swept_volume,
+      q.seconds);
 }
 
 void run_case(const Mesh& before, const std::string& name, const LC::Quality_options& o = {}) {
@@ -180,6 +190,17 @@ TEST(ImproveQuality, TwoBallsWithTripleLines) {
   const LC::Quality_statistics q = LC::improve_quality(after, o);
   expect_pass_kept_promises(m, after, q, o, "two_balls_interfaces_fixed");
   EXPECT_EQ(q.max_relative_swept_volume, 0.0);
+}
+
+TEST(ImproveQuality, WithoutFlipsTheConnectivityStays) {
+  const Mesh m = mesh_two_balls(0.09);
+  LC::Quality_options o;
+  o.flips = false;
+  Mesh after = m;
+  const LC::Quality_statistics q = LC::improve_quality(after, o);
+  expect_pass_kept_promises(m, after, q, o, "two_balls_no_flips");
+  EXPECT_EQ(q.flips, 0u);
+  EXPECT_GT(q.moves, 0u);
 }
 
 TEST(ImproveQuality, Deterministic) {

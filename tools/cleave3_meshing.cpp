@@ -25,11 +25,12 @@ namespace {
 
 std::string quality_summary(const CGAL::Lattice_cleaving_3::Quality_statistics& q) {
   char line[256];
-  std::snprintf(line, sizeof line,
-                "--improve: dihedral angles [%.2f, %.2f] -> [%.2f, %.2f] degrees, %zu vertices moved, "
-                "largest material volume change %.3f%%, %.1f s",
-                q.dihedral_min_before, q.dihedral_max_before, q.dihedral_min_after, q.dihedral_max_after,
-                q.vertices_moved, 100 * q.max_relative_volume_change, q.seconds);
+  std::snprintf(
+      line, sizeof line,
+      "--improve: dihedral angles [%.2f, %.2f] -> [%.2f, %.2f] degrees, %zu vertices moved, %zu flips, "
+      "largest material volume change %.3f%%, %.1f s",
+      q.dihedral_min_before, q.dihedral_max_before, q.dihedral_min_after, q.dihedral_max_after,
+      q.vertices_moved, q.flips, 100 * q.max_relative_volume_change, q.seconds);
   return line;
 }
 

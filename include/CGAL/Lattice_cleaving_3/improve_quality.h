@@ -9,8 +9,10 @@
 //   const auto stats = CGAL::Lattice_cleaving_3::improve_quality(mesh);
 //
 // What it guarantees:
-//  - connectivity, tetrahedron labels and the interface/boundary triangles
-//    (indices and materials) are unchanged: only vertex coordinates move;
+//  - the interface/boundary triangles (indices and materials) are unchanged;
+//    vertex smoothing moves coordinates only; the optional flips (on by
+//    default, Quality_options::flips) replace tetrahedra inside one material
+//    only, so every material keeps its region exactly;
 //  - every tetrahedron around a moved vertex is positively oriented by the
 //    exact predicate CGAL::orientation (EPICK) after the move;
 //  - the smallest dihedral angle of the mesh does not decrease and the
@@ -61,6 +63,7 @@ struct Quality_statistics {
   std::size_t fixed_visits = 0;    ///< visits of vertices that may not move (corners, triple lines, ...)
   std::size_t moves = 0;           ///< accepted vertex moves
   std::size_t vertices_moved = 0;  ///< distinct vertices moved
+  std::size_t flips = 0;           ///< accepted 2-3 and 3-2 flips inside one material
   /// Largest |volume after - volume before| / volume before over the materials.
   double max_relative_volume_change = 0;
   /// Largest volume swept by interface moves / volume, over the materials
@@ -89,6 +92,11 @@ struct Quality_options {
   bool move_interface_vertices = true;
   /// Let the vertices on the box faces and edges slide on them.
   bool move_box_vertices = true;
+  /// After smoothing, try 2-3 and 3-2 flips on the bad tetrahedra whose
+  /// tetrahedra involved all have one material (then smooth again). Flips
+  /// change the tetrahedra (not the materials' regions, not the interface
+  /// and boundary triangles); false keeps the connectivity as it is.
+  bool flips = true;
   /// The domain box; default: the bounding box of the mesh points (exact
   /// coordinates: our meshes put boundary vertices exactly on the box).
   std::optional<CGAL::Bbox_3> box;
@@ -121,6 +129,7 @@ Quality_statistics improve_quality(Cleaved_mesh_3<K>& mesh, const Quality_option
   s.max_relative_volume_change = options.max_relative_volume_change;
   s.move_interface_vertices = options.move_interface_vertices;
   s.move_box_vertices = options.move_box_vertices;
+  s.flips = options.flips;
   if (options.box) {
     s.box = *options.box;
   } else if (!mesh.points.empty()) {
@@ -143,6 +152,7 @@ Quality_statistics improve_quality(Cleaved_mesh_3<K>& mesh, const Quality_option
   q.fixed_visits = r.fixed_visits;
   q.moves = r.moves;
   q.vertices_moved = r.vertices_moved;
+  q.flips = r.flips;
   q.max_relative_volume_change = r.max_relative_volume_change;
   q.max_relative_swept_volume = r.max_relative_swept_volume;
   q.volume_before = r.volume_before;

@@ -111,6 +111,7 @@ struct Smoothing_settings {
   double max_relative_volume_change = 1e-3;
   bool move_interface_vertices = true;
   bool move_box_vertices = true;
+  bool flips = true;
   CGAL::Bbox_3 box;
 };
 
@@ -118,7 +119,7 @@ struct Smoothing_settings {
 struct Smoothing_result {
   double min_before = 0, max_before = 0, min_after = 0, max_after = 0;
   std::size_t bad_before = 0, bad_after = 0;
-  std::size_t moves = 0, vertices_moved = 0, passes = 0, visits = 0;
+  std::size_t moves = 0, vertices_moved = 0, passes = 0, visits = 0, flips = 0;
   std::size_t fixed_visits = 0;  ///< visits of vertices that may not move
   double max_relative_swept_volume = 0;
   double max_relative_volume_change = 0;
@@ -162,48 +163,15 @@ class Quality_smoother {
       r.volume_after = r.volume_before;
       return r;
     }
-    build_incidence();
     // The global extremes never get worse.
     min_guard_ = r.min_before;
     max_guard_ = r.max_before;
-    classes_.assign(nv, Vertex_class::unknown);
-    touched_.assign(nv, 0);
-    settled_.assign(nv, 0);
     std::vector<char> moved(nv, 0);
-
-    for (unsigned pass = 0; pass < s_.max_passes; ++pass) {
-      // Vertices of the bad tetrahedra, worst first (ties by index: the
-      // order, and so the result, is fixed).
-      std::vector<std::pair<float, Index>> queue;
-      std::vector<float> worst(nv, std::numeric_limits<float>::infinity());
-      for (std::size_t t = 0; t < nt; ++t) {
-        if (!(tet_g_[t] < g_target_)) continue;
-        for (Index v : mesh_.tetrahedra[t]) worst[v] = std::min(worst[v], tet_g_[t]);
-      }
-      for (std::size_t v = 0; v < nv; ++v)
-        if (worst[v] < std::numeric_limits<float>::infinity()) queue.emplace_back(worst[v], Index(v));
-      std::sort(queue.begin(), queue.end());
-      std::size_t accepted = 0;
-      for (const auto& item : queue) {
-        const Index v = item.second;
-        // A vertex whose last visit ended without a possible move, and whose
-        // star has not changed since, would fail again (the volume budgets
-        // only shrink): skip it. This changes nothing in the result.
-        if (settled_[v] != 0 && touched_[v] <= settled_[v]) continue;
-        ++r.visits;
-        const int m = optimise_vertex(v);
-        if (m < 0) {
-          ++r.fixed_visits;
-          continue;
-        }
-        if (m > 0) {
-          accepted += std::size_t(m);
-          moved[v] = 1;
-        }
-      }
-      ++r.passes;
-      r.moves += accepted;
-      if (accepted == 0) break;
+    smooth(&r, &moved, s_.max_passes);
+    if (s_.flips) {
+      flip(&r);
+      // The connectivity changed: smooth the new stars too.
+      if (r.flips > 0) smooth(&r, &moved, s_.max_passes);
     }
 
     for (std::size_t v = 0; v < nv; ++v)
@@ -222,6 +190,212 @@ class Quality_smoother {
       }
     }
     return r;
+  }
+
+  /// Smoothing passes over the vertices of the bad tetrahedra (incidence
+  /// rebuilt from the current tetrahedra).
+  void smooth(Smoothing_result* r, std::vector<char>* moved, unsigned passes) {
+    const std::size_t nv = p_.size(), nt = mesh_.tetrahedra.size();
+    build_incidence();
+    classes_.assign(nv, Vertex_class::unknown);
+    touched_.assign(nv, 0);
+    settled_.assign(nv, 0);
+    for (unsigned pass = 0; pass < passes; ++pass) {
+      // Vertices of the bad tetrahedra, worst first (ties by index: the
+      // order, and so the result, is fixed).
+      std::vector<std::pair<float, Index>> queue;
+      std::vector<float> worst(nv, std::numeric_limits<float>::infinity());
+      for (std::size_t t = 0; t < nt; ++t) {
+        if (!(tet_g_[t] < g_target_)) continue;
+        for (Index v : mesh_.tetrahedra[t]) worst[v] = std::min(worst[v], tet_g_[t]);
+      }
+      for (std::size_t v = 0; v < nv; ++v)
+        if (worst[v] < std::numeric_limits<float>::infinity()) queue.emplace_back(worst[v], Index(v));
+      std::sort(queue.begin(), queue.end());
+      std::size_t accepted = 0;
+      for (const auto& item : queue) {
+        const Index v = item.second;
+        // A vertex whose last visit ended without a possible move, and whose
+        // star has not changed since, would fail again (the volume budgets
+        // only shrink): skip it. This changes nothing in the result.
+        if (settled_[v] != 0 && touched_[v] <= settled_[v]) continue;
+        ++r->visits;
+        const int m = optimise_vertex(v);
+        if (m < 0) {
+          ++r->fixed_visits;
+          continue;
+        }
+        if (m > 0) {
+          accepted += std::size_t(m);
+          (*moved)[v] = 1;
+        }
+      }
+      ++r->passes;
+      r->moves += accepted;
+      if (accepted == 0) break;
+    }
+  }
+
+  // ---- Flips inside one material (2-3 and 3-2), guarded by exact orientation.
+
+  /// The live tetrahedra around v (incidence of the last build, updated by
+  /// the flips).
+  std::vector<Index> around(Index v) const {
+    std::vector<Index> out;
+    auto it = overlay_.find(v);
+    if (it != overlay_.end()) {
+      out = it->second;
+    } else {
+      for (std::size_t i = offsets_[v]; i < offsets_[v + 1]; ++i) out.push_back(incident_[i]);
+    }
+    return out;
+  }
+
+  bool has_vertex(Index t, Index v) const {
+    const auto& c = mesh_.tetrahedra[t];
+    return c[0] == v || c[1] == v || c[2] == v || c[3] == v;
+  }
+
+  CGAL::Orientation orient(Index a, Index b, Index c, Index d) const {
+    auto P = [&](Index v) { return Epoint(p_[v][0], p_[v][1], p_[v][2]); };
+    return CGAL::orientation(P(a), P(b), P(c), P(d));
+  }
+
+  struct Tet_quality {
+    double g = std::numeric_limits<double>::infinity();
+    double min = std::numeric_limits<double>::infinity();
+    double max = -std::numeric_limits<double>::infinity();
+    int bad = 0;
+  };
+
+  void add_quality(const std::array<Index, 4>& c, Tet_quality* q) const {
+    const auto a = dihedral_angles(p_[c[0]], p_[c[1]], p_[c[2]], p_[c[3]]);
+    double w = std::numeric_limits<double>::infinity();
+    for (double x : a) {
+      w = std::min(w, g(x));
+      q->min = std::min(q->min, x);
+      q->max = std::max(q->max, x);
+    }
+    q->g = std::min(q->g, w);
+    q->bad += w < g_target_ ? 1 : 0;
+  }
+
+  /// Replaces the tetrahedra `old` by `fresh` (all of material m) when that
+  /// raises the worst g, adds no bad tetrahedron and keeps the extremes.
+  bool try_replace(const std::vector<Index>& old, const std::vector<std::array<Index, 4>>& fresh, int m) {
+    Tet_quality before, after;
+    for (Index t : old) add_quality(mesh_.tetrahedra[t], &before);
+    for (const auto& c : fresh) {
+      if (orient(c[0], c[1], c[2], c[3]) != CGAL::POSITIVE) return false;
+      add_quality(c, &after);
+    }
+    if (!(after.g > before.g + 1e-9) || after.bad > before.bad) return false;
+    if (after.min < min_guard_ || after.max > max_guard_) return false;
+    std::vector<Index> added;
+    for (const auto& c : fresh) {
+      added.push_back(Index(mesh_.tetrahedra.size()));
+      mesh_.tetrahedra.push_back(c);
+      mesh_.materials.push_back(m);
+      dead_.push_back(0);
+      tet_g_.push_back(tet_score(added.back()));
+    }
+    std::vector<Index> touched;
+    for (Index t : old) {
+      dead_[t] = 1;
+      for (Index v : mesh_.tetrahedra[t]) touched.push_back(v);
+    }
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    for (Index v : touched) {
+      std::vector<Index> list;
+      for (Index t : around(v))
+        if (!dead_[t]) list.push_back(t);
+      for (Index t : added)
+        if (has_vertex(t, v)) list.push_back(t);
+      overlay_[v] = std::move(list);
+    }
+    return true;
+  }
+
+  /// 2-3 flip of the face of t opposite its vertex f.
+  bool flip23(Index t, int f) {
+    const auto c = mesh_.tetrahedra[t];
+    const auto face = tetrahedron_face({c[0], c[1], c[2], c[3]}, f);  // normal out of t
+    const Index d = c[std::size_t(f)];
+    Index u = Index(-1);
+    for (Index x : around(face[0]))
+      if (x != t && !dead_[x] && has_vertex(x, face[1]) && has_vertex(x, face[2])) u = x;
+    if (u == Index(-1) || mesh_.materials[u] != mesh_.materials[t]) return false;
+    Index e = 0;
+    for (Index v : mesh_.tetrahedra[u])
+      if (v != face[0] && v != face[1] && v != face[2]) e = v;
+    const std::vector<std::array<Index, 4>> fresh = {
+        {face[0], face[1], d, e}, {face[1], face[2], d, e}, {face[2], face[0], d, e}};
+    return try_replace({t, u}, fresh, mesh_.materials[t]);
+  }
+
+  /// 3-2 flip of the edge (a, b) of t, when exactly three tetrahedra of t's
+  /// material surround it.
+  bool flip32(Index t, Index a, Index b) {
+    std::vector<Index> ring;
+    for (Index x : around(a))
+      if (!dead_[x] && has_vertex(x, b)) ring.push_back(x);
+    if (ring.size() != 3) return false;
+    std::vector<Index> others;
+    for (Index x : ring) {
+      if (mesh_.materials[x] != mesh_.materials[t]) return false;
+      for (Index v : mesh_.tetrahedra[x])
+        if (v != a && v != b) others.push_back(v);
+    }
+    std::sort(others.begin(), others.end());
+    // A closed ring: three vertices, each in two of the tetrahedra.
+    if (others.size() != 6 || others[0] != others[1] || others[2] != others[3] || others[4] != others[5] ||
+        others[1] == others[2] || others[3] == others[4])
+      return false;
+    Index x = others[0], y = others[2], z = others[4];
+    const CGAL::Orientation o = orient(x, y, z, a);
+    if (o == CGAL::COPLANAR) return false;
+    if (o == CGAL::NEGATIVE) std::swap(x, y);
+    const std::vector<std::array<Index, 4>> fresh = {{x, y, z, a}, {y, x, z, b}};
+    return try_replace(ring, fresh, mesh_.materials[t]);
+  }
+
+  /// One sweep of flips over the bad tetrahedra, worst first, then the
+  /// removal of the replaced tetrahedra (the order of the others is kept).
+  void flip(Smoothing_result* r) {
+    const std::size_t nt = mesh_.tetrahedra.size();
+    build_incidence();
+    overlay_.clear();
+    dead_.assign(nt, 0);
+    std::vector<std::pair<float, Index>> queue;
+    for (std::size_t t = 0; t < nt; ++t)
+      if (tet_g_[t] < g_target_) queue.emplace_back(tet_g_[t], Index(t));
+    std::sort(queue.begin(), queue.end());
+    for (const auto& item : queue) {
+      const Index t = item.second;
+      if (dead_[t]) continue;
+      bool done = false;
+      for (int e = 0; e < 6 && !done; ++e) {
+        const auto& te = tetrahedron_edges[std::size_t(e)];
+        done = flip32(t, mesh_.tetrahedra[t][std::size_t(te[0])], mesh_.tetrahedra[t][std::size_t(te[1])]);
+      }
+      for (int f = 0; f < 4 && !done; ++f) done = flip23(t, f);
+      if (done) ++r->flips;
+    }
+    if (r->flips == 0) return;
+    std::size_t k = 0;
+    for (std::size_t t = 0; t < mesh_.tetrahedra.size(); ++t) {
+      if (dead_[t]) continue;
+      mesh_.tetrahedra[k] = mesh_.tetrahedra[t];
+      mesh_.materials[k] = mesh_.materials[t];
+      tet_g_[k] = tet_g_[t];
+      ++k;
+    }
+    mesh_.tetrahedra.resize(k);
+    mesh_.materials.resize(k);
+    tet_g_.resize(k);
+    overlay_.clear();
+    dead_.clear();
   }
 
  private:
@@ -848,6 +1022,8 @@ class Quality_smoother {
   std::vector<std::size_t> offsets_;
   std::vector<Index> incident_;
   std::vector<float> tet_g_;
+  std::map<Index, std::vector<Index>> overlay_;  // flips: changed incidences
+  std::vector<char> dead_;                       // flips: replaced tetrahedra
   std::vector<Vertex_class> classes_;
   std::map<int, double> budget_, used_;
   Star star_;  // reused by every visit
