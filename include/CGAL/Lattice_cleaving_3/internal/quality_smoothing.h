@@ -3,9 +3,10 @@
 //
 // The engine of improve_quality() (doc/quality.md): constrained,
 // optimisation-based vertex smoothing of a Cleaved_mesh_3 that never changes
-// the connectivity, the tetrahedron labels or the interface triangles, and
-// accepts a vertex move only when every tetrahedron around the vertex stays
-// positively oriented under the exact orientation predicate of EPICK.
+// the interface triangles and accepts a vertex move only when every
+// tetrahedron around the vertex stays positively oriented under the exact
+// orientation predicate of EPICK; then 2-3 / 3-2 flips inside one material
+// (new tetrahedra positive under the same predicate) and smoothing again.
 //
 // Vertex classes (from the labels of the incident tetrahedra and the box):
 //  - free: all incident tetrahedra of one material, not on the box: moves in
