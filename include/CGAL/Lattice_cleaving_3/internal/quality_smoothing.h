@@ -201,17 +201,27 @@ class Quality_smoother {
     classes_.assign(nv, Vertex_class::unknown);
     touched_.assign(nv, 0);
     settled_.assign(nv, 0);
+    // The tetrahedra that can be bad: the bad ones now and every one whose
+    // score is recomputed later (optimise_vertex() adds them), so that a
+    // pass costs nothing per good tetrahedron of the mesh.
+    watch_.clear();
+    watched_.assign(nt, 0);
+    for (std::size_t t = 0; t < nt; ++t)
+      if (tet_g_[t] < g_target_) watch_.push_back(Index(t)), watched_[t] = 1;
     for (unsigned pass = 0; pass < passes; ++pass) {
       // Vertices of the bad tetrahedra, worst first (ties by index: the
       // order, and so the result, is fixed).
       std::vector<std::pair<float, Index>> queue;
-      std::vector<float> worst(nv, std::numeric_limits<float>::infinity());
-      for (std::size_t t = 0; t < nt; ++t) {
-        if (!(tet_g_[t] < g_target_)) continue;
-        for (Index v : mesh_.tetrahedra[t]) worst[v] = std::min(worst[v], tet_g_[t]);
-      }
-      for (std::size_t v = 0; v < nv; ++v)
-        if (worst[v] < std::numeric_limits<float>::infinity()) queue.emplace_back(worst[v], Index(v));
+      for (Index t : watch_)
+        if (tet_g_[t] < g_target_)
+          for (Index v : mesh_.tetrahedra[t]) queue.emplace_back(tet_g_[t], v);
+      // Each vertex once, with its worst tetrahedron.
+      std::sort(queue.begin(), queue.end(), [](const auto& a, const auto& b) {
+        return std::tie(a.second, a.first) < std::tie(b.second, b.first);
+      });
+      queue.erase(std::unique(queue.begin(), queue.end(),
+                              [](const auto& a, const auto& b) { return a.second == b.second; }),
+                  queue.end());
       std::sort(queue.begin(), queue.end());
       std::size_t accepted = 0;
       for (const auto& item : queue) {
@@ -365,7 +375,8 @@ class Quality_smoother {
   /// removal of the replaced tetrahedra (the order of the others is kept).
   void flip(Smoothing_result* r) {
     const std::size_t nt = mesh_.tetrahedra.size();
-    build_incidence();
+    // (The incidence of the last smoothing is current: smoothing does not
+    // change the tetrahedra.)
     overlay_.clear();
     dead_.assign(nt, 0);
     std::vector<std::pair<float, Index>> queue;
@@ -1007,7 +1018,10 @@ class Quality_smoother {
       for (Index t : st.tets)
         for (Index w : mesh_.tetrahedra[t]) touched_[w] = clock_;
       for (std::size_t i = 0; i < st.materials.size(); ++i) used_[st.materials[i]] += best_swept[i];
-      for (Index t : st.tets) tet_g_[t] = tet_score(t);
+      for (Index t : st.tets) {
+        tet_g_[t] = tet_score(t);
+        if (!watched_[t]) watched_[t] = 1, watch_.push_back(t);
+      }
       ++accepted;
     }
     return accepted;
@@ -1025,6 +1039,8 @@ class Quality_smoother {
   std::vector<float> tet_g_;
   std::map<Index, std::vector<Index>> overlay_;  // flips: changed incidences
   std::vector<char> dead_;                       // flips: replaced tetrahedra
+  std::vector<Index> watch_;                     // smoothing: tetrahedra that can be bad
+  std::vector<char> watched_;
   std::vector<Vertex_class> classes_;
   std::map<int, double> budget_, used_;
   Star star_;  // reused by every visit
