@@ -59,6 +59,8 @@ int main(int argc, char** argv) {
       o.max_dihedral_target = x;
     else if (a == "--volume")
       o.max_relative_volume_change = x;
+    else if (a == "--visits")
+      o.max_visits_per_tetrahedron = x;
     else if (a == "--flips")
       o.flips = x != 0;
     else if (a == "--passes")
@@ -106,7 +108,7 @@ int main(int argc, char** argv) {
               q.max_relative_volume_change, q.max_relative_swept_volume);
   std::printf("valid %s, triangles valid %s, inverted %zu, flat %zu\n", after.valid() ? "yes" : "NO",
               after.triangles_valid() ? "yes" : "NO", after.inverted_tetrahedra, after.flat_tetrahedra);
-  std::printf("pass time %.2f s\n", q.seconds);
+  std::printf("pass time %.2f s%s\n", q.seconds, q.work_limit_reached ? " (work limit reached)" : "");
   if (image) {
     const LC::Label_accuracy_report dice_after = LC::label_accuracy(mesh, *image);
     double worst = 0;

@@ -58,12 +58,13 @@ struct Quality_statistics {
   /// Tetrahedra with an angle outside [min_dihedral_target, max_dihedral_target].
   std::size_t bad_tetrahedra_before = 0;
   std::size_t bad_tetrahedra_after = 0;
-  std::size_t passes = 0;          ///< sweeps over the vertices of the bad tetrahedra
-  std::size_t visits = 0;          ///< vertex visits over all passes
-  std::size_t fixed_visits = 0;    ///< visits of vertices that may not move (corners, triple lines, ...)
-  std::size_t moves = 0;           ///< accepted vertex moves
-  std::size_t vertices_moved = 0;  ///< distinct vertices moved
-  std::size_t flips = 0;           ///< accepted 2-3 and 3-2 flips inside one material
+  std::size_t passes = 0;           ///< sweeps over the vertices of the bad tetrahedra
+  std::size_t visits = 0;           ///< vertex visits over all passes
+  std::size_t fixed_visits = 0;     ///< visits of vertices that may not move (corners, triple lines, ...)
+  bool work_limit_reached = false;  ///< stopped by max_visits_per_tetrahedron
+  std::size_t moves = 0;            ///< accepted vertex moves
+  std::size_t vertices_moved = 0;   ///< distinct vertices moved
+  std::size_t flips = 0;            ///< accepted 2-3 and 3-2 flips inside one material
   /// Largest |volume after - volume before| / volume before over the materials.
   double max_relative_volume_change = 0;
   /// Largest volume swept by interface moves / volume, over the materials
@@ -97,6 +98,12 @@ struct Quality_options {
   /// change the tetrahedra (not the materials' regions, not the interface
   /// and boundary triangles); false keeps the connectivity as it is.
   bool flips = true;
+  /// Work cap: at most this many vertex visits per tetrahedron of the mesh
+  /// (at least 1000 visits); 0: no cap. A visit costs about as much as
+  /// cleaving 5-10 tetrahedra, so the default keeps the pass near or below
+  /// the meshing time on coarse meshes with many bad tetrahedra. The worst
+  /// tetrahedra come first, so a capped run has done the most useful work.
+  double max_visits_per_tetrahedron = 0.125;
   /// The domain box; default: the bounding box of the mesh points (exact
   /// coordinates: our meshes put boundary vertices exactly on the box).
   std::optional<CGAL::Bbox_3> box;
@@ -114,6 +121,8 @@ Quality_statistics improve_quality(Cleaved_mesh_3<K>& mesh, const Quality_option
   if (!(lo > 0 && lo < 90) || !(hi > 90 && hi < 180))
     throw std::invalid_argument(
         "improve_quality: min_dihedral_target must be in (0, 90) and max_dihedral_target in (90, 180)");
+  if (!(options.max_visits_per_tetrahedron >= 0))
+    throw std::invalid_argument("improve_quality: max_visits_per_tetrahedron must be >= 0");
   if (!(options.max_relative_volume_change >= 0) || !(options.max_relative_volume_change < 1))
     throw std::invalid_argument("improve_quality: max_relative_volume_change must be in [0, 1)");
   if (mesh.materials.size() != mesh.tetrahedra.size())
@@ -130,6 +139,7 @@ Quality_statistics improve_quality(Cleaved_mesh_3<K>& mesh, const Quality_option
   s.move_interface_vertices = options.move_interface_vertices;
   s.move_box_vertices = options.move_box_vertices;
   s.flips = options.flips;
+  s.max_visits_per_tetrahedron = options.max_visits_per_tetrahedron;
   if (options.box) {
     s.box = *options.box;
   } else if (!mesh.points.empty()) {
@@ -150,6 +160,7 @@ Quality_statistics improve_quality(Cleaved_mesh_3<K>& mesh, const Quality_option
   q.passes = r.passes;
   q.visits = r.visits;
   q.fixed_visits = r.fixed_visits;
+  q.work_limit_reached = r.work_limit_reached;
   q.moves = r.moves;
   q.vertices_moved = r.vertices_moved;
   q.flips = r.flips;

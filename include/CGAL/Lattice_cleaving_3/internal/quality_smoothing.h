@@ -113,6 +113,7 @@ struct Smoothing_settings {
   bool move_interface_vertices = true;
   bool move_box_vertices = true;
   bool flips = true;
+  double max_visits_per_tetrahedron = 0.125;
   CGAL::Bbox_3 box;
 };
 
@@ -122,6 +123,7 @@ struct Smoothing_result {
   std::size_t bad_before = 0, bad_after = 0;
   std::size_t moves = 0, vertices_moved = 0, passes = 0, visits = 0, flips = 0;
   std::size_t fixed_visits = 0;  ///< visits of vertices that may not move
+  bool work_limit_reached = false;
   double max_relative_swept_volume = 0;
   double max_relative_volume_change = 0;
   std::map<int, double> volume_before, volume_after;
@@ -135,6 +137,12 @@ class Quality_smoother {
   using Epoint = CGAL::Epick::Point_3;
 
   Quality_smoother(Mesh& mesh, const Smoothing_settings& s) : mesh_(mesh), s_(s) {
+    set_targets(s_.min_target, s_.max_target);
+  }
+
+  void set_targets(double lo, double hi) {
+    s_.min_target = lo;
+    s_.max_target = hi;
     // g(angle) = min(angle, c (180 - angle)): both kinds of bad angle on one
     // scale, so that min_target and max_target map to the same value.
     c_ = s_.min_target / std::max(1e-9, 180.0 - s_.max_target);
@@ -168,6 +176,24 @@ class Quality_smoother {
     min_guard_ = r.min_before;
     max_guard_ = r.max_before;
     std::vector<char> moved(nv, 0);
+    visit_budget_ = s_.max_visits_per_tetrahedron > 0
+                        ? std::max(1000.0, s_.max_visits_per_tetrahedron * double(nt))
+                        : std::numeric_limits<double>::infinity();
+    // The worst first: targets [15, 165] (when the given ones are tighter)
+    // with a cheap, small set of bad tetrahedra, then the given targets.
+    const double lo = s_.min_target, hi = s_.max_target;
+    if (lo > 15 || hi < 165) {
+      double a, b;
+      std::size_t n;
+      set_targets(std::min(lo, 15.0), std::max(hi, 165.0));
+      screen_all(&a, &b, &n);
+      if (n > 0) smooth(&r, &moved, s_.max_passes);
+      set_targets(lo, hi);
+      screen_all(&a, &b, &n);
+      // What the first stage reached is not given back.
+      min_guard_ = std::max(min_guard_, a);
+      max_guard_ = std::min(max_guard_, b);
+    }
     smooth(&r, &moved, s_.max_passes);
     if (s_.flips) {
       flip(&r);
@@ -230,6 +256,10 @@ class Quality_smoother {
         // star has not changed since, would fail again (the volume budgets
         // only shrink): skip it. This changes nothing in the result.
         if (settled_[v] != 0 && touched_[v] <= settled_[v]) continue;
+        if (double(r->visits) >= visit_budget_) {
+          r->work_limit_reached = true;
+          return;
+        }
         ++r->visits;
         const int m = optimise_vertex(v);
         if (m < 0) {
@@ -1030,6 +1060,7 @@ class Quality_smoother {
   Mesh& mesh_;
   Smoothing_settings s_;
   double c_ = 1, g_target_ = 30;
+  double visit_budget_ = std::numeric_limits<double>::infinity();
   double cos_min_target_ = 1, cos_max_target_ = -1;
   double min_guard_ = 0, max_guard_ = 180;
   Q_vec box_lo_{}, box_hi_{};
