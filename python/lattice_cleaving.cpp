@@ -151,8 +151,8 @@ double as_double(const char* key, py::handle v) {
 /// in C++ (CGAL::parameters::...) and the execution options.
 const char* const criteria_keywords[] = {
     "cell_size", "min_cell_size", "max_cell_size", "feature_scale",    "grading_rate",         "sizing_field",
-    "grading",   "alpha_short",   "alpha_long",    "warp_guard_angle", "max_lattice_vertices", "threads",
-    "progress",  "memory_limit"};
+    "grading",   "alpha_short",   "alpha_long",    "warp_guard_angle", "max_lattice_vertices", "max_tetrahedra",
+    "threads",   "progress",      "memory_limit"};
 
 std::string keyword_list() {
   std::string s;
@@ -188,10 +188,12 @@ Mesher_arguments criteria_parameters(const py::kwargs& kw) {
       p.alpha_long_ = as_double(key.c_str(), v);
     } else if (key == "warp_guard_angle") {
       p.warp_guard_angle_ = as_double(key.c_str(), v);
+      p.warp_guard_angle_given_ = true;
     } else if (key == "grading") {
       if (!PyBool_Check(v.ptr())) raise(PyExc_TypeError, "grading must be True or False");
       p.grading_ = v.cast<bool>();
-    } else if (key == "threads" || key == "max_lattice_vertices" || key == "memory_limit") {
+    } else if (key == "threads" || key == "max_lattice_vertices" || key == "memory_limit" ||
+               key == "max_tetrahedra") {
       if (!PyLong_Check(v.ptr()) || PyBool_Check(v.ptr()))
         raise(PyExc_TypeError, key + " must be an integer");
       const long long n = v.cast<long long>();
@@ -203,6 +205,10 @@ Mesher_arguments criteria_parameters(const py::kwargs& kw) {
         if (n < 0)
           raise(PyExc_ValueError, "memory_limit must be >= 0 (bytes; 0: 80% of the physical memory)");
         a.run.memory_limit = std::size_t(n);
+      } else if (key == "max_tetrahedra") {
+        if (n < 0) raise(PyExc_ValueError, "max_tetrahedra must be >= 0 (0: no budget)");
+        p.max_tetrahedra_ = std::size_t(n);
+        p.max_tetrahedra_given_ = true;
       } else {
         if (n < 1) raise(PyExc_ValueError, "max_lattice_vertices must be positive");
         p.max_lattice_vertices_ = std::size_t(n);
@@ -235,15 +241,7 @@ Mesher_arguments criteria_parameters(const py::kwargs& kw) {
 
 /// The criteria from the values read (the library validates them).
 CGAL::Cleaving_criteria_3<K> criteria_of(const LC::Cleaving_parameters& p) {
-  namespace np = CGAL::parameters;
-  return translating(PyExc_RuntimeError, [&] {
-    return CGAL::Cleaving_criteria_3<K>(
-        np::cell_size = p.cell_size_, np::max_cell_size = p.max_cell_size_,
-        np::feature_scale = p.feature_scale_, np::grading_rate = p.grading_rate_,
-        np::sizing_field = p.sizing_field_, np::grading = p.grading_, np::alpha_short = p.alpha_short_,
-        np::alpha_long = p.alpha_long_, np::warp_guard_angle = p.warp_guard_angle_,
-        np::max_lattice_vertices = p.max_lattice_vertices_);
-  });
+  return translating(PyExc_RuntimeError, [&] { return CGAL::Cleaving_criteria_3<K>::from_parameters(p); });
 }
 
 /// What make_cleaved_mesh_3 gets: the criteria and the execution options.

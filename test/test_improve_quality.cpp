@@ -31,10 +31,11 @@ using P = K::Point_3;
 using Mesh = CGAL::Cleaved_mesh_3<K>;
 namespace LC = CGAL::Lattice_cleaving_3;
 
-Mesh mesh_image(const std::string& path, double cell_factor = 1) {
+Mesh mesh_image(const std::string& path, double cell_factor = 1, bool grading = true) {
   const LC::Label_image image = LC::read_label_image(path);
   CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
-  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size = cell_factor * domain.sampling_step());
+  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size = cell_factor * domain.sampling_step(),
+                                        CGAL::parameters::grading = grading);
   return CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::threads = 1);
 }
 
@@ -158,15 +159,18 @@ TEST(ImproveQuality, Mickey) {
   Mesh after = m;
   const LC::Quality_statistics q = LC::improve_quality(after);
   expect_pass_kept_promises(m, after, q, LC::Quality_options(), "cleaver_mickey");
-  // Higher targets than the defaults: most tetrahedra there are lattice
-  // tetrahedra, and the pass must not multiply the bad ones.
+  // Higher targets than the defaults on the uniform mesh: most tetrahedra
+  // there are lattice tetrahedra, and the pass must not multiply the bad
+  // ones. (On the adaptive mesh most tetrahedra are transition ones whose
+  // angles cross such targets anyway.)
+  const Mesh u = mesh_image(path, 1, false);
   LC::Quality_options o;
   o.min_dihedral_target = 45;
   o.max_dihedral_target = 118;
   o.max_passes = 2;
-  after = m;
+  after = u;
   const LC::Quality_statistics high = LC::improve_quality(after, o);
-  expect_pass_kept_promises(m, after, high, o, "cleaver_mickey_high_targets");
+  expect_pass_kept_promises(u, after, high, o, "cleaver_mickey_high_targets");
   EXPECT_LT(high.bad_tetrahedra_after, high.bad_tetrahedra_before);
   EXPECT_GT(high.dihedral_min_after, high.dihedral_min_before + 1);
 }
@@ -265,6 +269,19 @@ TEST(ImproveQuality, NamedParameter) {
   const auto custom = LC::quality_options_from(CGAL::parameters::improve_quality = o);
   ASSERT_TRUE(custom);
   EXPECT_EQ(custom->min_dihedral_target, 12);
+}
+
+// make_cleaved_mesh_3(domain, criteria, improve_quality = true) is the
+// mesh followed by the pass, byte for byte.
+TEST(ImproveQuality, ExecutionOptionOfTheMesher) {
+  const LC::Label_image image = LC::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/cleaver_mickey.nrrd");
+  CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
+  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size = 2.0);
+  Mesh separate = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::threads = 1);
+  LC::improve_quality(separate);
+  const Mesh together = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::threads = 1,
+                                                  CGAL::parameters::improve_quality = true);
+  EXPECT_EQ(medit(separate), medit(together));
 }
 
 TEST(ImproveQuality, RejectsBadOptions) {

@@ -80,6 +80,9 @@ const char* const usage_text =
     "  --grading-rate R    graded meshes: cells may grow as cell_size + R x distance to the\n"
     "                      nearest interface cell (default 1)\n"
     "  --feature-scale F   graded meshes: interface cells of local feature size / F (default 1)\n"
+    "  --max-tetrahedra N  graded meshes: the finest cell grows until the mesh is predicted to\n"
+    "                      have at most about N tetrahedra; 0: no budget. Default 2000000,\n"
+    "                      unless --cell-size is given (then no budget)\n"
     "  --sizing-field F    graded meshes: a scalar volume of maximum cell sizes (physical units)\n"
     "  --alpha-short A     violation threshold on the short (diagonal) lattice edges, in (0, 0.5)\n"
     "  --alpha-long B      violation threshold on the long (axis) lattice edges, in (0, 0.5)\n"
@@ -315,6 +318,15 @@ int main(int argc, char** argv) {
       if (!number(&options.grading_rate, false)) return exit_usage;
     } else if (a == "--feature-scale") {
       if (!number(&options.feature_scale, false)) return exit_usage;
+    } else if (a == "--max-tetrahedra") {
+      std::string text;
+      if (!value(&text)) return exit_usage;
+      long long n = -1;
+      const auto res = std::from_chars(text.data(), text.data() + text.size(), n);
+      if (res.ec != std::errc() || res.ptr != text.data() + text.size() || n < 0)
+        return usage_error("option --max-tetrahedra: '" + text + "' is not a number of tetrahedra >= 0");
+      options.max_tetrahedra = n;
+      meshing_flags = true;
     } else if (a == "--sizing-field") {
       if (!value(&options.sizing_field)) return exit_usage;
       meshing_flags = true;

@@ -38,6 +38,7 @@ struct Cleave3_options {
   std::optional<double> max_cell_size;  ///< --max-cell-size, > 0; unset: no cap
   std::optional<double> grading_rate;   ///< --grading-rate, > 0; unset: library default (1)
   std::optional<double> feature_scale;  ///< --feature-scale, > 0; unset: library default (1)
+  std::optional<long long> max_tetrahedra;  ///< --max-tetrahedra, >= 0; unset: library default
   std::string sizing_field;             ///< --sizing-field VOLUME (max cell size per voxel), empty if none
   bool quiet = false;                   ///< --quiet: no progress and no summary, errors and warnings only
   bool strict = false;                  ///< --strict: any warning (lost label, volume off) makes exit code 1

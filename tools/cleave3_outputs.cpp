@@ -95,6 +95,12 @@ void write_meshing_report(std::ostream& os, const Cleave3_options& o, const Run_
     os << "  \"label_indicators\": \"" << (o.label_indicators.empty() ? "faithful" : o.label_indicators)
        << "\",\n";
   os << "  \"octree_levels\": " << s.octree_levels << ",\n";
+  if (!o.uniform) {
+    // The tetrahedron budget (doc/grading.md): the smallest interface cell
+    // chosen and the size predicted there (0: no budget).
+    os << "  \"interface_floor\": " << json_number(s.interface_floor) << ",\n";
+    os << "  \"predicted_tetrahedra\": " << s.predicted_tetrahedra << ",\n";
+  }
   // The background mesh that was cleaved (uniform: all at level 0).
   os << "  \"background_vertices\": " << s.lattice_vertices << ",\n";
   os << "  \"background_tetrahedra\": " << s.lattice_tetrahedra << ",\n";
@@ -177,6 +183,9 @@ void print_summary(const Cleave3_options& o, const Run_summary& run,
             << (o.uniform ? ", uniform"
                           : ", adaptive (octree levels: " + std::to_string(stats.octree_levels) + ")")
             << "\n";
+  if (!o.uniform && stats.predicted_tetrahedra > 0)
+    std::cout << "  budget: interface cells from " << stats.interface_floor << " (predicted "
+              << stats.predicted_tetrahedra << " tetrahedra; --max-tetrahedra sets the budget)\n";
   std::cout << "  mesh: " << report.vertices << " vertices, " << report.tetrahedra << " tetrahedra, "
             << report.triangles << " interface/boundary triangles";
   if (!o.strip.empty()) std::cout << " (after --strip)";

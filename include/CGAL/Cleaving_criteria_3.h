@@ -45,8 +45,14 @@ struct Cleaving_parameters {
   double alpha_short_ = 0.357;
   double alpha_long_ = 0.203;
   // Warp guard: a warp is shortened until every incident lattice
-  // tetrahedron keeps a minimum dihedral angle above this (degrees).
+  // tetrahedron keeps a minimum dihedral angle above this (degrees). Not
+  // given: 1 on the uniform lattice, whose warped shapes the paper's alphas
+  // already bound (the guard is a backstop there), and
+  // adaptive_warp_guard_angle on the adaptive one, whose transition
+  // tetrahedra start flatter and would otherwise be flattened by warps of
+  // their vertices (doc/algorithm.md, section 6).
   double warp_guard_angle_ = 1.0;
+  bool warp_guard_angle_given_ = false;
   std::size_t max_lattice_vertices_ = std::size_t(1) << 31;
   // Grading (section 3.7): fine cells only near interfaces, octree cells
   // growing away from them. max_cell_size_ caps the coarsest cell (0: no
@@ -60,7 +66,28 @@ struct Cleaving_parameters {
   double grading_rate_ = 1.0;
   double feature_scale_ = 1.0;
   Sizing_function sizing_field_;
+  // Tetrahedron budget of adaptive meshes (doc/grading.md): the finest cell
+  // grows until the predicted mesh has at most this many tetrahedra. Given
+  // or not: not given, the default applies only when the finest cell is the
+  // domain's own (an explicit cell_size is obeyed as given). 0: no budget.
+  std::size_t max_tetrahedra_ = 0;
+  bool max_tetrahedra_given_ = false;
 };
+
+/// The warp guard of adaptive meshes when warp_guard_angle is not given.
+constexpr double adaptive_warp_guard_angle = 10.0;
+
+/// The budget of adaptive meshes when neither max_tetrahedra nor cell_size
+/// is given: the middle of the 0.2-3M tetrahedra a finite-element model
+/// usually wants (doc/grading.md).
+constexpr std::size_t default_max_tetrahedra = 2000000;
+
+/// The tetrahedron budget in effect for these parameters (0: none).
+inline std::size_t tetrahedron_budget(const Cleaving_parameters& p) {
+  if (!p.grading_) return 0;
+  if (p.max_tetrahedra_given_) return p.max_tetrahedra_;
+  return p.cell_size_ > 0 ? 0 : default_max_tetrahedra;
+}
 
 namespace internal {
 
@@ -103,7 +130,7 @@ constexpr bool is_criteria_keyword() {
          std::is_same<Key, tag::grading_rate_>::value || std::is_same<Key, tag::sizing_field_>::value ||
          std::is_same<Key, tag::grading_>::value || std::is_same<Key, tag::alpha_short_>::value ||
          std::is_same<Key, tag::alpha_long_>::value || std::is_same<Key, tag::warp_guard_angle_>::value ||
-         std::is_same<Key, tag::max_lattice_vertices_>::value;
+         std::is_same<Key, tag::max_lattice_vertices_>::value || std::is_same<Key, tag::max_tetrahedra_>::value;
 }
 
 /// Reads a Boost.Parameter argument pack (the pattern of Mesh_criteria_3's
@@ -121,12 +148,17 @@ class Cleaving_criteria_3_impl {
     p_.grading_ = read_bool(args[np::grading | p_.grading_]);
     p_.alpha_short_ = criteria_number(args[np::alpha_short | p_.alpha_short_]);
     p_.alpha_long_ = criteria_number(args[np::alpha_long | p_.alpha_long_]);
-    p_.warp_guard_angle_ = criteria_number(args[np::warp_guard_angle | p_.warp_guard_angle_]);
+    read_warp_guard_angle(args[np::warp_guard_angle | Not_given()]);
     read_max_lattice_vertices(args[np::max_lattice_vertices | p_.max_lattice_vertices_]);
+    read_max_tetrahedra(args[np::max_tetrahedra | Not_given()]);
     validate();
   }
 
   const Cleaving_parameters& parameters() const { return p_; }
+
+ protected:
+  /// From values read elsewhere (the Python keywords), validated.
+  explicit Cleaving_criteria_3_impl(const Cleaving_parameters& p) : p_(p) { validate(); }
 
  private:
   template <class A, class B>
@@ -151,6 +183,30 @@ class Cleaving_criteria_3_impl {
                   "Cleaving_criteria_3: max_lattice_vertices takes an integer");
     if (n < T(1)) fail("max_lattice_vertices must be at least 1");
     p_.max_lattice_vertices_ = static_cast<std::size_t>(n);
+  }
+
+  template <class T>
+  void read_warp_guard_angle(const T& angle) {
+    if constexpr (is_given<T>) {
+      p_.warp_guard_angle_ = criteria_number(angle);
+      p_.warp_guard_angle_given_ = true;
+    } else {
+      (void)angle;
+    }
+  }
+
+  template <class T>
+  void read_max_tetrahedra(const T& n) {
+    if constexpr (is_given<T>) {
+      static_assert(std::is_integral<T>::value && !std::is_same<T, bool>::value,
+                    "Cleaving_criteria_3: max_tetrahedra takes an integer (0: no budget)");
+      if constexpr (std::is_signed<T>::value)
+        if (n < T(0)) fail("max_tetrahedra must be >= 0 (0: no budget)");
+      p_.max_tetrahedra_ = static_cast<std::size_t>(n);
+      p_.max_tetrahedra_given_ = true;
+    } else {
+      (void)n;
+    }
   }
 
   [[noreturn]] static void fail(const std::string& what) {
@@ -195,7 +251,10 @@ class Cleaving_criteria_3_impl {
 ///   `double(double x, double y, double z)` giving the largest cell size at a
 ///   point), `grading` (false: uniform lattice);
 /// - `alpha_short`, `alpha_long` (violation thresholds, section 3.4 of the
-///   paper), `warp_guard_angle` (degrees), `max_lattice_vertices`.
+///   paper), `warp_guard_angle` (degrees), `max_lattice_vertices`;
+/// - `max_tetrahedra`: the budget of an adaptive mesh; the finest cell grows
+///   until the predicted mesh fits (0: none; default: default_max_tetrahedra
+///   when cell_size is not given either).
 ///
 /// Throws std::invalid_argument with a one-line message naming the first
 /// unusable value. A keyword of the wrong type does not compile.
@@ -222,8 +281,14 @@ class Cleaving_criteria_3 : public Lattice_cleaving_3::internal::Cleaving_criter
         (Lattice_cleaving_3::internal::is_criteria_keyword<NamedParameters>() && ...),
         "Cleaving_criteria_3: unknown keyword; the criteria are cell_size (min_cell_size), "
         "max_cell_size, feature_scale, grading_rate, sizing_field, grading, alpha_short, alpha_long, "
-        "warp_guard_angle, max_lattice_vertices (threads, progress, statistics and memory_limit "
+        "warp_guard_angle, max_lattice_vertices, max_tetrahedra (threads, progress, statistics and memory_limit "
         "go to make_cleaved_mesh_3)");
+  }
+
+  /// From the values of Cleaving_parameters (for bindings that read keywords
+  /// at run time); throws std::invalid_argument as the keyword form does.
+  static Cleaving_criteria_3 from_parameters(const Lattice_cleaving_3::Cleaving_parameters& p) {
+    return Cleaving_criteria_3(p, 0);
   }
 
   /// The finest lattice cell (0: the domain's sampling step). Same as min_cell_size().
@@ -238,8 +303,19 @@ class Cleaving_criteria_3 : public Lattice_cleaving_3::internal::Cleaving_criter
   bool grading() const { return p_.grading_; }
   double alpha_short() const { return p_.alpha_short_; }
   double alpha_long() const { return p_.alpha_long_; }
-  double warp_guard_angle() const { return p_.warp_guard_angle_; }
+  /// The warp guard in effect (degrees; see warp_guard_angle_ above).
+  double warp_guard_angle() const {
+    return p_.warp_guard_angle_given_ || !p_.grading_ ? p_.warp_guard_angle_
+                                                      : Lattice_cleaving_3::adaptive_warp_guard_angle;
+  }
   std::size_t max_lattice_vertices() const { return p_.max_lattice_vertices_; }
+
+ private:
+  Cleaving_criteria_3(const Lattice_cleaving_3::Cleaving_parameters& p, int) : Base(p) {}
+
+ public:
+  /// The tetrahedron budget in effect (0: none; see max_tetrahedra).
+  std::size_t max_tetrahedra() const { return Lattice_cleaving_3::tetrahedron_budget(p_); }
 };
 
 }  // namespace CGAL

@@ -18,10 +18,13 @@
 #include <CGAL/Cleaving_criteria_3.h>
 #include <CGAL/Lattice_cleaving_3/Cleaving_statistics.h>
 #include <CGAL/Lattice_cleaving_3/execution_options.h>
+#include <CGAL/Lattice_cleaving_3/improve_quality.h>
 #include <CGAL/Lattice_cleaving_3/internal/BCC_lattice_3.h>
 #include <CGAL/Lattice_cleaving_3/internal/Octree_lattice_3.h>
 #include <CGAL/Lattice_cleaving_3/internal/cleaving_pipeline.h>
+#include <CGAL/Lattice_cleaving_3/internal/label_sizes.h>
 #include <CGAL/Lattice_cleaving_3/internal/octree_refinement.h>
+#include <CGAL/Lattice_cleaving_3/internal/tetrahedron_budget.h>
 #include <CGAL/Lattice_cleaving_3/sizing_field.h>
 
 #include <algorithm>
@@ -31,6 +34,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
+#include <vector>
 
 #include <unistd.h>
 
@@ -77,41 +81,114 @@ struct Has_voxel_grid<
     D, std::void_t<decltype(std::declval<const D&>().dims()), decltype(std::declval<const D&>().spacing()),
                    decltype(std::declval<const D&>().origin())>> : std::true_type {};
 
-/// The sizing field from the data (local feature size, doc/sizing_field.md)
-/// of a voxel-grid domain; null for implicit domains.
+/// What the sizing grids of a voxel-grid domain are made from, computed
+/// once (every sizing grid of a budget search reuses them): the local
+/// feature size (doc/sizing_field.md) and, when a budget may raise the
+/// interface floor, the voxel count of each voxel's label. Empty for
+/// implicit domains (they have no data to measure).
+struct Data_sizing_inputs {
+  std::shared_ptr<const std::vector<float>> lfs;
+  std::shared_ptr<const std::vector<std::uint32_t>> label_sizes;
+};
+
 template <class Domain>
-std::shared_ptr<const Sizing_grid> data_sizing(const Domain& domain, double h,
-                                               const Cleaving_parameters& params) {
+Data_sizing_inputs data_sizing_inputs(const Domain& domain, bool with_label_sizes) {
+  Data_sizing_inputs in;
   if constexpr (Has_voxel_grid<Domain>::value) {
+    in.lfs = std::make_shared<const std::vector<float>>(CGAL::Lattice_cleaving_3::local_feature_size(domain));
+    if (with_label_sizes) {
+      if constexpr (Has_voxel_labels<Domain>::value)
+        in.label_sizes = std::make_shared<const std::vector<std::uint32_t>>(label_sizes(domain));
+      else
+        in.label_sizes = std::make_shared<const std::vector<std::uint32_t>>(label_sizes(argmax_labels(domain)));
+    }
+  } else {
+    (void)domain, (void)with_label_sizes;
+  }
+  return in;
+}
+
+/// The sizing field from the data with interface floor `floor` (>= h0, the
+/// domain's own cell); null without data. Labels smaller than two floor
+/// cells keep h0 (label_sizes.h).
+template <class Domain>
+std::shared_ptr<const Sizing_grid> data_sizing(const Domain& domain, const Data_sizing_inputs& in, double floor,
+                                               double h0, const Cleaving_parameters& params) {
+  if constexpr (Has_voxel_grid<Domain>::value) {
+    if (!in.lfs) return nullptr;
     Sizing_grid_options o;
-    o.min_cell_size = h;
+    o.min_cell_size = floor;
     o.feature_scale = params.feature_scale_;
-    if (params.max_cell_size_ > 0) o.max_cell_size = std::max(h, params.max_cell_size_);
+    if (params.max_cell_size_ > 0) o.max_cell_size = std::max(floor, params.max_cell_size_);
     o.grading_rate = params.grading_rate_;
     o.sizing_field = params.sizing_field_;
-    return std::make_shared<const Sizing_grid>(CGAL::Lattice_cleaving_3::data_sizing_grid(domain, o));
+    if (in.label_sizes && floor > h0 * (1 + 1e-9)) {
+      const auto& sp = domain.spacing();
+      o.label_sizes = in.label_sizes.get();
+      o.fine_label_voxels = std::uint32_t(std::min(4e9, 2 * floor * floor * floor / (sp[0] * sp[1] * sp[2])));
+      o.fine_cell_size = h0;
+    }
+    return std::make_shared<const Sizing_grid>(*in.lfs, domain.dims(), domain.spacing(), domain.origin(), o);
   } else {
-    (void)domain, (void)h, (void)params;
+    (void)domain, (void)in, (void)floor, (void)h0, (void)params;
     return nullptr;
   }
 }
 
+/// Far box faces are aligned to blocks of up to 2^4 fine cells
+/// (Octree_lattice_3's `align`).
+constexpr int octree_alignment = 4;
+
+/// The fine lattice cell under an interface floor `floor` >= h0: floor / 2^k
+/// with floor / 2^k <= h0 (so that small labels can still be refined
+/// to the domain's own cell, octree_refinement.h), or one level coarser
+/// when that lattice would be too large to address.
+inline double lattice_cell_for_floor(double floor, double h0, const Vec3& lo, const Vec3& hi,
+                                     std::size_t max_vertices) {
+  double h = floor;
+  while (h > h0 * (1 + 1e-9)) h *= 0.5;
+  double cells = 1;
+  for (std::size_t a = 0; a < 3; ++a) cells *= (hi[a] - lo[a]) / h + 1;
+  if (h < floor && (2.2 * cells > double(max_vertices) ||
+                    std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) / h > double(1u << 19)))
+    h *= 2;
+  return h;
+}
+
 /// The adaptive background mesh of `domain` (doc/grading.md): an octree
-/// over the fine lattice of cell h, split by the sizing fields and the data.
-template <class Domain>
+/// over the fine lattice of cell h whose interface cells follow the sizing
+/// grid (else the floor), split by the sizing fields and the data. With
+/// Octree_lattice_3::Leaves_only, only its leaves (for a prediction).
+template <class Domain, class... Only>
 Octree_lattice_3 adaptive_background_mesh(const Domain& domain, const Vec3& lo, const Vec3& hi, double h,
-                                          const Cleaving_parameters& params,
-                                          const std::shared_ptr<const Sizing_grid>& sizing) {
-  const BCC_lattice_3 fine_cells(lo, hi, h);  // implicit: only its spacing is used
+                                          double floor, const Cleaving_parameters& params,
+                                          const std::shared_ptr<const Sizing_grid>& sizing, Only... only) {
   Refinement_options options;
-  options.min_cell_size = h;
+  options.min_cell_size = floor;
   options.max_cell_size = params.max_cell_size_;
   options.sizing = params.sizing_field_;
   if (sizing)
     options.interface_size = [sizing](const Vec3& a, const Vec3& b) { return sizing->min_in_box(a, b); };
-  Octree_refinement<Domain> refinement(domain, lo, hi, fine_cells.spacing(), options);
-  return Octree_lattice_3(lo, hi, h, refinement.max_level(), refinement,
-                          [&refinement](const Octree_block& b) { return refinement.may_be_cut(b); });
+  const Vec3 spacing = Octree_lattice_3::fine_spacing(lo, hi, h, octree_alignment);
+  Octree_refinement<Domain> refinement(domain, lo, hi, spacing, options);
+  return Octree_lattice_3(only..., lo, hi, h, refinement.max_level(), refinement, octree_alignment);
+}
+
+/// The interface floor for the tetrahedron budget (tetrahedron_budget.h):
+/// h0 when the predicted mesh fits, else the smallest floor that fits.
+template <class Domain>
+Budget_choice floor_for_budget(const Domain& domain, const Vec3& lo, const Vec3& hi, double h0,
+                               std::size_t budget, const Cleaving_parameters& params,
+                               const Data_sizing_inputs& in, std::size_t max_vertices) {
+  if (budget == 0) return {h0, 0, 0};
+  auto predict = [&](double floor) {
+    const double h = lattice_cell_for_floor(floor, h0, lo, hi, max_vertices);
+    const Octree_lattice_3 leaves = adaptive_background_mesh(domain, lo, hi, h, floor, params,
+                                                             data_sizing(domain, in, floor, h0, params),
+                                                             Octree_lattice_3::Leaves_only());
+    return predicted_tetrahedra(leaves.leaves_per_level());
+  };
+  return cell_size_for_budget(h0, double(budget), predict);
 }
 
 }  // namespace internal
@@ -170,11 +247,18 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
   if (criteria.grading()) {
     auto t0 = std::chrono::steady_clock::now();
     if (progress) progress("computing the sizing field", 0);
-    const auto sizing = data_sizing(domain, h, params);
+    const Data_sizing_inputs inputs = data_sizing_inputs(domain, criteria.max_tetrahedra() > 0);
     stats.seconds_sizing = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
     if (progress) progress("building the adaptive octree", 0);
-    const Octree_lattice_3 octree = adaptive_background_mesh(domain, lo, hi, h, params, sizing);
+    const Budget_choice budget = floor_for_budget(domain, lo, hi, h, criteria.max_tetrahedra(), params, inputs,
+                                                  criteria.max_lattice_vertices());
+    stats.interface_floor = budget.cell_size;
+    stats.predicted_tetrahedra = std::uint64_t(budget.predicted);
+    stats.budget_predictions = unsigned(budget.predictions);
+    const double fine = lattice_cell_for_floor(budget.cell_size, h, lo, hi, criteria.max_lattice_vertices());
+    const Octree_lattice_3 octree = adaptive_background_mesh(
+        domain, lo, hi, fine, budget.cell_size, params, data_sizing(domain, inputs, budget.cell_size, h, params));
     stats.seconds_grading = seconds_since(t0);
     stats.lattice_cells = {octree.cells()[0], octree.cells()[1], octree.cells()[2]};
     stats.lattice_spacing = octree.spacing();
@@ -187,7 +271,9 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
       stats.background_tetrahedra_per_level[l] = octree.tetrahedra_per_level()[l];
       stats.background_leaves_per_level[l] = octree.leaves_per_level()[l];
     }
-    mesh = cleave_background_mesh<K>(domain, octree, params, progress, options.threads, stats);
+    LC::Cleaving_parameters adaptive = params;
+    adaptive.warp_guard_angle_ = criteria.warp_guard_angle();
+    mesh = cleave_background_mesh<K>(domain, octree, adaptive, progress, options.threads, stats);
   } else {
     const BCC_lattice_3 lattice(lo, hi, h);
     stats.lattice_cells = lattice.cells();
@@ -196,6 +282,11 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
     stats.lattice_tetrahedra = lattice.number_of_tetrahedra();
     stats.background_tetrahedra_per_level[0] = lattice.number_of_tetrahedra();
     mesh = cleave_background_mesh<K>(domain, lattice, params, progress, options.threads, stats);
+  }
+  // The optional quality pass (improve_quality.h, doc/quality.md).
+  if (const auto quality = LC::quality_options_from(np...)) {
+    if (progress) progress("improving quality", 0);
+    LC::improve_quality(mesh, *quality);
   }
   stats.seconds_total = seconds_since(t_start);
   if (progress) progress("done", 1);

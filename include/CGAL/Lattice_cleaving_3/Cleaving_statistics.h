@@ -32,6 +32,12 @@ struct Cleaving_statistics {
   std::size_t band_bytes = 0;               // peak bytes of the explicit band
   unsigned octree_levels = 0;               // coarsest octree level used (0: uniform)
   std::uint64_t fine_cells = 0;             // octree leaves at the finest level (adaptive meshes)
+  // Tetrahedron budget (adaptive meshes, criteria max_tetrahedra): the
+  // smallest interface cell, the predicted output size at it (0: no budget)
+  // and the octree builds the search took.
+  double interface_floor = 0;
+  std::uint64_t predicted_tetrahedra = 0;
+  unsigned budget_predictions = 0;
   // Background mesh per octree level (index = level; uniform: all at 0).
   std::array<std::uint64_t, 16> background_tetrahedra_per_level{};
   std::array<std::uint64_t, 16> background_leaves_per_level{};

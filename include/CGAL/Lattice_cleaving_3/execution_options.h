@@ -50,7 +50,8 @@ constexpr bool is_execution_option() {
     return false;
   } else {
     using Key = typename Argument::key_type;
-    return is_one_of<Key, tag::threads_, tag::progress_, tag::statistics_, tag::memory_limit_>;
+    return is_one_of<Key, tag::threads_, tag::progress_, tag::statistics_, tag::memory_limit_,
+                     tag::improve_quality_>;
   }
 }
 
@@ -72,7 +73,8 @@ Execution_options execution_options(const NamedParameters&... np) {
   static_assert(
       (internal::is_execution_option<NamedParameters>() && ...),
       "make_cleaved_mesh_3(domain, criteria, ...): after the criteria only the named parameters "
-      "threads, progress, statistics and memory_limit are accepted (CGAL::parameters::threads = n); "
+      "threads, progress, statistics, memory_limit and improve_quality are accepted "
+      "(CGAL::parameters::threads = n); "
       "criteria belong in Cleaving_criteria_3");
   namespace kw = CGAL::parameters;
   const auto args = boost::parameter::compose(np...);

@@ -134,45 +134,71 @@ class Octree_lattice_3 {
   static constexpr int coordinate_bits = 21;
   static constexpr int max_levels = 15;  // block keys hold the level in 4 bits
 
+  /// Tag of the constructor that stops after the leaves.
+  struct Leaves_only {};
+
   Octree_lattice_3() = default;
 
   /// The fine lattice is that of BCC_lattice_3(lo, hi, h). `split(block)`
   /// is asked for every block inside the box of level >= 1, top-down; the
-  /// coarsest level is max_level (capped by the box). Throws
-  /// std::length_error when the fine lattice has 2^20 cells or more on an
-  /// axis.
+  /// coarsest level is max_level (capped by the box). Interfaces are cleaved
+  /// in whatever leaf they fall, transition tetrahedra included
+  /// (doc/algorithm.md, section 5). Throws std::length_error when the fine
+  /// lattice has 2^20 cells or more on an axis.
+  ///
+  /// With `align` > 0 the number of fine cells on each axis is rounded up to
+  /// a multiple of the largest power of two up to 2^align that adds at most
+  /// 5% (the cell shrinks to match): a block sticking out of the box is
+  /// split down to blocks that fit, so an unaligned far face would carry a
+  /// layer of finest leaves (and their balance) wherever the data is.
   template <class Split>
-  Octree_lattice_3(const Vec3& lo, const Vec3& hi, double h, int max_level, Split&& split)
-      : Octree_lattice_3(lo, hi, h, max_level, split, [](const Octree_block&) { return false; }) {}
+  Octree_lattice_3(const Vec3& lo, const Vec3& hi, double h, int max_level, Split&& split, int align = 0)
+      : Octree_lattice_3(Leaves_only(), lo, hi, h, max_level, split, align) {
+    tetrahedralise();
+  }
 
-  /// As above; `may_be_cut(block)` is false when the domain's material is
-  /// constant on the block. A leaf of level >= 1 that may be cut and has a
-  /// finer neighbour is split (then balance again, until nothing changes),
-  /// so interfaces are only cleaved in regular BCC, pyramid and box-clipped
-  /// tetrahedra, never in bisected or quadrisected ones (doc/algorithm.md).
-  template <class Split, class May_be_cut>
-  Octree_lattice_3(const Vec3& lo, const Vec3& hi, double h, int max_level, Split&& split,
-                   May_be_cut&& may_be_cut)
-      : lo_(lo), hi_(hi) {
-    for (int a = 0; a < 3; ++a) {
-      const double extent = hi[std::size_t(a)] - lo[std::size_t(a)];
-      if (!(extent > 0)) throw std::invalid_argument("octree lattice: empty box");
-      const double cells = std::ceil(extent / h * (1 - 1e-12));
-      if (!(cells < double(1u << (coordinate_bits - 1))))
-        throw std::length_error("octree lattice: more than 2^20 fine cells along one axis");
-      n_[std::size_t(a)] = std::max<std::uint32_t>(1, std::uint32_t(cells));
-      h_[std::size_t(a)] = extent / double(n_[std::size_t(a)]);
-    }
+  /// Only the leaves (refined and balanced), no tetrahedra: what a size
+  /// prediction needs (leaves_per_level()), at a fraction of the cost.
+  template <class Split>
+  Octree_lattice_3(Leaves_only, const Vec3& lo, const Vec3& hi, double h, int max_level, Split&& split,
+                   int align = 0)
+      : lo_(lo), hi_(hi), n_(fine_cells(lo, hi, h, align)) {
+    for (std::size_t a = 0; a < 3; ++a) h_[a] = (hi[a] - lo[a]) / double(n_[a]);
     max_level_ = std::max(0, std::min(max_level, max_levels));
     while (max_level_ > 0 && (std::uint32_t(1) << max_level_) > std::max({n_[0], n_[1], n_[2]})) --max_level_;
     refine(split);
-    for (;;) {
-      balance();
-      reindex();
-      if (!isolate_interfaces(may_be_cut)) break;
-    }
+    balance();
     collect_leaves();
-    tetrahedralise();
+  }
+
+  /// The fine cells per axis of the octree lattice of cell h over [lo, hi]
+  /// (see the constructor for `align`).
+  static std::array<std::uint32_t, 3> fine_cells(const Vec3& lo, const Vec3& hi, double h, int align = 0) {
+    std::array<std::uint32_t, 3> n{};
+    for (std::size_t a = 0; a < 3; ++a) {
+      const double extent = hi[a] - lo[a];
+      if (!(extent > 0)) throw std::invalid_argument("octree lattice: empty box");
+      double cells = std::max(1.0, std::ceil(extent / h * (1 - 1e-12)));
+      for (int m = std::min(align, max_levels); m > 0; --m) {
+        const double block = double(std::uint64_t(1) << m), rounded = std::ceil(cells / block) * block;
+        if (rounded <= 1.05 * cells) {
+          cells = rounded;
+          break;
+        }
+      }
+      if (!(cells < double(1u << (coordinate_bits - 1))))
+        throw std::length_error("octree lattice: more than 2^20 fine cells along one axis");
+      n[a] = std::uint32_t(cells);
+    }
+    return n;
+  }
+
+  /// The fine cell size per axis that goes with fine_cells().
+  static Vec3 fine_spacing(const Vec3& lo, const Vec3& hi, double h, int align = 0) {
+    const auto n = fine_cells(lo, hi, h, align);
+    Vec3 s;
+    for (std::size_t a = 0; a < 3; ++a) s[a] = (hi[a] - lo[a]) / double(n[a]);
+    return s;
   }
 
   // ------------------------------------------------ BackgroundMesh_3
@@ -352,61 +378,6 @@ class Octree_lattice_3 {
     for (std::size_t i = 0; i < leaves_.size(); ++i)
       if (!dead[i]) alive.push_back(leaves_[i]);
     leaves_.swap(alive);
-  }
-
-  void reindex() {
-    leaf_index_.clear();
-    leaf_index_.reserve(leaves_.size());
-    for (std::uint32_t i = 0; i < leaves_.size(); ++i)
-      leaf_index_.insert(block_key(leaves_[i].i, leaves_[i].j, leaves_[i].k, leaves_[i].level), i);
-  }
-
-  /// Some fine cell next to leaf b (faces, edges, corners) is in a finer leaf.
-  bool has_finer_neighbour(const Octree_block& b) const {
-    const std::int64_t s = std::int64_t(1) << b.level;
-    for (int d = 0; d < 27; ++d) {
-      if (d == 13) continue;
-      const std::int64_t x = std::int64_t(b.i) + (d % 3 - 1) * s, y = std::int64_t(b.j) + (d / 3 % 3 - 1) * s,
-                         z = std::int64_t(b.k) + (d / 9 - 1) * s;
-      if (x < 0 || y < 0 || z < 0 || x >= std::int64_t(n_[0]) || y >= std::int64_t(n_[1]) ||
-          z >= std::int64_t(n_[2]))
-        continue;
-      if (coarse_leaf_at(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z), b.level) < 0) return true;
-    }
-    return false;
-  }
-
-  /// Splits the leaves that may be cut and have a finer neighbour; returns
-  /// whether there was one. Answers of may_be_cut are cached per block.
-  template <class May_be_cut>
-  bool isolate_interfaces(May_be_cut& may_be_cut) {
-    std::vector<Octree_block> next;
-    next.reserve(leaves_.size());
-    bool changed = false;
-    for (const Octree_block& b : leaves_) {
-      bool split = false;
-      if (b.level > 0 && has_finer_neighbour(b)) {
-        const std::uint64_t key = block_key(b.i, b.j, b.k, b.level);
-        std::uint32_t cached = cut_cache_.find(key);
-        if (cached == Leaf_hash::missing) {
-          cached = may_be_cut(b) ? 1 : 0;
-          cut_cache_.insert(key, cached);
-        }
-        split = cached == 1;
-      }
-      if (!split) {
-        next.push_back(b);
-        continue;
-      }
-      changed = true;
-      const std::uint32_t h = std::uint32_t(1) << (b.level - 1);
-      for (int c = 0; c < 8; ++c)
-        next.push_back(
-            {b.i + ((c & 1) ? h : 0), b.j + ((c & 2) ? h : 0), b.k + ((c & 4) ? h : 0), b.level - 1});
-    }
-    leaves_.swap(next);
-    if (changed) reindex();
-    return changed;
   }
 
   /// Leaves in (k, j, i) order of their low corners (unique: leaves are
@@ -589,7 +560,7 @@ class Octree_lattice_3 {
   std::array<std::uint32_t, 3> n_{};
   int max_level_ = 0, used_level_ = 0;
   std::vector<Octree_block> leaves_;
-  Leaf_hash leaf_index_, cut_cache_;
+  Leaf_hash leaf_index_;
   std::vector<Key> keys_;
   std::vector<std::array<std::uint32_t, 4>> tets_;
   std::vector<std::int8_t> box_face_;

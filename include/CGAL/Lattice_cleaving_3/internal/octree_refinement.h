@@ -108,13 +108,6 @@ class Octree_refinement {
     return l;
   }
 
-  /// The domain's material may not be constant on block b.
-  bool may_be_cut(const Octree_block& b) const {
-    Vec3 blo, bhi;
-    box(b, blo, bhi);
-    return !homogeneous(b, blo, bhi);
-  }
-
   bool operator()(const Octree_block& b) {
     const double size = double(std::uint64_t(1) << b.level) * hmax_;
     Vec3 blo, bhi;

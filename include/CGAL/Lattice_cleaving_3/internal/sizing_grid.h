@@ -49,6 +49,12 @@ struct Sizing_grid_options {
   double max_cell_size = std::numeric_limits<double>::infinity();
   double grading_rate = std::numeric_limits<double>::infinity();  // inf: no limit
   std::function<double(double, double, double)> sizing_field;     // optional cap, physical units
+  // Small labels (tetrahedron budget): voxels whose entry (label_sizes(),
+  // the voxel count of their label) is at most fine_label_voxels may go
+  // below min_cell_size, down to fine_cell_size. Optional (null: none).
+  const std::vector<std::uint32_t>* label_sizes = nullptr;
+  std::uint32_t fine_label_voxels = 0;
+  double fine_cell_size = 0;
 };
 
 /// Largest ratio of the 26-neighbour chamfer norm (step s costs |s|) to the
@@ -181,13 +187,20 @@ class Sizing_grid {
       diagonal += e * e;
     }
     max_ = std::max(o.min_cell_size, std::min(o.max_cell_size, std::sqrt(diagonal)));
-    int e = int(std::floor(std::log2(o.min_cell_size / 4096.0)));
+    int e = int(std::floor(std::log2(smallest_cell(o) / 4096.0)));
     if (max_ / std::ldexp(1.0, e) >= 2147483648.0) e = int(std::ceil(std::log2(max_ / 2147483648.0)));
     quantum_ = std::ldexp(1.0, e);
   }
 
+  static double smallest_cell(const Sizing_grid_options& o) {
+    return o.label_sizes && o.fine_cell_size > 0 ? std::min(o.min_cell_size, o.fine_cell_size)
+                                                     : o.min_cell_size;
+  }
+
   void fill_targets(const std::vector<float>& lfs, const Sizing_grid_options& o) {
     const std::uint32_t lo = std::uint32_t(std::ceil(o.min_cell_size / quantum_));
+    const std::uint32_t lo_fine = std::uint32_t(std::ceil(smallest_cell(o) / quantum_));
+    const bool fine = o.label_sizes && o.label_sizes->size() == lfs.size();
     const std::uint32_t hi = std::max(lo, std::uint32_t(std::floor(max_ / quantum_)));
     size_.resize(lfs.size());
     std::size_t v = 0;
@@ -207,7 +220,8 @@ class Sizing_grid {
             t = std::min(t, u);
           }
           const double q = std::floor(t / quantum_);  // NaN lfs counts as +inf
-          size_[v] = !(q < double(hi)) ? hi : (q > double(lo) ? std::uint32_t(q) : lo);
+          const std::uint32_t floor = fine && (*o.label_sizes)[v] <= o.fine_label_voxels ? lo_fine : lo;
+          size_[v] = !(q < double(hi)) ? hi : (q > double(floor) ? std::uint32_t(q) : floor);
         }
   }
 

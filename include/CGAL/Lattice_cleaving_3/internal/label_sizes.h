@@ -1,0 +1,50 @@
+// Copyright (c) 2026 Lattice Cleaving 3 contributors.
+// SPDX-License-Identifier: MIT
+//
+// The voxel count of each voxel's label (the label's whole volume).
+//
+// Used by the tetrahedron budget (tetrahedron_budget.h): when the budget
+// raises the floor of the interface cells, a label smaller than a few floor
+// cells could fall between lattice vertices and vanish from the mesh; its
+// voxels keep the domain's own cell (Sizing_grid_options::label_sizes).
+// Whole labels, not connected components: a label image's voxel noise and
+// staircase fragments form thousands of small components, and refining all
+// of them to the voxel would cost more than the budget; a small label is
+// rare and costs little.
+
+#ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_LABEL_SIZES_H
+#define CGAL_LATTICE_CLEAVING_3_INTERNAL_LABEL_SIZES_H
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Lattice_cleaving_3 {
+namespace internal {
+
+/// `labels` has dims() and voxel_material(i, j, k) (a label-image domain or
+/// Voxel_labels). Returns, per voxel (x fastest), the number of voxels of
+/// its label (saturated at 2^32 - 1).
+template <class Labels>
+std::vector<std::uint32_t> label_sizes(const Labels& labels) {
+  const std::array<std::size_t, 3> d = labels.dims();
+  std::vector<int> material(d[0] * d[1] * d[2]);
+  std::unordered_map<int, std::uint64_t> count;
+  std::size_t v = 0;
+  for (std::size_t k = 0; k < d[2]; ++k)
+    for (std::size_t j = 0; j < d[1]; ++j)
+      for (std::size_t i = 0; i < d[0]; ++i, ++v) ++count[material[v] = labels.voxel_material(i, j, k)];
+  std::vector<std::uint32_t> size(material.size());
+  for (std::size_t u = 0; u < size.size(); ++u)
+    size[u] = std::uint32_t(std::min<std::uint64_t>(count[material[u]], 0xffffffffu));
+  return size;
+}
+
+}  // namespace internal
+}  // namespace Lattice_cleaving_3
+}  // namespace CGAL
+
+#endif  // CGAL_LATTICE_CLEAVING_3_INTERNAL_LABEL_SIZES_H

@@ -1,0 +1,93 @@
+// Copyright (c) 2026 Lattice Cleaving 3 contributors.
+// SPDX-License-Identifier: MIT
+//
+// The finest cell for a tetrahedron budget (criteria max_tetrahedra,
+// doc/grading.md): the size of an adaptive mesh is predicted from the leaves
+// of its octree alone (no tetrahedra, no labels), and the finest cell is
+// raised until the prediction fits.
+//
+// Why the finest cell: it is the floor of the sizing field, so raising it
+// coarsens exactly the places the budget cannot afford (thin layers and
+// close interfaces, sized below it) and leaves thick regions, already sized
+// by their local feature size, alone. Small labels keep
+// the domain's own cell (label_sizes.h).
+//
+// The search: the mesh size N(h) falls roughly as h^-2 (interfaces) to h^-3
+// (volume); secant steps on log N against log h, starting from slope -2,
+// reach the budget in 2-4 predictions. Each prediction costs one octree
+// build without its tetrahedra.
+
+#ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_TETRAHEDRON_BUDGET_H
+#define CGAL_LATTICE_CLEAVING_3_INTERNAL_TETRAHEDRON_BUDGET_H
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Lattice_cleaving_3 {
+namespace internal {
+
+/// Output tetrahedra predicted from an octree's leaves per level: a leaf
+/// among leaves of its own level has 12 BCC tetrahedra (24 per face pair,
+/// shared), a leaf of a coarser level about 17.5 (its faces are split next
+/// to finer leaves); cleaving then replaces each cut tetrahedron by a few,
+/// about 13% more in all (both measured on the shared head volumes).
+inline double predicted_tetrahedra(const std::vector<std::uint64_t>& leaves_per_level) {
+  double n = 0;
+  for (std::size_t l = 0; l < leaves_per_level.size(); ++l)
+    n += double(leaves_per_level[l]) * (l == 0 ? 12.1 : 17.5);
+  return 1.13 * n;
+}
+
+struct Budget_choice {
+  double cell_size = 0;   // the finest cell chosen
+  double predicted = 0;   // the predicted output tetrahedra at that cell
+  int predictions = 0;    // octree builds the search took
+};
+
+/// The smallest finest cell h >= h0 (up to the search's resolution of a few
+/// percent of the budget) with predict(h) <= budget; predict(h) is the
+/// predicted output size with finest cell h. Gives h0 when it fits.
+template <class Predict>
+Budget_choice cell_size_for_budget(double h0, double budget, Predict&& predict) {
+  Budget_choice best;
+  double h = h0, n = predict(h);
+  best.predictions = 1;
+  if (n <= budget) {
+    best.cell_size = h, best.predicted = n;
+    return best;
+  }
+  // Aim a little below the budget so that the accepted prediction lands in
+  // [0.85, 1] x budget; at most 8 predictions.
+  const double target = 0.93 * budget;
+  double slope = -2.0, h_prev = 0, n_prev = 0;
+  double fits_h = 0, fits_n = 0;  // smallest cell found that fits
+  for (int step = 0; step < 7; ++step) {
+    if (h_prev > 0 && h != h_prev && n != n_prev && n > 0 && n_prev > 0)
+      slope = std::clamp(std::log(n / n_prev) / std::log(h / h_prev), -3.5, -1.0);
+    const double next = h * std::pow(target / n, 1.0 / slope);
+    h_prev = h, n_prev = n;
+    h = fits_h > 0 ? std::min(next, fits_h) : next;
+    if (!(h > h0)) h = h0 * 1.01;
+    n = predict(h);
+    ++best.predictions;
+    if (n <= budget && (fits_h == 0 || h < fits_h)) fits_h = h, fits_n = n;
+    if (n <= budget && n >= 0.85 * budget) break;
+  }
+  if (fits_h == 0) {
+    // Not reached in the steps given (a prediction that does not fall with
+    // h): double the cell until it fits, a bounded number of times.
+    fits_h = h;
+    for (int i = 0; i < 20 && (fits_n = predict(fits_h)) > budget; ++i) fits_h *= 2, ++best.predictions;
+  }
+  best.cell_size = fits_h, best.predicted = fits_n;
+  return best;
+}
+
+}  // namespace internal
+}  // namespace Lattice_cleaving_3
+}  // namespace CGAL
+
+#endif  // CGAL_LATTICE_CLEAVING_3_INTERNAL_TETRAHEDRON_BUDGET_H
