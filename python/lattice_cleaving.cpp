@@ -149,10 +149,21 @@ double as_double(const char* key, py::handle v) {
 
 /// The keyword arguments of every meshing function: the criteria named as
 /// in C++ (CGAL::parameters::...) and the execution options.
-const char* const criteria_keywords[] = {
-    "cell_size", "min_cell_size", "max_cell_size", "feature_scale",    "grading_rate",         "sizing_field",
-    "grading",   "alpha_short",   "alpha_long",    "warp_guard_angle", "max_lattice_vertices", "max_tetrahedra",
-    "threads",   "progress",      "memory_limit"};
+const char* const criteria_keywords[] = {"cell_size",
+                                         "min_cell_size",
+                                         "max_cell_size",
+                                         "feature_scale",
+                                         "grading_rate",
+                                         "sizing_field",
+                                         "grading",
+                                         "alpha_short",
+                                         "alpha_long",
+                                         "warp_guard_angle",
+                                         "max_lattice_vertices",
+                                         "max_tetrahedra",
+                                         "threads",
+                                         "progress",
+                                         "memory_limit"};
 
 std::string keyword_list() {
   std::string s;
@@ -786,10 +797,17 @@ class Batched_functions_domain {
 
   /// Evaluates every function at every vertex of the lattice of cell size
   /// h on this box (GIL held). `batch` points per call.
-  void evaluate_lattice(double h, std::size_t batch) {
+  void evaluate_lattice(double h, bool adaptive, std::size_t batch) {
     namespace I = LC::internal;
     const I::Vec3 lo{box_.xmin(), box_.ymin(), box_.zmin()}, hi{box_.xmax(), box_.ymax(), box_.zmax()};
-    lattice_ = std::make_unique<I::BCC_lattice_3>(lo, hi, h);
+    // The adaptive octree's fine lattice has its cell counts aligned to
+    // blocks (make_cleaved_mesh_3.h): evaluate that one.
+    if (adaptive) {
+      const auto n = I::Octree_lattice_3::fine_cells(lo, hi, h, I::octree_alignment);
+      lattice_ = std::make_unique<I::BCC_lattice_3>(lo, hi, std::array<std::uint64_t, 3>{n[0], n[1], n[2]});
+    } else {
+      lattice_ = std::make_unique<I::BCC_lattice_3>(lo, hi, h);
+    }
     const std::size_t nv = std::size_t(lattice_->number_of_vertices()), nf = functions_.size();
     values_.assign(nv * nf, 0.0);
     py::array_t<double> points({py::ssize_t(std::min(batch, nv)), py::ssize_t(3)});
@@ -1097,7 +1115,7 @@ std::shared_ptr<Py_mesh> mesh_implicit(py::sequence functions, py::object bbox, 
                               " is too small: the lattice would have about " +
                               std::to_string(std::llround(2.2 * cells / 1e6)) + " million vertices");
   });
-  domain.evaluate_lattice(setup.criteria.cell_size(), batch_size);
+  domain.evaluate_lattice(setup.criteria.cell_size(), setup.criteria.grading(), batch_size);
   auto result = run_mesher(domain, setup);
   result->batched_points = domain.batched_points();
   result->speculative_points = domain.speculative_points();

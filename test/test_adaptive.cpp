@@ -251,4 +251,50 @@ TEST(Adaptive, MaxCellSizeCapsTheOctree) {
   EXPECT_LE(longest, 0.25 * (1 + 1e-9));  // the axis edges of a cell of 0.25
 }
 
+// The budget search alone, on a size law with a known answer: n(h) = c /
+// h^2.5 reaches the budget at h* = (c / budget)^(1 / 2.5). The cell chosen
+// fits, lies within 7% of h* (the prediction within [85%, 100%] of the
+// budget), and takes few predictions; a budget the first cell meets keeps it.
+TEST(Adaptive, BudgetSearchFindsTheFloor) {
+  const double c = 4e7;
+  for (double budget : {1e5, 1e6, 3e6}) {
+    int calls = 0;
+    const auto choice = LC::internal::cell_size_for_budget(1.0, budget, [&](double h) {
+      ++calls;
+      return c / std::pow(h, 2.5);
+    });
+    const double exact = std::pow(c / budget, 1 / 2.5);
+    EXPECT_LE(choice.predicted, budget);
+    EXPECT_GE(choice.predicted, 0.85 * budget);
+    EXPECT_GE(choice.cell_size, exact * (1 - 1e-12));
+    EXPECT_LE(choice.cell_size, 1.07 * exact);
+    EXPECT_EQ(choice.predictions, calls);
+    EXPECT_LE(calls, 5);
+  }
+  const auto fits = LC::internal::cell_size_for_budget(1.0, 1e9, [](double h) { return 4e7 / h; });
+  EXPECT_EQ(fits.cell_size, 1.0);
+  EXPECT_EQ(fits.predictions, 1);
+}
+
+// The budget on a real volume: the abdomen at a quarter of its unbudgeted
+// size is within 25% of the budget, valid, and keeps every label.
+TEST(Adaptive, BudgetKeepsTheMeshNearItsSize) {
+  const LC::Label_image image =
+      LC::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/totalseg_abdomen_small.nrrd");
+  CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
+  const Result full = run(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::max_tetrahedra = 0));
+  const std::size_t budget = full.mesh.tetrahedra.size() / 4;
+  const Result r = run(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::max_tetrahedra = budget));
+  expect_valid(r);
+  EXPECT_GT(r.stats.interface_floor, domain.sampling_step());
+  EXPECT_LE(double(r.mesh.tetrahedra.size()), 1.25 * double(budget));
+  EXPECT_GE(double(r.mesh.tetrahedra.size()), 0.6 * double(budget));
+  std::set<int> before, after;
+  for (const auto& [label, m] : full.report.materials)
+    if (m.volume > 0) before.insert(label);
+  for (const auto& [label, m] : r.report.materials)
+    if (m.volume > 0) after.insert(label);
+  EXPECT_EQ(before, after);
+}
+
 }  // namespace

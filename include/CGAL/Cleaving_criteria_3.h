@@ -130,7 +130,8 @@ constexpr bool is_criteria_keyword() {
          std::is_same<Key, tag::grading_rate_>::value || std::is_same<Key, tag::sizing_field_>::value ||
          std::is_same<Key, tag::grading_>::value || std::is_same<Key, tag::alpha_short_>::value ||
          std::is_same<Key, tag::alpha_long_>::value || std::is_same<Key, tag::warp_guard_angle_>::value ||
-         std::is_same<Key, tag::max_lattice_vertices_>::value || std::is_same<Key, tag::max_tetrahedra_>::value;
+         std::is_same<Key, tag::max_lattice_vertices_>::value ||
+         std::is_same<Key, tag::max_tetrahedra_>::value;
 }
 
 /// Reads a Boost.Parameter argument pack (the pattern of Mesh_criteria_3's
@@ -281,7 +282,8 @@ class Cleaving_criteria_3 : public Lattice_cleaving_3::internal::Cleaving_criter
         (Lattice_cleaving_3::internal::is_criteria_keyword<NamedParameters>() && ...),
         "Cleaving_criteria_3: unknown keyword; the criteria are cell_size (min_cell_size), "
         "max_cell_size, feature_scale, grading_rate, sizing_field, grading, alpha_short, alpha_long, "
-        "warp_guard_angle, max_lattice_vertices, max_tetrahedra (threads, progress, statistics and memory_limit "
+        "warp_guard_angle, max_lattice_vertices, max_tetrahedra (threads, progress, statistics and "
+        "memory_limit "
         "go to make_cleaved_mesh_3)");
   }
 

@@ -100,7 +100,8 @@ Data_sizing_inputs data_sizing_inputs(const Domain& domain, bool with_label_size
       if constexpr (Has_voxel_labels<Domain>::value)
         in.label_sizes = std::make_shared<const std::vector<std::uint32_t>>(label_sizes(domain));
       else
-        in.label_sizes = std::make_shared<const std::vector<std::uint32_t>>(label_sizes(argmax_labels(domain)));
+        in.label_sizes =
+            std::make_shared<const std::vector<std::uint32_t>>(label_sizes(argmax_labels(domain)));
     }
   } else {
     (void)domain, (void)with_label_sizes;
@@ -112,8 +113,8 @@ Data_sizing_inputs data_sizing_inputs(const Domain& domain, bool with_label_size
 /// domain's own cell); null without data. Labels smaller than two floor
 /// cells keep h0 (label_sizes.h).
 template <class Domain>
-std::shared_ptr<const Sizing_grid> data_sizing(const Domain& domain, const Data_sizing_inputs& in, double floor,
-                                               double h0, const Cleaving_parameters& params) {
+std::shared_ptr<const Sizing_grid> data_sizing(const Domain& domain, const Data_sizing_inputs& in,
+                                               double floor, double h0, const Cleaving_parameters& params) {
   if constexpr (Has_voxel_grid<Domain>::value) {
     if (!in.lfs) return nullptr;
     Sizing_grid_options o;
@@ -183,9 +184,9 @@ Budget_choice floor_for_budget(const Domain& domain, const Vec3& lo, const Vec3&
   if (budget == 0) return {h0, 0, 0};
   auto predict = [&](double floor) {
     const double h = lattice_cell_for_floor(floor, h0, lo, hi, max_vertices);
-    const Octree_lattice_3 leaves = adaptive_background_mesh(domain, lo, hi, h, floor, params,
-                                                             data_sizing(domain, in, floor, h0, params),
-                                                             Octree_lattice_3::Leaves_only());
+    const Octree_lattice_3 leaves =
+        adaptive_background_mesh(domain, lo, hi, h, floor, params, data_sizing(domain, in, floor, h0, params),
+                                 Octree_lattice_3::Leaves_only());
     return predicted_tetrahedra(leaves.leaves_per_level());
   };
   return cell_size_for_budget(h0, double(budget), predict);
@@ -251,14 +252,15 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
     stats.seconds_sizing = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
     if (progress) progress("building the adaptive octree", 0);
-    const Budget_choice budget = floor_for_budget(domain, lo, hi, h, criteria.max_tetrahedra(), params, inputs,
-                                                  criteria.max_lattice_vertices());
+    const Budget_choice budget = floor_for_budget(domain, lo, hi, h, criteria.max_tetrahedra(), params,
+                                                  inputs, criteria.max_lattice_vertices());
     stats.interface_floor = budget.cell_size;
     stats.predicted_tetrahedra = std::uint64_t(budget.predicted);
     stats.budget_predictions = unsigned(budget.predictions);
     const double fine = lattice_cell_for_floor(budget.cell_size, h, lo, hi, criteria.max_lattice_vertices());
-    const Octree_lattice_3 octree = adaptive_background_mesh(
-        domain, lo, hi, fine, budget.cell_size, params, data_sizing(domain, inputs, budget.cell_size, h, params));
+    const Octree_lattice_3 octree =
+        adaptive_background_mesh(domain, lo, hi, fine, budget.cell_size, params,
+                                 data_sizing(domain, inputs, budget.cell_size, h, params));
     stats.seconds_grading = seconds_since(t0);
     stats.lattice_cells = {octree.cells()[0], octree.cells()[1], octree.cells()[2]};
     stats.lattice_spacing = octree.spacing();

@@ -528,3 +528,17 @@ def test_ctrl_c_raises_keyboard_interrupt_and_writes_nothing(tmp_path):
     assert latency < 30, latency
     print(f"Ctrl-C latency {latency:.2f} s")
     assert os.listdir(tmp_path) == []
+
+
+def test_tetrahedron_budget():
+    """max_tetrahedra keeps an adaptive mesh near its budget (the finest
+    cell grows); 0 turns the budget off; negative values are a ValueError."""
+    full = lc.mesh_file(str(ABDOMEN), max_tetrahedra=0, threads=1)
+    budget = len(full.tetrahedra) // 4
+    small = lc.mesh_file(str(ABDOMEN), max_tetrahedra=budget, threads=1)
+    assert len(small.tetrahedra) < 0.5 * len(full.tetrahedra)
+    assert len(small.tetrahedra) <= 1.2 * budget
+    assert small.check()["valid"]
+    assert set(np.unique(small.materials)) == set(np.unique(full.materials))
+    with pytest.raises(ValueError, match="max_tetrahedra must be >= 0"):
+        lc.mesh_file(str(ABDOMEN), max_tetrahedra=-1)

@@ -70,12 +70,11 @@ std::size_t nonnegative_integer(const T& n, const char* what) {
 /// compile.
 template <class... NamedParameters>
 Execution_options execution_options(const NamedParameters&... np) {
-  static_assert(
-      (internal::is_execution_option<NamedParameters>() && ...),
-      "make_cleaved_mesh_3(domain, criteria, ...): after the criteria only the named parameters "
-      "threads, progress, statistics, memory_limit and improve_quality are accepted "
-      "(CGAL::parameters::threads = n); "
-      "criteria belong in Cleaving_criteria_3");
+  static_assert((internal::is_execution_option<NamedParameters>() && ...),
+                "make_cleaved_mesh_3(domain, criteria, ...): after the criteria only the named parameters "
+                "threads, progress, statistics, memory_limit and improve_quality are accepted "
+                "(CGAL::parameters::threads = n); "
+                "criteria belong in Cleaving_criteria_3");
   namespace kw = CGAL::parameters;
   const auto args = boost::parameter::compose(np...);
   Execution_options o;

@@ -37,17 +37,31 @@ class BCC_lattice_3 {
 
   BCC_lattice_3() = default;
 
-  /// The number of cells per axis is ceil(extent / h); the cell is then
-  /// shrunk per axis so that the lattice ends exactly on the box. Cells are
-  /// never larger than requested.
-  BCC_lattice_3(const Vec3& lo, const Vec3& hi, double h) : lo_(lo), hi_(hi) {
+  /// ceil(extent / h) cells per axis (at least 1).
+  static std::array<std::uint64_t, 3> cells_for(const Vec3& lo, const Vec3& hi, double h) {
+    std::array<std::uint64_t, 3> n{};
     for (int a = 0; a < 3; ++a) {
       const double extent = hi[a] - lo[a];
       if (!(extent > 0)) throw std::invalid_argument("BCC lattice: empty box");
       const double cells = std::ceil(extent / h * (1 - 1e-12));
       if (!(cells < 2e6)) throw std::length_error("BCC lattice: too many cells along one axis");
-      n_[a] = std::max<std::uint64_t>(1, std::uint64_t(cells));
-      h_[a] = extent / double(n_[a]);
+      n[std::size_t(a)] = std::max<std::uint64_t>(1, std::uint64_t(cells));
+    }
+    return n;
+  }
+
+  /// The number of cells per axis is ceil(extent / h); the cell is then
+  /// shrunk per axis so that the lattice ends exactly on the box. Cells are
+  /// never larger than requested.
+  BCC_lattice_3(const Vec3& lo, const Vec3& hi, double h) : BCC_lattice_3(lo, hi, cells_for(lo, hi, h)) {}
+
+  /// With the given number of cells per axis (e.g. the fine lattice of an
+  /// Octree_lattice_3, whose counts are aligned to blocks).
+  BCC_lattice_3(const Vec3& lo, const Vec3& hi, const std::array<std::uint64_t, 3>& cells)
+      : lo_(lo), hi_(hi) {
+    for (int a = 0; a < 3; ++a) {
+      n_[a] = std::max<std::uint64_t>(1, cells[std::size_t(a)]);
+      h_[a] = (hi[a] - lo[a]) / double(n_[a]);
     }
     num_primal_ = (n_[0] + 1) * (n_[1] + 1) * (n_[2] + 1);
     num_dual_ = n_[0] * n_[1] * n_[2];

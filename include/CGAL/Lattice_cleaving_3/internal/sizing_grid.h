@@ -194,7 +194,7 @@ class Sizing_grid {
 
   static double smallest_cell(const Sizing_grid_options& o) {
     return o.label_sizes && o.fine_cell_size > 0 ? std::min(o.min_cell_size, o.fine_cell_size)
-                                                     : o.min_cell_size;
+                                                 : o.min_cell_size;
   }
 
   void fill_targets(const std::vector<float>& lfs, const Sizing_grid_options& o) {

@@ -42,9 +42,9 @@ inline double predicted_tetrahedra(const std::vector<std::uint64_t>& leaves_per_
 }
 
 struct Budget_choice {
-  double cell_size = 0;   // the finest cell chosen
-  double predicted = 0;   // the predicted output tetrahedra at that cell
-  int predictions = 0;    // octree builds the search took
+  double cell_size = 0;  // the finest cell chosen
+  double predicted = 0;  // the predicted output tetrahedra at that cell
+  int predictions = 0;   // octree builds the search took
 };
 
 /// The smallest finest cell h >= h0 (up to the search's resolution of a few
