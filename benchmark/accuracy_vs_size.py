@@ -16,8 +16,10 @@ Every run is cached as one JSON file under benchmark/results/accuracy/runs/
 `report` regenerates the document from the cache without meshing at all.
 
   accuracy_vs_size.py run [--curves mesh3,baseline,adaptive,matched,defaults,scale] [--volumes a,b]
+                          [--adaptive-param max-tetrahedra|cell-factor|NAME] [--matched-by budget|sweep]
   accuracy_vs_size.py report
   accuracy_vs_size.py invalidate --curves adaptive   (drop cached runs of a curve)
+  accuracy_vs_size.py grading      (doc/grading.md's table of the default meshes, from the "defaults" runs)
 
 Binaries and directories come from the options below (scripts/benchmark_accuracy.sh sets them).
 """
@@ -44,6 +46,9 @@ TARGETS = [0.2e6, 1e6, 3e6]
 MIN_VOXELS = 1000
 # Baseline --cell-size factors (x voxel size), tried from coarse to fine until a mesh exceeds 4M tets.
 BASELINE_FACTORS = [16, 11, 8, 6, 4.5, 3.5, 3, 2.5, 2, 1.5]
+# Tetrahedron budgets (--max-tetrahedra) of the current mesher's sweep; its defaults (budget 2M) and the runs
+# matched to Mesh_3 (budget = Mesh_3's count) add the other points of its curve.
+ADAPTIVE_BUDGETS = "100000,500000"
 MESH3_SLOPE = -2.76  # log(tets) / log(size) of Mesh_3 here (Colin27: 0.256M at 5.58 mm, 4.34M at 2 mm)
 
 
@@ -272,11 +277,15 @@ def run_baseline(opts, volume):
               lambda f: ["--cell-size", "%.6g" % (f * vx)])
 
 
-def adaptive_flags(opts, volume, value):
-    """cell-factor F: --cell-size F x voxel (the finest cell); any other NAME: --NAME value."""
-    if opts.adaptive_param == "cell-factor":
+def adaptive_flags(opts, volume, value, param=None):
+    """cell-factor F: --cell-size F x voxel (the finest cell); max-tetrahedra N: --max-tetrahedra N (the
+    budget, an integer); any other NAME: --NAME value."""
+    param = param or opts.adaptive_param
+    if param == "cell-factor":
         return ["--cell-size", "%.6g" % (value * voxel_size(opts, volume))] + opts.adaptive_extra.split()
-    return ["--" + opts.adaptive_param, "%.6g" % value] + opts.adaptive_extra.split()
+    if param == "max-tetrahedra":
+        return ["--max-tetrahedra", "%d" % round(value)] + opts.adaptive_extra.split()
+    return ["--" + param, "%.6g" % value] + opts.adaptive_extra.split()
 
 
 def run_adaptive(opts, volume):
@@ -285,9 +294,34 @@ def run_adaptive(opts, volume):
               lambda v: adaptive_flags(opts, volume, v))
 
 
+def run_matched_budget(opts, volume, target):
+    """The current mesher matched to a Mesh_3 mesh by its own knob: --max-tetrahedra = Mesh_3's tet count,
+    then (if the mesh is not within 8% of it) the budget scaled by target / tets of the closest run so far,
+    at most 3 runs. Runs with a budget from the sweep count too."""
+    pool = [r for r in load_runs(opts, "adaptive", volume) + load_runs(opts, "adaptive_matched", volume)
+            if ok(r) and r["param"] == "max_tetrahedra"]
+    for _ in range(3):
+        if any(abs(r["tets"] / target - 1) <= 0.08 for r in pool):
+            return
+        if not pool:
+            v = float(target)
+        else:
+            a = min(pool, key=lambda r: abs(math.log(r["tets"] / target)))
+            v = float(round(a["value"] * target / a["tets"]))
+            if any(r["value"] == v for r in pool):
+                return
+        r = cleave3(opts, "adaptive_matched", opts.cleave3_bin, volume,
+                    adaptive_flags(opts, volume, v, "max-tetrahedra"), "max_tetrahedra", v)
+        if not ok(r):
+            return
+        pool.append(r)
+
+
 def run_matched(opts, volume):
-    """For every Mesh_3 run: our baseline and adaptive meshes within 10% of its tet count
-    (secant steps on log tets against log parameter, from the sweep; at most 4 runs)."""
+    """For every Mesh_3 run: our baseline and adaptive meshes within 10% of its tet count. The baseline:
+    secant steps on log tets against log parameter, from the sweep (at most 4 runs); the current mesher:
+    its tetrahedron budget set to Mesh_3's count (run_matched_budget), or with --matched-by sweep the
+    same secant steps on the swept parameter."""
     m3 = [r for r in load_runs(opts, "mesh3", volume) if ok(r)]
     vx = voxel_size(opts, volume)
     kinds = [("baseline", opts.baseline_bin, "cell_factor", lambda f: ["--cell-size", "%.6g" % (f * vx)], -1),
@@ -296,7 +330,10 @@ def run_matched(opts, volume):
     for ref in m3:
         target = ref["tets"]
         for curve, binary, param, flags_for, direction in kinds:
-            if curve in opts.skip_matched:
+            if curve in opts.skip_matched.split(","):
+                continue
+            if curve == "adaptive" and opts.matched_by == "budget":
+                run_matched_budget(opts, volume, target)
                 continue
             pool = [r for r in load_runs(opts, curve, volume) + load_runs(opts, curve + "_matched", volume) if ok(r)]
             for _ in range(4):
@@ -377,7 +414,7 @@ def cmd_invalidate(opts):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("command", choices=["run", "report", "invalidate"])
+    ap.add_argument("command", choices=["run", "report", "invalidate", "grading"])
     ap.add_argument("--curves", default="mesh3,baseline,adaptive,matched,defaults,scale")
     ap.add_argument("--volumes", default=",".join(VOLUMES))
     ap.add_argument("--data", default=os.path.join(os.path.dirname(ROOT), "shared", "data"))
@@ -389,9 +426,12 @@ def main():
     ap.add_argument("--baseline-bin")
     ap.add_argument("--cleave3-bin")
     ap.add_argument("--accuracy-bin")
-    ap.add_argument("--adaptive-param", default="cell-factor",
-                    help="the swept flag of the current cleave3: cell-factor (--cell-size F x voxel) or a flag "
-                         "name such as feature-scale")
+    ap.add_argument("--adaptive-param", default="max-tetrahedra",
+                    help="the swept flag of the current cleave3: max-tetrahedra (the budget, the default), "
+                         "cell-factor (--cell-size F x voxel) or a flag name such as feature-scale")
+    ap.add_argument("--matched-by", choices=["budget", "sweep"], default="budget",
+                    help="how the current mesher is matched to Mesh_3's counts: --max-tetrahedra = its count "
+                         "(budget), or secant steps on the swept parameter (sweep)")
     ap.add_argument("--adaptive-values", help="comma list, in the order to run (coarse meshes first)")
     ap.add_argument("--adaptive-direction", type=int,
                     help="+1 if tets grow with the parameter (feature-scale), -1 if they shrink (cell-factor)")
@@ -402,19 +442,25 @@ def main():
     ap.add_argument("--timeout", type=int, default=5400, help="seconds of wall clock per mesher run")
     ap.add_argument("--mesh3-targets", default="0.2e6,1e6,3e6", help="tet counts of the Mesh_3 meshes")
     ap.add_argument("--doc", default=os.path.join(ROOT, "doc", "benchmarks.md"))
+    ap.add_argument("--grading-doc", default=os.path.join(ROOT, "doc", "grading.md"),
+                    help="the document whose measured_defaults section `grading` writes")
     ap.add_argument("--fig", default=os.path.join(ROOT, "doc", "fig"))
     ap.add_argument("--command-line", default="scripts/benchmark_accuracy.sh")
     opts = ap.parse_args()
     opts.mesh3_targets = [float(x) for x in opts.mesh3_targets.split(",")]
     if opts.adaptive_values is None:
-        opts.adaptive_values = (",".join("%g" % f for f in BASELINE_FACTORS) if opts.adaptive_param == "cell-factor"
-                                else "0.25,0.35,0.5,0.7,1,1.4,2,3,4")
+        opts.adaptive_values = {"cell-factor": ",".join("%g" % f for f in BASELINE_FACTORS),
+                                "max-tetrahedra": ADAPTIVE_BUDGETS}.get(opts.adaptive_param,
+                                                                        "0.25,0.35,0.5,0.7,1,1.4,2,3,4")
     if opts.adaptive_direction is None:
         opts.adaptive_direction = -1 if opts.adaptive_param in ("cell-factor", "cell-size", "min-cell-size") else 1
     if opts.command == "run":
         cmd_run(opts)
     elif opts.command == "invalidate":
         cmd_invalidate(opts)
+    elif opts.command == "grading":
+        import accuracy_report  # noqa: E402
+        accuracy_report.grading_table(opts, SHARED)
     else:
         import accuracy_report  # noqa: E402 (benchmark/accuracy_report.py)
         accuracy_report.report(opts, load_runs)

@@ -12,6 +12,8 @@ issue 10 targets: at cell = voxel every such label within 2% of its voxel
 volume and min Dice >= 0.96; at 2x cells no such label losing more than 25%.
 Phantom inputs (phantom:NAME) are reported for label 1 and 2 regardless of size.
 --compact: one column per choice, "volume error / min Dice" (lost labels in brackets).
+When the file holds runs of several lattice modes (the CSV's grading column: graded, uniform,
+graded-fsF for indicator_accuracy --feature-scale F), a "lattice" column tells them apart.
 """
 import csv
 import sys
@@ -31,17 +33,17 @@ def main():
     if len(args) != 1:
         print(__doc__)
         return 2
-    runs = OrderedDict()  # (input, cell) -> indicators -> rows
+    runs = OrderedDict()  # (input, cell, mode) -> indicators -> rows
     choices = []
     with open(args[0]) as f:
         for row in csv.DictReader(f):
-            key = (row["input"], float(row["cell_voxels"]))
+            key = (row["input"], float(row["cell_voxels"]), row["grading"])
             runs.setdefault(key, defaultdict(list))[row["indicators"]].append(row)
             if row["indicators"] not in choices:
                 choices.append(row["indicators"])
 
     def summary(rows, phantom):
-        worst_v, worst_d, lost = None, None, 0
+        worst_v, worst_d, worst_loss, lost = None, None, None, 0
         for r in rows:
             label, voxels = int(r["label"]), int(r["voxels"])
             err, dice, tets = float(r["volume_error"]), float(r["dice"]), int(r["tetrahedra"])
@@ -54,25 +56,30 @@ def main():
                 worst_v = (err, label)
             if worst_d is None or dice < worst_d[0]:
                 worst_d = (dice, label)
-        return worst_v, worst_d, lost
+            if worst_loss is None or err < worst_loss[0]:
+                worst_loss = (err, label)
+        return worst_v, worst_d, worst_loss, lost
 
+    modes = len({k[2] for k in runs}) > 1
+    lattice = "lattice | " if modes else ""
     if compact:
-        print("| input | cell (voxels) | " + " | ".join(choices) + " |")
-        print("|" + "---|" * (2 + len(choices)))
+        print("| input | %scell (voxels) | " % lattice + " | ".join(choices) + " |")
+        print("|" + "---|" * (2 + modes + len(choices)))
     else:
-        print("| input | cell (voxels) | " + " | ".join(
+        print("| input | %scell (voxels) | " % lattice + " | ".join(
             "%s: worst volume error (label) | %s: min Dice (label) | %s: lost" % (c, c, c) for c in choices
         ) + " |")
-        print("|" + "---|" * (2 + 3 * len(choices)))
+        print("|" + "---|" * (2 + modes + 3 * len(choices)))
     verdicts = []
-    for (inp, cell), by_choice in runs.items():
+    for (inp, cell, mode), by_choice in runs.items():
         phantom = inp.startswith("phantom:")
         cells = []
         for c in choices:
             if c not in by_choice:
                 cells += ["-", "-", "-"]
                 continue
-            v, d, lost = summary(by_choice[c], phantom)
+            v, d, loss, lost = summary(by_choice[c], phantom)
+            name = inp + (" (%s)" % mode if modes else "")
             if compact:
                 cells.append(("%+.1f%% / %.3f" % (100 * v[0], d[0]) if v else "-") + (" [%d lost]" % lost if lost else ""))
             else:
@@ -82,11 +89,13 @@ def main():
             if not phantom and v:
                 if cell == 1:
                     ok = abs(v[0]) <= 0.02 and d[0] >= 0.96
-                    verdicts.append((inp, c, cell, ok, "|dV| %.2f%%, min Dice %.4f" % (100 * abs(v[0]), d[0])))
+                    verdicts.append((name, c, cell, ok, "|dV| %.2f%% (label %d), min Dice %.4f (label %d)" % (
+                        100 * abs(v[0]), v[1], d[0], d[1])))
                 elif cell == 2:
-                    ok = v[0] >= -0.25
-                    verdicts.append((inp, c, cell, ok, "worst loss %.2f%%" % (-100 * min(v[0], 0))))
-        print("| %s | %g | %s |" % (inp, cell, " | ".join(cells)))
+                    ok = loss[0] >= -0.25
+                    verdicts.append((name, c, cell, ok, "largest loss %.2f%% (label %d)" % (-100 * min(loss[0], 0),
+                                                                                          loss[1])))
+        print("| %s | %s%g | %s |" % (inp, mode + " | " if modes else "", cell, " | ".join(cells)))
     print()
     print("Targets (labels of >= %d voxels; cell = voxel: |dV| <= 2%% and min Dice >= 0.96; "
           "2x: loss <= 25%%):" % min_voxels)

@@ -1,11 +1,28 @@
 #!/usr/bin/env bash
-# Tet counts and dihedral-angle range of the default (adaptive) meshes, and
-# of the uniform meshes for comparison, as the markdown table quoted in
-# doc/grading.md. Usage: scripts/adaptive_quality.sh [VOLUME.nrrd ...]
-# (default: the bundled test volumes, plus the shared volumes when present).
-# Environment: LC3_BUILD_DIR (default build) holds bin/cleave3.
+# Two modes.
+#
+#   scripts/adaptive_quality.sh defaults [report]
+#     doc/grading.md's table of the default meshes (between its measured_defaults markers): every
+#     shared label volume meshed by `cleave3 VOLUME.nrrd -o out.mesh --threads 1` (plus --report and
+#     -q) at the default settings, measured by benchmark/mesh_accuracy (tets, Dice, volume error,
+#     labels lost, dihedral range). The runs are the "defaults" curve of the accuracy benchmark
+#     (scripts/benchmark_accuracy.sh run defaults: built from git archive HEAD, cached in
+#     benchmark/results/accuracy/runs/defaults__*.json, only missing runs are meshed; its environment
+#     variables apply). `report`: the table from the cache only.
+#
+#   scripts/adaptive_quality.sh [VOLUME.nrrd ...]
+#     Tet counts and dihedral-angle range of the default (adaptive) meshes, and of the uniform meshes
+#     for comparison (default: the bundled test volumes, plus the shared volumes when present).
+#     Environment: LC3_BUILD_DIR (default build) holds bin/cleave3.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if [ "${1:-}" = defaults ]; then
+  shared=$(/usr/bin/python3 -c 'import sys; sys.path.insert(0, "benchmark"); import accuracy_vs_size as a; print(",".join(a.SHARED))')
+  if [ "${2:-}" != report ]; then
+    LC3_ACCURACY_VOLUMES="$shared" scripts/benchmark_accuracy.sh run defaults
+  fi
+  exec /usr/bin/python3 benchmark/accuracy_vs_size.py grading
+fi
 cleave3="${LC3_BUILD_DIR:-build}/bin/cleave3"
 shared=../shared/data
 volumes=("$@")

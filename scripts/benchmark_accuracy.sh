@@ -20,8 +20,16 @@
 #   LC3_DATA_DIR            the shared volumes (default ../shared/data)
 #   LC3_ACCURACY_VOLUMES    comma list (default: the six volumes of issue #9)
 #   LC3_ADAPTIVE_PARAM / LC3_ADAPTIVE_VALUES   the swept parameter of the current cleave3 and its values
-#                           (default cell-factor: --cell-size F x voxel, F = 16 ... 1.5; or a flag name, e.g. feature-scale)
+#                           (default max-tetrahedra: the budget, 100000,500000; cell-factor: --cell-size F x
+#                           voxel, F = 16 ... 1.5; or a flag name, e.g. feature-scale)
+#   LC3_MATCHED_BY          budget (default: the current cleave3 matched to each Mesh_3 mesh by
+#                           --max-tetrahedra = its tet count, corrected until within 8%) or sweep (secant
+#                           steps on the swept parameter)
+#   LC3_SKIP_MATCHED        comma list of baseline, adaptive: matched runs not made (baseline: today's
+#                           release is then not built for the matched curve)
 #   LC3_ACCURACY_NICE       nice level of the meshing runs (default 10)
+#   LC3_ACCURACY_TIMEOUT    wall seconds per mesher run (default 5400); a run that times out is recorded
+#                           as such and not retried
 #   LC3_CLEAVE3, LC3_MESH_ACCURACY, LC3_PEER_MESH3, LC3_BASELINE_CLEAVE3
 #                           use these binaries instead of building them
 set -euo pipefail
@@ -72,7 +80,9 @@ if [ -z "${LC3_CLEAVE3:-}" ] || [ -z "${LC3_MESH_ACCURACY:-}" ] || { need mesh3 
   if need mesh3 && [ -z "${LC3_PEER_MESH3:-}" ]; then targets="$targets peer_mesh3"; fi
   for t in $targets; do cmake --build "$build_dir/build" --target "$t" -j 1 >/dev/null; done
 fi
-if { need baseline || need matched; } && [ -z "${LC3_BASELINE_CLEAVE3:-}" ]; then
+matched_baseline=1
+case ",${LC3_SKIP_MATCHED:-}," in *,baseline,*) matched_baseline=0;; esac
+if { need baseline || { need matched && [ $matched_baseline = 1 ]; }; } && [ -z "${LC3_BASELINE_CLEAVE3:-}" ]; then
   sync_sources "$baseline_ref" "$build_dir/src-baseline"
   cmake -S "$build_dir/src-baseline" -B "$build_dir/baseline" -DCMAKE_BUILD_TYPE=Release -DLC3_BUILD_TESTS=OFF \
     -DLC3_BUILD_EXAMPLES=OFF -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
@@ -90,5 +100,7 @@ fi
 "$python" "${driver[@]}" run --curves "$curves" --build-note "cleave3 and mesh_accuracy: $(git rev-parse --short=12 HEAD); today: $baseline_ref" ${LC3_ACCURACY_VOLUMES:+--volumes "$LC3_ACCURACY_VOLUMES"} \
   --mesh3-bin "$mesh3" --cleave3-bin "$cleave3" --accuracy-bin "$accuracy" --baseline-bin "$baseline" \
   ${LC3_ADAPTIVE_PARAM:+--adaptive-param "$LC3_ADAPTIVE_PARAM"} \
-  ${LC3_ADAPTIVE_VALUES:+--adaptive-values "$LC3_ADAPTIVE_VALUES"}
+  ${LC3_ADAPTIVE_VALUES:+--adaptive-values "$LC3_ADAPTIVE_VALUES"} \
+  ${LC3_MATCHED_BY:+--matched-by "$LC3_MATCHED_BY"} ${LC3_SKIP_MATCHED:+--skip-matched "$LC3_SKIP_MATCHED"} \
+  ${LC3_ACCURACY_TIMEOUT:+--timeout "$LC3_ACCURACY_TIMEOUT"}
 exec "$python" "${driver[@]}" report
