@@ -201,7 +201,9 @@ def parse_cleave3_report(side, proc):
         r = json.load(f)
     return {"seconds": float(r["meshing_seconds"]), "peak_rss_bytes": int(r["peak_rss_bytes"]),
             "total_seconds": float(r.get("seconds", 0)), "octree_levels": r.get("octree_levels"),
-            "cleave3_dihedral": [r.get("dihedral_min"), r.get("dihedral_max")], "valid": r.get("valid")}
+            "cleave3_dihedral": [r.get("dihedral_min"), r.get("dihedral_max")], "valid": r.get("valid"),
+            "interface_floor": r.get("interface_floor"), "predicted_tetrahedra": r.get("predicted_tetrahedra"),
+            "budget_predictions": r.get("budget_predictions")}
 
 
 def mesh3(opts, volume, size):
@@ -300,14 +302,25 @@ def run_matched_budget(opts, volume, target):
     at most 3 runs. Runs with a budget from the sweep count too."""
     pool = [r for r in load_runs(opts, "adaptive", volume) + load_runs(opts, "adaptive_matched", volume)
             if ok(r) and r["param"] == "max_tetrahedra"]
-    for _ in range(3):
-        if any(abs(r["tets"] / target - 1) <= 0.08 for r in pool):
+    for attempt in range(4):
+        exact = float(round(target))
+        if attempt == 0 and not any(r["value"] == exact for r in pool):
+            v = exact  # first the budget a user would give: Mesh_3's count
+        elif any(abs(r["tets"] / target - 1) <= 0.08 for r in pool):
             return
-        if not pool:
-            v = float(target)
         else:
-            a = min(pool, key=lambda r: abs(math.log(r["tets"] / target)))
-            v = float(round(a["value"] * target / a["tets"]))
+            below = [r for r in pool if r["tets"] < target]
+            above = [r for r in pool if r["tets"] > target]
+            # the closest runs on either side; of equal counts, the budget nearest the other side
+            lo = max(below, key=lambda r: (r["tets"], r["value"])) if below else None
+            hi = min(above, key=lambda r: (r["tets"], -r["value"])) if above else None
+            if lo and hi and lo["value"] < hi["value"]:
+                # bracketed: log-log interpolation between the two runs around the target
+                t = math.log(target / lo["tets"]) / math.log(hi["tets"] / lo["tets"])
+                v = float(round(math.exp(math.log(lo["value"]) + t * math.log(hi["value"] / lo["value"]))))
+            else:
+                a = min(pool, key=lambda r: abs(math.log(r["tets"] / target)))
+                v = float(round(a["value"] * target / a["tets"]))
             if any(r["value"] == v for r in pool):
                 return
         r = cleave3(opts, "adaptive_matched", opts.cleave3_bin, volume,

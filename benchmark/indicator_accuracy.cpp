@@ -9,7 +9,12 @@
 // volume error and Dice with label_accuracy() (8 octant samples per voxel).
 //
 //   indicator_accuracy [--indicators faithful,bspline2,...] [--cells 1,2]
-//                      [--uniform] [--threads N] [--csv FILE] INPUT...
+//                      [--uniform | --feature-scale F] [--threads N] [--csv FILE] INPUT...
+//
+// --feature-scale F: graded, with the data's sizing field divided by F (a
+// large F, e.g. 1e6, puts every interface in cells of the finest size, the
+// cell given by --cells: the accuracy of the uniform lattice at that cell
+// without its memory); the mode column then reads "graded-fsF".
 //
 // INPUT: a label volume (any format of read_label_image) or phantom:NAME
 // (test/label_phantoms.h: axis_sheet, oblique_sheet, tube, speck, cube3,
@@ -94,6 +99,7 @@ int main(int argc, char** argv) {
   std::vector<double> cells{1.0};
   std::vector<std::string> inputs;
   bool uniform = false;
+  std::string feature_scale;  // as given; empty: the default
   unsigned threads = 0;
   std::string csv;
   try {
@@ -110,6 +116,8 @@ int main(int argc, char** argv) {
         for (const auto& s : split(value())) cells.push_back(std::stod(s));
       } else if (arg == "--uniform")
         uniform = true;
+      else if (arg == "--feature-scale")
+        feature_scale = value();
       else if (arg == "--threads")
         threads = unsigned(std::stoul(value()));
       else if (arg == "--csv")
@@ -121,6 +129,7 @@ int main(int argc, char** argv) {
     }
     if (inputs.empty()) throw std::invalid_argument("no input (a label volume or phantom:NAME)");
     if (choices.empty()) choices = {parse_choice("faithful"), parse_choice("bspline2")};
+    if (uniform && !feature_scale.empty()) throw std::invalid_argument("--feature-scale needs the graded mode");
   } catch (const std::exception& e) {
     std::cerr << "indicator_accuracy: " << e.what() << "\n";
     return 2;
@@ -145,12 +154,14 @@ int main(int argc, char** argv) {
       return 1;
     }
     const double step = std::min(image.spacing[0], std::min(image.spacing[1], image.spacing[2]));
+    const std::string mode = uniform ? "uniform" : feature_scale.empty() ? "graded" : "graded-fs" + feature_scale;
     for (const auto& c : choices) {
       const Domain domain(image, CGAL::parameters::indicators = c.kind,
                           CGAL::parameters::indicator_sharpness = c.sharpness);
       for (double f : cells) {
-        const CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size = f * step,
-                                                    CGAL::parameters::grading = !uniform);
+        const CGAL::Cleaving_criteria_3<K> criteria(
+            CGAL::parameters::cell_size = f * step, CGAL::parameters::grading = !uniform,
+            CGAL::parameters::feature_scale = feature_scale.empty() ? 1.0 : std::stod(feature_scale));
         LC::Cleaving_statistics stats;
         const auto mesh = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::threads = threads,
                                                     CGAL::parameters::statistics = &stats);
@@ -165,15 +176,17 @@ int main(int argc, char** argv) {
           min_dihedral = std::min(min_dihedral, LC::min_max_dihedral_angles(mesh.points[t[0]], mesh.points[t[1]],
                                                                             mesh.points[t[2]], mesh.points[t[3]])
                                                     .min);
-        std::printf("%-28s %-12s %5.2f %8s %10zu %22s %16s %6zu %7.2f %8.3f %9.3f\n", label_name(input).c_str(),
-                    c.name.c_str(), f, uniform ? "uniform" : "graded", mesh.number_of_tetrahedra(), worst_v, worst_d,
+        std::printf("%-28s %-12s %5.2f %12s %10zu %22s %16s %6zu %7.2f %8.3f %9.3f\n", label_name(input).c_str(),
+                    c.name.c_str(), f, mode.c_str(), mesh.number_of_tetrahedra(), worst_v, worst_d,
                     r.lost_labels().size(), min_dihedral, stats.seconds_labels, stats.seconds_total);
         std::fflush(stdout);
-        if (csv_out)
+        if (csv_out) {
           for (const auto& e : r.labels)
-            csv_out << label_name(input) << "," << c.name << "," << f << "," << (uniform ? "uniform" : "graded") << ","
-                    << e.label << "," << e.voxels << "," << e.voxel_volume << "," << e.mesh_volume << ","
-                    << e.volume_error() << "," << e.dice() << "," << e.tetrahedra << "\n";
+            csv_out << label_name(input) << "," << c.name << "," << f << "," << mode << "," << e.label << ","
+                    << e.voxels << "," << e.voxel_volume << "," << e.mesh_volume << "," << e.volume_error() << ","
+                    << e.dice() << "," << e.tetrahedra << "\n";
+          csv_out.flush();  // every run on disk before the next one starts
+        }
       }
     }
   }
