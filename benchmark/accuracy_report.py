@@ -396,7 +396,7 @@ def grading_table(opts, shared):
         dates = sorted(r["date"] for r in done if "date" in r)
         loads = sorted(float(x) for r in done for x in (r.get("load_start", [None])[:1] + r.get("load_end", [None])[:1])
                        if x is not None)
-        builds = sorted({r.get("build", "") for r in done})
+        builds = sorted({r.get("build", "").split(";")[0] for r in done})
         md += ["Measured at the default settings (`cleave3 VOLUME.nrrd -o out.mesh --threads 1`: faithful "
                "indicators, budget 2,000,000), %s to %s, %s; Dice and volume error by "
                "`benchmark/mesh_accuracy` (octant sampling, labels of at least 1000 voxels); seconds and peak "

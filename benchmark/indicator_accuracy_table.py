@@ -96,6 +96,8 @@ def main():
                     verdicts.append((name, c, cell, ok, "largest loss %.2f%% (label %d)" % (-100 * min(loss[0], 0),
                                                                                           loss[1])))
         print("| %s | %s%g | %s |" % (inp, mode + " | " if modes else "", cell, " | ".join(cells)))
+    if not verdicts:
+        return 0
     print()
     print("Targets (labels of >= %d voxels; cell = voxel: |dV| <= 2%% and min Dice >= 0.96; "
           "2x: loss <= 25%%):" % min_voxels)

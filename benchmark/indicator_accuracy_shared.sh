@@ -1,0 +1,124 @@
+#!/usr/bin/env bash
+# Issue #10's benchmark columns on the shared label volumes: the old (bspline2) and the new
+# (faithful) label-image indicators side by side, per-label volume error and octant-sampled Dice
+# (benchmark/indicator_accuracy, label_accuracy()), at cell = voxel and at 2x cells. Appends to
+# benchmark/results/indicators/shared_partial.csv (one line per label and run; summary lines and
+# each run's peak memory in shared_partial.txt), then regenerates the tables of
+# doc/label_images.md and doc/benchmarks.md from the CSV files (benchmark/indicator_accuracy_table.py).
+#
+#   benchmark/indicator_accuracy_shared.sh [run [VOLUME ...]]   runs what the CSV lacks, then report
+#   benchmark/indicator_accuracy_shared.sh report               the tables from the CSV files only
+#
+# The lattice: the uniform BCC lattice at cell = voxel does not fit the 10 GB cap on the 256^3-class
+# volumes (doc/benchmarks.md, cleaving table: 100-520M tetrahedra estimated at 110-150 bytes each),
+# so the runs are graded with --feature-scale 1e6: the data's sizing field divided by 1e6 puts every
+# interface in cells of the finest size (the cell given), as in the uniform lattice, while the
+# homogeneous regions grow (the mode column reads graded-fs1e6). The runs of earlier revisions in
+# the CSV (mode "graded") are of the post-hoc graded mesher, whose interfaces were also all at the
+# finest cell. Where a run at cell = voxel fails (memory cap, LC3_INDICATOR_MEMORY_KB), the next
+# cell of LC3_INDICATOR_FALLBACK_CELLS is tried and its row is labelled with its cell.
+#
+# Builds benchmark/indicator_accuracy from git archive HEAD into LC3_INDICATOR_BUILD_DIR (default
+# /tmp/lc3-indicator-build; -j1, ccache), unless LC3_INDICATOR_ACCURACY names a binary. Environment:
+#   LC3_DATA_DIR                  the shared volumes (default ../shared/data)
+#   LC3_INDICATORS                comma list (default faithful,bspline2)
+#   LC3_INDICATOR_FEATURE_SCALE   default 1e6
+#   LC3_INDICATOR_MEMORY_KB       address-space cap of one run (ulimit -v, default 10000000)
+#   LC3_INDICATOR_FALLBACK_CELLS  cells tried after 1 when it fails (default 1.25,1.5)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode="${1:-run}"
+[ $# -gt 0 ] && shift
+case "$mode" in run|report) ;; *) echo "usage: $0 [run [VOLUME ...]|report]" >&2; exit 2;; esac
+csv=benchmark/results/indicators/shared_partial.csv
+txt=benchmark/results/indicators/shared_partial.txt
+
+if [ "$mode" = run ]; then
+  data_dir="${LC3_DATA_DIR:-$(cd .. && pwd)/shared/data}"
+  fs="${LC3_INDICATOR_FEATURE_SCALE:-1e6}"
+  mem_kb="${LC3_INDICATOR_MEMORY_KB:-10000000}"
+  fallback="${LC3_INDICATOR_FALLBACK_CELLS:-1.25,1.5}"
+  volumes=("$@")
+  [ ${#volumes[@]} -gt 0 ] || volumes=(mcx_colin27 mcx_usc195_head mcx_digimouse iso2mesh_head3
+                                        iso2mesh_brain_aseg vtk_frog_tissue)
+  bin="${LC3_INDICATOR_ACCURACY:-}"
+  if [ -z "$bin" ]; then
+    build_dir="${LC3_INDICATOR_BUILD_DIR:-/tmp/lc3-indicator-build}"
+    rm -rf "$build_dir/src.new"; mkdir -p "$build_dir/src.new" "$build_dir/src"
+    git archive HEAD | tar -x -C "$build_dir/src.new"
+    (cd "$build_dir/src.new" && find . -type f) | while read -r f; do
+      if ! cmp -s "$build_dir/src.new/$f" "$build_dir/src/$f"; then
+        mkdir -p "$(dirname "$build_dir/src/$f")"; cp -p "$build_dir/src.new/$f" "$build_dir/src/$f"
+      fi
+    done
+    rm -rf "$build_dir/src.new"
+    cmake -S "$build_dir/src" -B "$build_dir/build" -DCMAKE_BUILD_TYPE=Release -DLC3_BUILD_TESTS=OFF \
+      -DLC3_BUILD_EXAMPLES=OFF -DLC3_BUILD_BENCHMARKS=ON -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
+    nice -n 10 cmake --build "$build_dir/build" --target indicator_accuracy -j 1 >/dev/null
+    bin="$build_dir/build/bin/indicator_accuracy"
+  fi
+  have() {  # volume indicators cell: the CSV holds that run in this mode
+    [ -f "$csv" ] && grep -q "^$1,$2,$3,graded-fs$fs," "$csv"
+  }
+  one() {  # volume indicators cell -> exit status of the run
+    local st=0
+    echo "# $(date -u '+%F %T') UTC, $(git rev-parse --short=12 HEAD): $bin --indicators $2 --cells $3" \
+      "--feature-scale $fs --threads 1 $1.nrrd (ulimit -v $mem_kb, nice 10; load $(cut -d' ' -f1-3 /proc/loadavg))" >> "$txt"
+    ( ulimit -v "$mem_kb"
+      exec nice -n 10 /usr/bin/time -f "# peak RSS %M KB, wall %e s, CPU %U+%S s" -a -o "$txt" \
+        "$bin" --indicators "$2" --cells "$3" --feature-scale "$fs" --threads 1 --csv "$csv" \
+        "$data_dir/$1.nrrd" ) >> "$txt" 2>> "$txt.err" || st=$?
+    [ $st = 0 ] || echo "# exit $st ($(tail -1 "$txt.err" 2>/dev/null))" >> "$txt"
+    return $st
+  }
+  for v in "${volumes[@]}"; do
+    IFS=, read -r -a inds <<< "${LC3_INDICATORS:-faithful,bspline2}"
+    for ind in "${inds[@]}"; do
+      # cell = voxel, or the smallest fallback cell that fits
+      done_fine=0
+      for c in 1 ${fallback//,/ }; do
+        if have "$v" "$ind" "$c"; then done_fine=1; break; fi
+      done
+      if [ $done_fine = 0 ]; then
+        for c in 1 ${fallback//,/ }; do
+          echo "[indicators] $v $ind cell ${c}x voxel" >&2
+          if one "$v" "$ind" "$c"; then break; fi
+          echo "[indicators] $v $ind cell ${c}x voxel failed" >&2
+        done
+      fi
+      have "$v" "$ind" 2 || { echo "[indicators] $v $ind cell 2x voxel" >&2; one "$v" "$ind" 2 || true; }
+    done
+  done
+  rm -f "$txt.err"
+fi
+
+exec /usr/bin/python3 - <<'PY'
+import os, subprocess, sys
+sys.path.insert(0, "benchmark")
+import accuracy_report
+
+def table(csv):
+    out = subprocess.run(["/usr/bin/python3", "benchmark/indicator_accuracy_table.py", csv, "--compact"],
+                         stdout=subprocess.PIPE, text=True, check=True)
+    return out.stdout.strip()
+
+def put(path, name, text):
+    begin, end = "<!-- BEGIN GENERATED: %s -->" % name, "<!-- END GENERATED: %s -->" % name
+    with open(path) as f:
+        doc = f.read()
+    if begin not in doc or end not in doc:
+        sys.exit("%s: no %s markers" % (path, name))
+    doc = doc[:doc.index(begin)] + begin + "\n" + text + "\n" + doc[doc.index(end):]
+    with open(path, "w") as f:
+        f.write(doc)
+
+note = ("Generated by `benchmark/indicator_accuracy_shared.sh report` from `%s` (do not edit between the "
+        "markers).\n\n")
+for name, csv in (("indicator_phantoms", "benchmark/results/indicators/phantoms.csv"),
+                  ("indicator_shared", "benchmark/results/indicators/shared_partial.csv")):
+    put("doc/label_images.md", name, note % csv + table(csv))
+with open("doc/benchmarks.md") as f:
+    doc = accuracy_report.indicator_section(f.read())
+with open("doc/benchmarks.md", "w") as f:
+    f.write(doc)
+PY
