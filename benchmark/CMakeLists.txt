@@ -2,10 +2,9 @@
 # bench_*.cpp are Google Benchmark programs (they define their own
 # BENCHMARK_MAIN and link benchmark::benchmark); the others, e.g.
 # benchmark_cleaving.cpp, are plain programs with their own main().
-# The peer suite (issue #6, scripts/benchmark_peers.sh): peer_mesh3 (CGAL
-# Mesh_3 + ImageIO; one heavy translation unit: ~45 s and 3.3 GB to
-# compile), peer_tetgen (TetGen 1.5, -ltet), fem_compare (Eigen),
-# peer_cleave and mesh_report.
+# The peer suite (issue #6, scripts/benchmark_peers.sh): peers (our mesher,
+# CGAL Mesh_3 + ImageIO and TetGen 1.5 in one program; one heavy translation
+# unit: ~45 s and 3.3 GB to compile), fem_compare (Eigen) and mesh_report.
 find_package(benchmark REQUIRED)
 file(GLOB LC3_BENCHMARK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(source ${LC3_BENCHMARK_SOURCES})
@@ -19,13 +18,25 @@ foreach(source ${LC3_BENCHMARK_SOURCES})
     LC3_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/test/data")
 endforeach()
 
-if(TARGET peer_mesh3)
+if(TARGET peers)
   find_package(CGAL REQUIRED COMPONENTS ImageIO)
-  target_link_libraries(peer_mesh3 PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO)
-endif()
-if(TARGET peer_tetgen)
   find_library(LC3_TETGEN_LIBRARY NAMES tet REQUIRED)
-  target_link_libraries(peer_tetgen PRIVATE ${LC3_TETGEN_LIBRARY})
+  target_link_libraries(peers PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO ${LC3_TETGEN_LIBRARY})
+  # The former programs' names, for the scripts that still call them
+  # (scripts/benchmark_accuracy.sh, benchmark/accuracy_vs_size.py): links to
+  # peers, which takes its mesher from its name. (A source tree synced
+  # without deletions may still hold a former peer_*.cpp: then it is built
+  # as before.)
+  foreach(alias peer_cleave peer_mesh3 peer_tetgen)
+    if(TARGET ${alias})
+      target_link_libraries(${alias} PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO ${LC3_TETGEN_LIBRARY})
+    else()
+      add_custom_target(${alias}
+        COMMAND ${CMAKE_COMMAND} -E create_symlink peers ${alias}
+        WORKING_DIRECTORY $<TARGET_FILE_DIR:peers> VERBATIM)
+      add_dependencies(${alias} peers)
+    endif()
+  endforeach()
 endif()
 if(TARGET fem_compare)
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -1,11 +1,11 @@
 // Copyright (c) 2026 Lattice Cleaving 3 contributors.
 // SPDX-License-Identifier: MIT
 //
-// Small helpers shared by the peer benchmark programs (issue #6):
-// peak RSS, wall clock, "key value" result files, the benchmark's label
-// image conventions. No CGAL Mesh_3 and no Cleaving_criteria_3 here (the two
-// declare conflicting CGAL::parameters::cell_size), so every program can
-// include it.
+// Small helpers shared by the benchmark programs (benchmark/peers.cpp,
+// mesh_report, fem_compare, mesh_accuracy): peak RSS, wall clock, "key
+// value" result files, the benchmark's label image conventions. Standard
+// library only, so it costs nothing to include; the Mesh_3 setup is in
+// peer_mesh_3.h.
 
 #ifndef LC3_BENCHMARK_PEER_COMMON_H
 #define LC3_BENCHMARK_PEER_COMMON_H

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Peer benchmark (issue #6): our mesher, CGAL Mesh_3 (default, seeded from
 # the image, seeded + ODT) and TetGen (on our interface triangles) on the
-# same label images, every mesh measured by the same checker
-# (benchmark/mesh_report.cpp) and the same FEM problem
-# (benchmark/fem_compare.cpp). Writes
+# same label images, all three from one program (benchmark/peers.cpp),
+# every mesh measured by the same checker (benchmark/mesh_report.cpp) and
+# the same FEM problem (benchmark/fem_compare.cpp). Writes
 #   benchmark/results/peers.csv, benchmark/results/peers/<case>_<mesher>.csv
 #   (1-degree dihedral histograms), doc/fig/peers_<case>.png, and the section
 #   between the "benchmark_peers" markers of doc/benchmarks.md.
@@ -40,11 +40,15 @@ cp benchmark/CMakeLists.txt benchmark/*.cpp benchmark/*.h "$build_dir/src-new/be
 (cd "$build_dir/src-new" && find . -type f) | while read -r f; do
   if ! cmp -s "$build_dir/src-new/$f" "$src/$f"; then mkdir -p "$(dirname "$src/$f")"; cp -p "$build_dir/src-new/$f" "$src/$f"; fi
 done
+(cd "$src" && find . -type f) | while read -r f; do  # files gone from HEAD (e.g. a renamed program)
+  [ -e "$build_dir/src-new/$f" ] || rm -f "$src/$f"
+done
 rm -rf "$build_dir/src-new"
 cmake -S "$src" -B "$build_dir/build" -DCMAKE_BUILD_TYPE=Release -DLC3_BUILD_BENCHMARKS=ON -DLC3_BUILD_TESTS=OFF \
   -DLC3_BUILD_EXAMPLES=OFF >/dev/null
-# One at a time: peer_mesh3 alone needs ~3.3 GB and 45 s to compile.
-for t in peer_cleave mesh_report fem_compare peer_tetgen peer_mesh3; do
+# One at a time: peers (our mesher, Mesh_3 and TetGen in one program) alone
+# needs ~3.3 GB and 45 s to compile.
+for t in mesh_report fem_compare peers; do
   cmake --build "$build_dir/build" --target "$t" -j 1 >/dev/null
 done
 bin="$build_dir/build/bin"
@@ -96,25 +100,25 @@ PY
   }
   res="$work/${name}_cleaving.txt"
   echo "case $name" > "$res"; echo "cell_factor $factor" >> "$res"
-  "$bin/peer_cleave" --input "$image" --cell-size "$h" --out "$work/${name}_cleaving.mesh" --result "$res" || { status=1; continue; }
+  "$bin/peers" --mesher cleave --input "$image" --cell-size "$h" --out "$work/${name}_cleaving.mesh" --result "$res" || { status=1; continue; }
   run_one cleaving "$work/${name}_cleaving.mesh" "$res"
   target="$(awk '$1=="tets"{print $2}' "$res")"
 
   res="$work/${name}_tetgen.txt"
   echo "case $name" > "$res"
-  if "$bin/peer_tetgen" --input "$work/${name}_cleaving.mesh" --out "$work/${name}_tetgen.mesh" --result "$res"; then
+  if "$bin/peers" --mesher tetgen --input "$work/${name}_cleaving.mesh" --out "$work/${name}_tetgen.mesh" --result "$res"; then
     run_one tetgen "$work/${name}_tetgen.mesh" "$res"
   else status=1; fi
 
   cal="$work/${name}_mesh3_calibration.txt"
   : > "$cal"
-  "$bin/peer_mesh3" --input "$image" --mode calibrate --target-tets "$target" --result "$cal" || { status=1; continue; }
+  "$bin/peers" --mesher mesh3 --input "$image" --mode calibrate --target-tets "$target" --result "$cal" || { status=1; continue; }
   size="$(awk '$1=="size"{print $2}' "$cal")"
   for mode in default seeded odt; do
     res="$work/${name}_mesh3_$mode.txt"
     echo "case $name" > "$res"; cat "$cal" >> "$res"
     # A guard against runaway runs (10 minutes); a timeout shows as a missing row.
-    if timeout 600 "$bin/peer_mesh3" --input "$image" --mode "$mode" --size "$size" --out "$work/${name}_mesh3_$mode.mesh" --result "$res"; then
+    if timeout 600 "$bin/peers" --mesher mesh3 --input "$image" --mode "$mode" --size "$size" --out "$work/${name}_mesh3_$mode.mesh" --result "$res"; then
       run_one "mesh3_$mode" "$work/${name}_mesh3_$mode.mesh" "$res"
     else status=1; fi
     rm -f "$work/${name}_mesh3_$mode.mesh"
