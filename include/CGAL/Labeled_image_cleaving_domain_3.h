@@ -9,11 +9,10 @@
 #define CGAL_LABELED_IMAGE_CLEAVING_DOMAIN_3_H
 
 #include <CGAL/Lattice_cleaving_3/IO/Label_image.h>
-#include <CGAL/boost/parameter.h>
+#include <CGAL/Lattice_cleaving_3/parameters.h>  // keywords indicators, indicator_sharpness
 #include <CGAL/number_utils.h>
 
 #include <boost/parameter/compose.hpp>
-#include <boost/parameter/name.hpp>
 
 #include <algorithm>
 #include <array>
@@ -72,15 +71,6 @@ inline Label_indicators label_indicators_from_string(const std::string& name) {
 }
 
 }  // namespace Lattice_cleaving_3
-
-namespace parameters {
-CGAL_PRAGMA_DIAG_PUSH
-CGAL_IGNORE_BOOST_PARAMETER_NAME_WARNINGS
-// Keywords of Labeled_image_cleaving_domain_3.
-BOOST_PARAMETER_NAME((indicators, tag) indicators_)
-BOOST_PARAMETER_NAME((indicator_sharpness, tag) indicator_sharpness_)
-CGAL_PRAGMA_DIAG_POP
-}  // namespace parameters
 
 /// Multi-material domain defined by a 3D label image.
 ///

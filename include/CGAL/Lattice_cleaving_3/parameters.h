@@ -48,6 +48,11 @@ BOOST_PARAMETER_NAME((progress, tag) progress_)
 BOOST_PARAMETER_NAME((statistics, tag) statistics_)
 BOOST_PARAMETER_NAME((memory_limit, tag) memory_limit_)
 
+// The domain of a label image (Labeled_image_cleaving_domain_3):
+// indicators = a Lattice_cleaving_3::Label_indicators, indicator_sharpness.
+BOOST_PARAMETER_NAME((indicators, tag) indicators_)
+BOOST_PARAMETER_NAME((indicator_sharpness, tag) indicator_sharpness_)
+
 // The optional quality pass after cleaving (Lattice_cleaving_3/improve_quality.h):
 // improve_quality = true, or = a Lattice_cleaving_3::Quality_options.
 BOOST_PARAMETER_NAME((improve_quality, tag) improve_quality_)
