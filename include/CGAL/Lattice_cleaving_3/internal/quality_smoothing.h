@@ -26,6 +26,7 @@
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Cleaved_mesh_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Lattice_cleaving_3/Quality_options.h>
 #include <CGAL/Lattice_cleaving_3/mesh_faces.h>
 #include <CGAL/Lattice_cleaving_3/quality.h>
 #include <CGAL/number_utils.h>
@@ -104,31 +105,6 @@ enum class Vertex_class : std::int8_t {
   curve = 5
 };
 
-/// Settings of the engine (filled from Quality_options by improve_quality()).
-struct Smoothing_settings {
-  double min_target = 30.0;
-  double max_target = 130.0;
-  unsigned max_passes = 8;
-  double max_relative_volume_change = 1e-3;
-  bool move_interface_vertices = true;
-  bool move_box_vertices = true;
-  bool flips = true;
-  double max_visits_per_tetrahedron = 0.125;
-  CGAL::Bbox_3 box;
-};
-
-/// Counters of one run of the engine.
-struct Smoothing_result {
-  double min_before = 0, max_before = 0, min_after = 0, max_after = 0;
-  std::size_t bad_before = 0, bad_after = 0;
-  std::size_t moves = 0, vertices_moved = 0, passes = 0, visits = 0, flips = 0;
-  std::size_t fixed_visits = 0;  ///< visits of vertices that may not move
-  bool work_limit_reached = false;
-  double max_relative_swept_volume = 0;
-  double max_relative_volume_change = 0;
-  std::map<int, double> volume_before, volume_after;
-};
-
 template <class K>
 class Quality_smoother {
  public:
@@ -136,52 +112,54 @@ class Quality_smoother {
   using Index = std::uint32_t;
   using Epoint = CGAL::Epick::Point_3;
 
-  Quality_smoother(Mesh& mesh, const Smoothing_settings& s) : mesh_(mesh), s_(s) {
-    set_targets(s_.min_target, s_.max_target);
+  /// `s` checked by check_quality_options(); `box` the domain box.
+  Quality_smoother(Mesh& mesh, const Quality_options& s, const CGAL::Bbox_3& box)
+      : mesh_(mesh), s_(s), box_(box) {
+    set_targets(s_.min_dihedral_target, s_.max_dihedral_target);
   }
 
   void set_targets(double lo, double hi) {
-    s_.min_target = lo;
-    s_.max_target = hi;
+    s_.min_dihedral_target = lo;
+    s_.max_dihedral_target = hi;
     // g(angle) = min(angle, c (180 - angle)): both kinds of bad angle on one
     // scale, so that min_target and max_target map to the same value.
-    c_ = s_.min_target / std::max(1e-9, 180.0 - s_.max_target);
-    g_target_ = s_.min_target;
+    c_ = s_.min_dihedral_target / std::max(1e-9, 180.0 - s_.max_dihedral_target);
+    g_target_ = s_.min_dihedral_target;
     constexpr double deg = 3.14159265358979323846 / 180.0;
-    cos_min_target_ = std::cos(s_.min_target * deg);
-    cos_max_target_ = std::cos(s_.max_target * deg);
+    cos_min_target_ = std::cos(s_.min_dihedral_target * deg);
+    cos_max_target_ = std::cos(s_.max_dihedral_target * deg);
   }
 
-  Smoothing_result run() {
-    Smoothing_result r;
+  Quality_statistics run() {
+    Quality_statistics r;
     const std::size_t nv = mesh_.points.size(), nt = mesh_.tetrahedra.size();
     if (nt == 0) return r;
     p_.resize(nv);
     for (std::size_t v = 0; v < nv; ++v) p_[v] = to_double_point(mesh_.points[v]);
-    box_lo_ = {s_.box.xmin(), s_.box.ymin(), s_.box.zmin()};
-    box_hi_ = {s_.box.xmax(), s_.box.ymax(), s_.box.zmax()};
+    box_lo_ = {box_.xmin(), box_.ymin(), box_.zmin()};
+    box_hi_ = {box_.xmax(), box_.ymax(), box_.zmax()};
     r.volume_before = material_volumes();
     for (const auto& mv : r.volume_before) {
       budget_[mv.first] = s_.max_relative_volume_change * std::abs(mv.second);
       used_[mv.first] = 0;
     }
     tet_g_.resize(nt);
-    screen_all(&r.min_before, &r.max_before, &r.bad_before);
-    if (r.bad_before == 0) {
-      r.min_after = r.min_before, r.max_after = r.max_before;
+    screen_all(&r.dihedral_min_before, &r.dihedral_max_before, &r.bad_tetrahedra_before);
+    if (r.bad_tetrahedra_before == 0) {
+      r.dihedral_min_after = r.dihedral_min_before, r.dihedral_max_after = r.dihedral_max_before;
       r.volume_after = r.volume_before;
       return r;
     }
     // The global extremes never get worse.
-    min_guard_ = r.min_before;
-    max_guard_ = r.max_before;
+    min_guard_ = r.dihedral_min_before;
+    max_guard_ = r.dihedral_max_before;
     std::vector<char> moved(nv, 0);
     visit_budget_ = s_.max_visits_per_tetrahedron > 0
                         ? std::max(1000.0, s_.max_visits_per_tetrahedron * double(nt))
                         : std::numeric_limits<double>::infinity();
     // The worst first: targets [15, 165] (when the given ones are tighter)
     // with a cheap, small set of bad tetrahedra, then the given targets.
-    const double lo = s_.min_target, hi = s_.max_target;
+    const double lo = s_.min_dihedral_target, hi = s_.max_dihedral_target;
     if (lo > 15 || hi < 165) {
       double a, b;
       std::size_t n;
@@ -206,7 +184,7 @@ class Quality_smoother {
         ++r.vertices_moved;
         mesh_.points[v] = typename Mesh::Point_3(p_[v][0], p_[v][1], p_[v][2]);
       }
-    screen_all(&r.min_after, &r.max_after, &r.bad_after);
+    screen_all(&r.dihedral_min_after, &r.dihedral_max_after, &r.bad_tetrahedra_after);
     r.volume_after = material_volumes();
     for (const auto& mv : r.volume_before) {
       const double v0 = std::abs(mv.second);
@@ -221,7 +199,7 @@ class Quality_smoother {
 
   /// Smoothing passes over the vertices of the bad tetrahedra (incidence
   /// rebuilt from the current tetrahedra).
-  void smooth(Smoothing_result* r, std::vector<char>* moved, unsigned passes) {
+  void smooth(Quality_statistics* r, std::vector<char>* moved, unsigned passes) {
     const std::size_t nv = p_.size(), nt = mesh_.tetrahedra.size();
     build_incidence();
     classes_.assign(nv, Vertex_class::unknown);
@@ -403,7 +381,7 @@ class Quality_smoother {
 
   /// One sweep of flips over the bad tetrahedra, worst first, then the
   /// removal of the replaced tetrahedra (the order of the others is kept).
-  void flip(Smoothing_result* r) {
+  void flip(Quality_statistics* r) {
     const std::size_t nt = mesh_.tetrahedra.size();
     // (The incidence of the last smoothing is current: smoothing does not
     // change the tetrahedra.)
@@ -498,8 +476,8 @@ class Quality_smoother {
     constexpr double deg = 3.14159265358979323846 / 180.0;
     // A margin of 0.5 degree around the targets: the cosine screen and the
     // checker's atan2 formula agree to far better than that.
-    const double cos_lo = std::cos((s_.min_target + 0.5) * deg);
-    const double cos_hi = std::cos((s_.max_target - 0.5) * deg);
+    const double cos_lo = std::cos((s_.min_dihedral_target + 0.5) * deg);
+    const double cos_hi = std::cos((s_.max_dihedral_target - 0.5) * deg);
     double best_small = -2, best_large = 2;  // largest cos (smallest angle), smallest cos
     std::size_t t_small = 0, t_large = 0;
     *bad = 0;
@@ -526,7 +504,7 @@ class Quality_smoother {
         if (tet_g_[t] < g_target_) {
           const auto an = dihedral_angles(a, b, d, e);
           const auto mm = std::minmax_element(an.begin(), an.end());
-          if (*mm.first < s_.min_target || *mm.second > s_.max_target) ++*bad;
+          if (*mm.first < s_.min_dihedral_target || *mm.second > s_.max_dihedral_target) ++*bad;
         }
       } else {
         tet_g_[t] = std::numeric_limits<float>::infinity();
@@ -1058,7 +1036,8 @@ class Quality_smoother {
   }
 
   Mesh& mesh_;
-  Smoothing_settings s_;
+  Quality_options s_;  // a copy: the first stage changes the targets
+  CGAL::Bbox_3 box_;
   double c_ = 1, g_target_ = 30;
   double visit_budget_ = std::numeric_limits<double>::infinity();
   double cos_min_target_ = 1, cos_max_target_ = -1;
