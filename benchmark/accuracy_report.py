@@ -269,6 +269,37 @@ def targets(opts, by_volume, defaults, scale):
     return out
 
 
+def budget_anomalies(runs):
+    """The current mesher's runs with a tetrahedron budget (--max-tetrahedra, or the default 2M) whose mesh
+    has fewer than half the budget's tetrahedra or lost a label of at least 1000 voxels: the budget search
+    went wrong there (an interface floor larger than the volume means no interface was refined)."""
+    out = []
+    for r in sorted(runs, key=lambda r: (r["volume"], r["tets"])):
+        if r["curve"] not in ("adaptive", "adaptive_matched", "defaults", "scale"):
+            continue
+        budget = r["value"] if r.get("param") == "max_tetrahedra" else 2e6 if r["curve"] in ("defaults", "scale") \
+            else None
+        if budget is None:
+            continue
+        big_lost = [l["label"] for l in r["accuracy"].get("labels", []) if l["voxels"] >= 1000 and l["tetrahedra"] == 0]
+        if r["tets"] >= 0.5 * budget and not big_lost:
+            continue
+        floor = r.get("interface_floor")
+        out.append("| %s | %s | %d | %d (%.2f) | %s | %s | %s | %.1f |" % (
+            r["volume"], CURVE_NAMES.get(r["curve"], r["curve"]), budget, r["tets"], r["tets"] / budget,
+            "%.4g" % floor if floor is not None else "-", ",".join(map(str, lost_of(r))) or "0",
+            ",".join(map(str, big_lost)) or "0", r["seconds"]))
+    if not out:
+        return []
+    return ["### Budget runs that went wrong", "",
+            "Runs of the current mesher whose mesh has fewer than half the tetrahedra of its budget "
+            "(`--max-tetrahedra`, 2M at the defaults) or lost a label of at least 1000 voxels; "
+            "`interface_floor` is the smallest interface cell the budget search chose (`cleave3 --report`; "
+            "larger than the volume: no interface refined). Reported to the mesher's owner, not worked around.",
+            "", "| volume | curve | budget | tets (fraction of the budget) | interface floor | labels lost | "
+            "of them >= 1000 voxels | seconds |", "|---|---|---|---|---|---|---|---|"] + out + [""]
+
+
 def git(*args):
     try:
         return subprocess.run(["git"] + list(args), stdout=subprocess.PIPE, text=True, check=True,
@@ -324,6 +355,7 @@ def report(opts, load_runs):
     if failed:
         md += ["Runs that failed or timed out: " + "; ".join(
             "%s %s %s=%s (%s)" % (r["curve"], r["volume"], r["param"], r["value"], r["failed"]) for r in failed), ""]
+    md += budget_anomalies(runs)
     md += targets(opts, by_volume, defaults, scale)
     md += ["### Curves and tables per volume", ""]
     for v, rs in by_volume.items():
