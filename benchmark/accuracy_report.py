@@ -428,7 +428,11 @@ def grading_table(opts, shared):
         dates = sorted(r["date"] for r in done if "date" in r)
         loads = sorted(float(x) for r in done for x in (r.get("load_start", [None])[:1] + r.get("load_end", [None])[:1])
                        if x is not None)
-        builds = sorted({r.get("build", "").split(";")[0] for r in done})
+        hashes = sorted({m for r in done for m in re.findall(r"cleave3 and mesh_accuracy: ([0-9a-f]+)", r.get("build", ""))})
+        trees = {(git("rev-parse", h + ":include"), git("rev-parse", h + ":tools")) for h in hashes}
+        builds = ["cleave3 and mesh_accuracy built from commit%s %s (git archive%s)" % (
+            "s" if len(hashes) > 1 else "", ", ".join(h[:7] for h in hashes),
+            "; the same include/ and tools/ trees" if len(hashes) > 1 and len(trees) == 1 else "")]
         md += ["Measured at the default settings (`cleave3 VOLUME.nrrd -o out.mesh --threads 1`: faithful "
                "indicators, budget 2,000,000), %s to %s, %s; Dice and volume error by "
                "`benchmark/mesh_accuracy` (octant sampling, labels of at least 1000 voxels); seconds and peak "
