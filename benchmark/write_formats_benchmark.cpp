@@ -5,14 +5,15 @@
 // format of cleave3 -o, ASCII against binary (issue #13: binary VTU or
 // .meshb in at most 1/5 of the ASCII time, at most 1/2 of the ASCII size).
 //
-//   write_formats_benchmark MESH.mesh DIR [REPEATS]
+//   write_formats_benchmark MESH.mesh DIR [REPEATS [FILE,FILE,...]]
 //
 // Reads MESH.mesh (read_MEDIT), then writes it REPEATS times (default 3)
 // into DIR per format exactly as cleave3 does (write_mesh_files(): an
 // atomic write, temporary file + fsync + rename) and also to /dev/null
 // (the encoding alone), and prints per format the median and range of
-// both times and the size of the files, as a Markdown table row. Results
-// and the command: doc/io_formats.md, section 4.2.
+// both times and the size of the files, as a Markdown table row (only the
+// cases whose file names are listed, when a list is given). Results and
+// the command: doc/io_formats.md, section 4.1.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/write_cleaved_mesh_3.h>
@@ -50,11 +51,12 @@ Stats stats(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::cerr << "usage: write_formats_benchmark MESH.mesh DIR [REPEATS]\n";
+    std::cerr << "usage: write_formats_benchmark MESH.mesh DIR [REPEATS [FILE,FILE,...]]\n";
     return 2;
   }
   const std::string input = argv[1], dir = argv[2];
   const int repeats = argc > 3 ? std::max(1, std::atoi(argv[3])) : 3;
+  const std::string only = argc > 4 ? "," + std::string(argv[4]) + "," : std::string();
   try {
     CGAL::Cleaved_mesh_3<K> mesh;
     {
@@ -79,15 +81,19 @@ int main(int argc, char** argv) {
         {"VTU ASCII (--ascii)", "m_ascii.vtu", true, CGAL::IO::VTU_encoding::raw},
         {"VTU binary raw (default)", "m_raw.vtu", false, CGAL::IO::VTU_encoding::raw},
         {"VTU binary zlib (--vtu-compression zlib)", "m_zlib.vtu", false, CGAL::IO::VTU_encoding::zlib},
+        {"VTU binary zlib-fast (--vtu-compression zlib-fast)", "m_zlib_fast.vtu", false,
+         CGAL::IO::VTU_encoding::zlib_fast},
         {"Gmsh 4.1 ASCII (--ascii)", "m_ascii.msh", true, CGAL::IO::VTU_encoding::raw},
         {"Gmsh 4.1 binary (default)", "m_binary.msh", false, CGAL::IO::VTU_encoding::raw},
         {"VTM ASCII (--ascii)", "m_ascii.vtm", true, CGAL::IO::VTU_encoding::raw},
         {"VTM binary raw (default)", "m_raw.vtm", false, CGAL::IO::VTU_encoding::raw},
+        {"VTM binary zlib-fast", "m_zlib_fast.vtm", false, CGAL::IO::VTU_encoding::zlib_fast},
     };
     std::cout
         << "| format | file | atomic write, median (min-max) s | encoding only (/dev/null) s | size MB |\n";
     std::cout << "|---|---|---|---|---|\n";
     for (const Case& c : cases) {
+      if (!only.empty() && only.find("," + std::string(c.file) + ",") == std::string::npos) continue;
       LC::IO::Mesh_output_options options;
       options.ascii = c.ascii;
       options.vtu_binary = c.vtu;

@@ -7,7 +7,7 @@
 #    checks that cleave3 gives byte-identical medit files for all of them.
 # 2. Meshes it into every output format (.mesh .meshb .vtu .vtm .msh
 #    .node/.ele and --surfaces; .vtu/.vtm/.msh binary by default, with
-#    --ascii, and VTU zlib with --vtu-compression zlib) and reads each back
+#    --ascii, and VTU zlib with --vtu-compression zlib and zlib-fast) and reads each back
 #    with Debian's meshio: same points (bit-exact between the binary files
 #    and the 17-digit text ones), tetrahedra, materials, and the Gmsh
 #    physical groups / .meshb refs / interface .vtu / OFF surfaces match the
@@ -165,7 +165,9 @@ run(inputs["nrrd"], "-o", base + ".mesh", "-o", base + ".meshb", "-o", base + ".
     "-o", base + ".msh", "-o", base + ".node", "--surfaces", path("surfaces"), "--quiet")
 run(inputs["nrrd"], "-o", path("text.vtu"), "-o", path("text.vtm"), "-o", path("text.msh"), "--ascii", "--quiet")
 run(inputs["nrrd"], "-o", path("zlib.vtu"), "-o", path("zlib.vtm"), "--vtu-compression", "zlib", "--quiet")
-for name, head in [("zlib.vtu", b'compressor="vtkZLibDataCompressor"'), ("all.vtu", b'<AppendedData encoding="raw">'),
+run(inputs["nrrd"], "-o", path("fast.vtu"), "-o", path("fast.vtm"), "--vtu-compression", "zlib-fast", "--quiet")
+for name, head in [("zlib.vtu", b'compressor="vtkZLibDataCompressor"'),
+                   ("fast.vtu", b'compressor="vtkZLibDataCompressor"'), ("all.vtu", b'<AppendedData encoding="raw">'),
                    ("text.vtu", b'format="ascii"'), ("all.msh", b"4.1 1 8"), ("text.msh", b"4.1 0 8")]:
     expect(f"{name} is written as expected", head in open(path(name), "rb").read(4096), True)
 expect("all.vtu (default: raw) has no compressor", b"compressor" in open(path("all.vtu"), "rb").read(4096), False)
@@ -187,7 +189,8 @@ expect("mesh bounding box min (spacing and origin honoured)", np.allclose(medit.
 expect("mesh bounding box max", np.allclose(medit.points.max(0), hi, atol=1e-4), True)
 
 exact_points = meshio.read(path("text.vtu")).points  # 17 significant digits: the doubles themselves
-for name in ["all.vtu", "text.vtu", "zlib.vtu", "all_tetrahedra.vtu", "text_tetrahedra.vtu", "zlib_tetrahedra.vtu"]:
+for name in ["all.vtu", "text.vtu", "zlib.vtu", "fast.vtu", "all_tetrahedra.vtu", "text_tetrahedra.vtu",
+             "zlib_tetrahedra.vtu", "fast_tetrahedra.vtu"]:
     vtu = meshio.read(path(name))
     expect(f"{name} cell types", [c.type for c in vtu.cells], ["tetra"])
     expect(f"{name} points", len(vtu.points), len(medit.points))
@@ -209,7 +212,7 @@ expect("meshb triangles", mbc["triangle"].tolist(), tris.tolist())
 expect("meshb triangle refs = patch ids", np.asarray(mbr["triangle"]).tolist(), tri_ref.tolist())
 
 # .vtm: the interface triangles, with their material pairs.
-for name in ["all_interfaces.vtu", "text_interfaces.vtu", "zlib_interfaces.vtu"]:
+for name in ["all_interfaces.vtu", "text_interfaces.vtu", "zlib_interfaces.vtu", "fast_interfaces.vtu"]:
     iv = meshio.read(path(name))
     expect(f"{name} cell types", [c.type for c in iv.cells], ["triangle"])
     vid = np.asarray(iv.point_data["vertex"])
@@ -219,7 +222,7 @@ for name in ["all_interfaces.vtu", "text_interfaces.vtu", "zlib_interfaces.vtu"]
     pairs = np.asarray(iv.cell_data["materials"][0])
     expect(f"{name} materials = the patch table's pair",
            [tuple(sorted(p)) for p in pairs.tolist()], [patches[int(r)] for r in tri_ref])
-for name in ["all.vtm", "text.vtm", "zlib.vtm"]:
+for name in ["all.vtm", "text.vtm", "zlib.vtm", "fast.vtm"]:
     stem = name[:-4]
     expect(f"{name} names its blocks", re.findall(r'file="([^"]+)"', open(path(name)).read()),
            [stem + "_tetrahedra.vtu", stem + "_interfaces.vtu"])
@@ -308,5 +311,5 @@ if failures:
     print("FAIL:\n  " + "\n  ".join(failures))
     sys.exit(1)
 print(f"meshio {meshio.__version__}: {len(inputs)} input formats give identical meshes; "
-      f".mesh .meshb .vtu .vtm .msh (binary, raw/zlib and ASCII) .node/.ele and {len(want_patch)} OFF surfaces "
+      f".mesh .meshb .vtu .vtm .msh (binary, raw/zlib/zlib-fast and ASCII) .node/.ele and {len(want_patch)} OFF surfaces "
       "read back consistently; -I OK")

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # VTK itself (Debian's python3-vtk9) reads the .vtu and .vtm files that
 # cleave3 writes, in every encoding: binary raw (the default), binary zlib
-# (--vtu-compression zlib) and ASCII (--ascii). vtkXMLUnstructuredGridReader
+# (--vtu-compression zlib and zlib-fast) and ASCII (--ascii). vtkXMLUnstructuredGridReader
 # and vtkXMLMultiBlockDataReader report no error or warning (VTK's output
 # window, logged to a file); points, connectivity, cell types and the
 # "material" array are identical across the encodings (the ASCII file has 17
@@ -41,7 +41,8 @@ def path(name):
     return os.path.join(work, name)
 
 
-runs = {"raw": [], "zlib": ["--vtu-compression", "zlib"], "ascii": ["--ascii"]}
+runs = {"raw": [], "zlib": ["--vtu-compression", "zlib"], "zlib_fast": ["--vtu-compression", "zlib-fast"],
+        "ascii": ["--ascii"]}
 for name, flags in runs.items():
     r = subprocess.run([cleave3, source, "-o", path(name + ".vtu"), "-o", path(name + ".vtm"),
                         "-o", path(name + ".mesh"), "--cell-size", "2", "--quiet", *flags],
@@ -133,5 +134,5 @@ for name in runs:
 if failures:
     print("FAIL:\n  " + "\n  ".join(failures))
     sys.exit(1)
-print(f"VTK {vtk.vtkVersion.GetVTKVersion()} read .vtu and .vtm (zlib, raw, ascii): "
+print(f"VTK {vtk.vtkVersion.GetVTKVersion()} read .vtu and .vtm (zlib, zlib-fast, raw, ascii): "
       f"{len(reference['types'])} tetrahedra, identical arrays, positive volumes")

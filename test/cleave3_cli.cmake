@@ -61,7 +61,7 @@ expect(2 "option -I needs one file per material" -I -o ${WORK_DIR}/x.mesh)
 
 # Output encodings (issue #13): --ascii, --vtu-compression, .meshb and .vtm.
 expect(0 "--ascii.*--vtu-compression C" --help)
-expect(2 "option --vtu-compression: 'lz4' is not zlib or none" ${mickey} -o ${WORK_DIR}/x.vtu --vtu-compression lz4)
+expect(2 "option --vtu-compression: 'lz4' is not none, zlib or zlib-fast" ${mickey} -o ${WORK_DIR}/x.vtu --vtu-compression lz4)
 expect(2 "option --vtu-compression needs a value" ${mickey} -o ${WORK_DIR}/x.vtu --vtu-compression)
 expect(2 "output file '.*y_tetrahedra.vtu' given twice" ${mickey} -o ${WORK_DIR}/y.vtm -o ${WORK_DIR}/y_tetrahedra.vtu)
 expect(0 "wrote .*enc_tetrahedra.vtu.*wrote .*enc_interfaces.vtu.*wrote .*enc.vtm.*wrote .*enc.meshb"

@@ -1039,9 +1039,12 @@ TEST(BinaryWriters, VtuAppendedRawAndZlibHoldTheMeshArrays) {
   }
   const std::vector<std::uint8_t> types(mesh.tetrahedra.size(), 10);
   std::string ascii_header;
-  for (auto encoding : {CGAL::IO::VTU_encoding::raw, CGAL::IO::VTU_encoding::zlib}) {
-    const bool zlib = encoding == CGAL::IO::VTU_encoding::zlib;
-    SCOPED_TRACE(zlib ? "zlib" : "raw");
+  for (auto encoding :
+       {CGAL::IO::VTU_encoding::raw, CGAL::IO::VTU_encoding::zlib, CGAL::IO::VTU_encoding::zlib_fast}) {
+    const bool zlib = encoding != CGAL::IO::VTU_encoding::raw;
+    SCOPED_TRACE(encoding == CGAL::IO::VTU_encoding::raw    ? "raw"
+                 : encoding == CGAL::IO::VTU_encoding::zlib ? "zlib"
+                                                            : "zlib_fast");
     std::ostringstream os;
     // Level 9 and a block size below the array sizes are exercised through
     // the compressor test below; here the default (level 1, 1 MiB blocks).
@@ -1069,39 +1072,45 @@ TEST(BinaryWriters, VtuAppendedRawAndZlibHoldTheMeshArrays) {
   }
   // Interface triangles: compact vertices, the pairs, the patch ids.
   const auto patches = LC::internal::medit_patches(mesh.triangle_materials);
-  std::ostringstream os;
-  ASSERT_TRUE(CGAL::IO::write_VTU_interfaces(os, mesh, CGAL::IO::VTU_encoding::zlib));
-  const std::string f = os.str();
-  std::string type;
-  const std::string vertex = vtu_appended_array(f, "vertex", &type);
-  const std::string conn = vtu_appended_array(f, "connectivity", &type);
-  const std::string pairs = vtu_appended_array(f, "materials", &type);
-  const std::string ids = vtu_appended_array(f, "interface", &type);
-  ASSERT_EQ(conn.size(), 12 * mesh.triangles.size());
-  ASSERT_EQ(pairs.size(), 8 * mesh.triangles.size());
-  ASSERT_EQ(ids.size(), 4 * mesh.triangles.size());
-  std::vector<std::int32_t> V(vertex.size() / 4), C(mesh.triangles.size() * 3), P(2 * mesh.triangles.size()),
-      I(mesh.triangles.size());
-  std::memcpy(V.data(), vertex.data(), vertex.size());
-  std::memcpy(C.data(), conn.data(), conn.size());
-  std::memcpy(P.data(), pairs.data(), pairs.size());
-  std::memcpy(I.data(), ids.data(), ids.size());
-  EXPECT_TRUE(std::is_sorted(V.begin(), V.end()));
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-    for (int k = 0; k < 3; ++k)
-      EXPECT_EQ(std::uint32_t(V[std::size_t(C[3 * i + std::size_t(k)])]), mesh.triangles[i][std::size_t(k)]);
-    EXPECT_EQ(P[2 * i], mesh.triangle_materials[i][0]);
-    EXPECT_EQ(P[2 * i + 1], mesh.triangle_materials[i][1]);
-    const auto& ab = mesh.triangle_materials[i];
-    EXPECT_EQ(patches[std::size_t(I[i] - 1)],
-              (std::array<std::int32_t, 2>{std::min(ab[0], ab[1]), std::max(ab[0], ab[1])}));
+  std::size_t interface_vertices = 0;
+  for (auto encoding : {CGAL::IO::VTU_encoding::zlib, CGAL::IO::VTU_encoding::zlib_fast}) {
+    SCOPED_TRACE(encoding == CGAL::IO::VTU_encoding::zlib ? "interfaces, zlib" : "interfaces, zlib_fast");
+    std::ostringstream os;
+    ASSERT_TRUE(CGAL::IO::write_VTU_interfaces(os, mesh, encoding));
+    const std::string f = os.str();
+    std::string type;
+    const std::string vertex = vtu_appended_array(f, "vertex", &type);
+    const std::string conn = vtu_appended_array(f, "connectivity", &type);
+    const std::string pairs = vtu_appended_array(f, "materials", &type);
+    const std::string ids = vtu_appended_array(f, "interface", &type);
+    ASSERT_EQ(conn.size(), 12 * mesh.triangles.size());
+    ASSERT_EQ(pairs.size(), 8 * mesh.triangles.size());
+    ASSERT_EQ(ids.size(), 4 * mesh.triangles.size());
+    std::vector<std::int32_t> V(vertex.size() / 4), C(mesh.triangles.size() * 3),
+        P(2 * mesh.triangles.size()), I(mesh.triangles.size());
+    std::memcpy(V.data(), vertex.data(), vertex.size());
+    std::memcpy(C.data(), conn.data(), conn.size());
+    std::memcpy(P.data(), pairs.data(), pairs.size());
+    std::memcpy(I.data(), ids.data(), ids.size());
+    EXPECT_TRUE(std::is_sorted(V.begin(), V.end()));
+    interface_vertices = vertex.size() / 4;
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+      for (int k = 0; k < 3; ++k)
+        EXPECT_EQ(std::uint32_t(V[std::size_t(C[3 * i + std::size_t(k)])]),
+                  mesh.triangles[i][std::size_t(k)]);
+      EXPECT_EQ(P[2 * i], mesh.triangle_materials[i][0]);
+      EXPECT_EQ(P[2 * i + 1], mesh.triangle_materials[i][1]);
+      const auto& ab = mesh.triangle_materials[i];
+      EXPECT_EQ(patches[std::size_t(I[i] - 1)],
+                (std::array<std::int32_t, 2>{std::min(ab[0], ab[1]), std::max(ab[0], ab[1])}));
+    }
+    EXPECT_NE(f.find("<CellData Scalars=\"interface\">"), std::string::npos);
+    EXPECT_NE(f.find("<PointData>"), std::string::npos);
   }
-  EXPECT_NE(f.find("<CellData Scalars=\"interface\">"), std::string::npos);
-  EXPECT_NE(f.find("<PointData>"), std::string::npos);
   // ASCII interfaces: the same counts, inline.
   std::ostringstream text;
   ASSERT_TRUE(CGAL::IO::write_VTU_interfaces(text, mesh));
-  EXPECT_NE(text.str().find("NumberOfPoints=\"" + std::to_string(V.size()) + "\" NumberOfCells=\"" +
+  EXPECT_NE(text.str().find("NumberOfPoints=\"" + std::to_string(interface_vertices) + "\" NumberOfCells=\"" +
                             std::to_string(mesh.triangles.size()) + "\""),
             std::string::npos);
   EXPECT_EQ(text.str().find("AppendedData"), std::string::npos);
@@ -1150,6 +1159,65 @@ TEST(BinaryWriters, ZlibBlocksFollowVtkZLibDataCompressor) {
   // Empty array: no block.
   LC::IO::internal::Zlib_block_compressor e;
   EXPECT_EQ(e.finish().size(), 24u);
+}
+
+TEST(BinaryWriters, StoredZlibBlocksInflateToTheData) {
+  // Arrays around the sizes that matter: empty, one byte, one stored piece
+  // (65535), two, one full block (100000), blocks with a partial last one.
+  for (std::size_t bytes : {std::size_t(0), std::size_t(1), std::size_t(65535), std::size_t(65536),
+                            std::size_t(100000), std::size_t(250001)}) {
+    SCOPED_TRACE(std::to_string(bytes) + " bytes");
+    std::string data(bytes, '\0');
+    for (std::size_t i = 0; i < bytes; ++i) data[i] = char((i * 7919) >> 3);
+    std::ostringstream os;
+    {
+      LC::IO::internal::Binary_writer w(os);
+      LC::IO::internal::Stored_zlib_block_writer z(w, bytes, 100000);
+      // A 4-byte value first, so that later values straddle the blocks.
+      std::size_t at = 0;
+      if (bytes >= 4) {
+        std::int32_t v;
+        std::memcpy(&v, data.data(), 4);
+        z.put(v);
+        at = 4;
+      }
+      for (; at + 8 <= bytes; at += 8) {
+        double d;
+        std::memcpy(&d, data.data() + at, 8);
+        z.put(d);
+      }
+      z.bytes(data.data() + at, bytes - at);
+      z.finish();
+    }
+    const std::string s = os.str();
+    EXPECT_EQ(s.size(), LC::IO::internal::Stored_zlib_block_writer::encoded_size(bytes, 100000));
+    Byte_reader r{s};
+    const std::uint64_t blocks = r.get<std::uint64_t>();
+    EXPECT_EQ(blocks, (bytes + 99999) / 100000);
+    EXPECT_EQ(r.get<std::uint64_t>(), 100000u);
+    EXPECT_EQ(r.get<std::uint64_t>(), bytes % 100000);
+    std::vector<std::uint64_t> sizes;
+    for (std::uint64_t b = 0; b < blocks; ++b) sizes.push_back(r.get<std::uint64_t>());
+    std::string back;
+    for (std::uint64_t b = 0; b < blocks; ++b) {
+      std::string block(b + 1 < blocks || bytes % 100000 == 0 ? 100000 : bytes % 100000, '\0');
+      uLongf n = uLongf(block.size());
+      ASSERT_EQ(uncompress(reinterpret_cast<Bytef*>(&block[0]), &n,
+                           reinterpret_cast<const Bytef*>(s.data() + r.at), uLong(sizes[b])),
+                Z_OK);
+      EXPECT_EQ(n, block.size());
+      back += block;
+      r.at += sizes[b];
+    }
+    EXPECT_EQ(r.at, s.size());
+    EXPECT_EQ(back, data);
+  }
+  // Fewer bytes than announced: an error, not a silently short array.
+  std::ostringstream os;
+  LC::IO::internal::Binary_writer w(os);
+  LC::IO::internal::Stored_zlib_block_writer z(w, 16);
+  z.put(std::int32_t(1));
+  EXPECT_THROW(z.finish(), std::logic_error);
 }
 
 TEST(BinaryWriters, GmshBinaryHasTheAsciiFilesContent) {

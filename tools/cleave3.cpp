@@ -63,8 +63,10 @@ const char* const usage_text =
     "                        .node/.ele  TetGen (both files written; region attribute = material)\n"
     "  --ascii             write .vtu, .vtm and .msh as text (default: binary; .mesh is always\n"
     "                      text and .meshb always binary)\n"
-    "  --vtu-compression C binary VTU data: none (default: raw, the fastest to write) or zlib\n"
-    "                      (compressed, several times smaller, slower to write)\n"
+    "  --vtu-compression C binary VTU data: none (default: raw), zlib (compressed, several\n"
+    "                      times smaller, slower to write) or zlib-fast (zlib container, only\n"
+    "                      points and materials compressed: half the ASCII size, nearly as\n"
+    "                      fast as none)\n"
     "  -I F1 F2 ...        indicator volumes (instead of INPUT), at least two\n"
     "  --surfaces DIR      write the interface surfaces into DIR, one OFF file per material pair:\n"
     "                      surface_A_B.off (A < B), surface_A_outside.off on the domain boundary\n"
@@ -258,10 +260,12 @@ int main(int argc, char** argv) {
       if (!value(&c)) return exit_usage;
       if (c == "zlib")
         options.output_options.vtu_binary = CGAL::IO::VTU_encoding::zlib;
+      else if (c == "zlib-fast")
+        options.output_options.vtu_binary = CGAL::IO::VTU_encoding::zlib_fast;
       else if (c == "none")
         options.output_options.vtu_binary = CGAL::IO::VTU_encoding::raw;
       else
-        return usage_error("option --vtu-compression: '" + c + "' is not zlib or none");
+        return usage_error("option --vtu-compression: '" + c + "' is not none, zlib or zlib-fast");
       meshing_flags = true;
     } else if (a == "--surfaces") {
       if (!path_option(&options.surfaces)) return exit_usage;

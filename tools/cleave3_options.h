@@ -22,7 +22,7 @@ struct Cleave3_options {
   std::string input;                    ///< label volume; empty when indicator volumes are given
   std::vector<std::string> indicators;  ///< -I: one scalar volume per material (materials 1..n)
   std::vector<std::string> outputs;     ///< -o files (.mesh, .meshb, .vtu, .vtm, .msh, .node/.ele)
-  /// --ascii (text .vtu/.vtm/.msh), --vtu-compression none|zlib (binary VTU data)
+  /// --ascii (text .vtu/.vtm/.msh), --vtu-compression none|zlib|zlib-fast (binary VTU data)
   CGAL::Lattice_cleaving_3::IO::Mesh_output_options output_options;
   std::string surfaces;                     ///< --surfaces directory, empty if not asked
   std::optional<double> cell_size;          ///< --cell-size, > 0; unset: smallest voxel spacing

@@ -32,7 +32,8 @@ namespace internal {
 
 /// One DataArray of a VTU piece: its section (`Points`, `Cells`,
 /// `PointData`, `CellData`), VTK type, name, components, number of values,
-/// and `emit(sink)`, which gives the values one by one to `sink.put()`.
+/// `emit(sink)`, which gives the values one by one to `sink.put()`, and
+/// whether it holds indices (stored uncompressed by VTU_encoding::zlib_fast).
 template <class Emit>
 struct Vtu_array {
   const char* section;
@@ -41,6 +42,7 @@ struct Vtu_array {
   int components;
   std::uint64_t values;
   Emit emit;
+  bool indices;
 };
 
 template <class T>
@@ -54,8 +56,8 @@ constexpr const char* vtk_type_name() {
 
 template <class T, class Emit>
 Vtu_array<Emit> vtu_array(const char* section, std::string name, int components, std::uint64_t values,
-                          Emit emit) {
-  return {section, vtk_type_name<T>(), std::move(name), components, values, std::move(emit)};
+                          Emit emit, bool indices = false) {
+  return {section, vtk_type_name<T>(), std::move(name), components, values, std::move(emit), indices};
 }
 
 inline std::size_t vtk_type_size(const char* type) {
@@ -96,27 +98,41 @@ class Vtu_ascii_sink {
 
 /// Writes one VTK XML UnstructuredGrid piece made of `arrays` (grouped by
 /// section in the order given): inline ASCII, or appended raw or
-/// zlib-compressed binary data (`header_type="UInt64"`, host byte order).
+/// zlib-compressed binary data (`header_type="UInt64"`, host byte order);
+/// zlib_fast stores the arrays marked `indices` in uncompressed zlib blocks.
 template <class... Emit>
 bool write_vtu_piece(std::ostream& os, const std::string& comment, std::uint64_t points, std::uint64_t cells,
-                     const std::string& cell_scalars, int format /* 0 ascii, 1 raw, 2 zlib */, int level,
+                     const std::string& cell_scalars, CGAL::IO::VTU_encoding encoding, int level,
                      unsigned threads, Vtu_array<Emit>&... arrays) {
+  using CGAL::IO::VTU_encoding;
   using Lattice_cleaving_3::IO::internal::Binary_writer;
+  using Lattice_cleaving_3::IO::internal::Stored_zlib_block_writer;
   using Lattice_cleaving_3::IO::internal::Zlib_block_compressor;
+  const int format = encoding == VTU_encoding::ascii ? 0 : encoding == VTU_encoding::raw ? 1 : 2;
   constexpr std::size_t n = sizeof...(Emit);
   const char* sections[n] = {arrays.section...};
-  // zlib: every array compressed first, since the header gives the offsets.
+  const bool stored[n] = {(encoding == VTU_encoding::zlib_fast && arrays.indices)...};
+  // zlib: every compressed array compressed first, since the header gives
+  // the offsets (a stored array's size follows from its length).
   std::vector<std::vector<unsigned char>> blobs;
   std::uint64_t offsets[n + 1] = {0};
   if (format == 2) {
     blobs.reserve(n);
+    std::size_t index = 0;
     auto compress = [&](auto& a) {
+      const std::size_t i = index++;
+      if (stored[i]) {
+        blobs.emplace_back();
+        offsets[i + 1] =
+            offsets[i] + Stored_zlib_block_writer::encoded_size(a.values * vtk_type_size(a.type));
+        return;
+      }
       Zlib_block_compressor z(level, std::size_t(1) << 20, threads);
       a.emit(z);
       blobs.push_back(z.finish());
+      offsets[i + 1] = offsets[i] + blobs.back().size();
     };
     (compress(arrays), ...);
-    for (std::size_t i = 0; i < n; ++i) offsets[i + 1] = offsets[i] + blobs[i].size();
   } else if (format == 1) {
     const std::uint64_t bytes[n] = {arrays.values * vtk_type_size(arrays.type)...};
     for (std::size_t i = 0; i < n; ++i) offsets[i + 1] = offsets[i] + 8 + bytes[i];
@@ -181,7 +197,20 @@ bool write_vtu_piece(std::ostream& os, const std::string& comment, std::uint64_t
     w.flush();
   }
   if (format == 2) {
-    for (const auto& b : blobs) os.write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
+    Binary_writer b(os);
+    std::size_t index = 0;
+    auto append = [&](auto& a) {
+      const std::size_t i = index++;
+      if (!stored[i]) {
+        b.bytes(blobs[i].data(), blobs[i].size());
+        std::vector<unsigned char>().swap(blobs[i]);
+        return;
+      }
+      Stored_zlib_block_writer z(b, a.values * vtk_type_size(a.type));
+      a.emit(z);
+      z.finish();
+    };
+    (append(arrays), ...);
   } else if (format == 1) {
     Binary_writer b(os);
     auto raw = [&](auto& a) {
@@ -264,7 +293,7 @@ bool write_VTU(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
   return static_cast<bool>(os);
 }
 
-// VTU_encoding (ascii, raw, zlib): <CGAL/Lattice_cleaving_3/IO/mesh_file_formats.h>.
+// VTU_encoding (ascii, raw, zlib, zlib_fast): <CGAL/Lattice_cleaving_3/IO/mesh_file_formats.h>.
 
 /// Writes `mesh` as a VTK XML UnstructuredGrid with the given encoding:
 /// `VTU_encoding::ascii` is write_VTU(os, mesh) above. The binary encodings
@@ -273,7 +302,8 @@ bool write_VTU(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
 /// exceeds 2^31 - 1), `types` UInt8 (10), CellData `material` Int32.
 /// `zlib_level` (1 fastest .. 9 smallest) applies to `VTU_encoding::zlib`,
 /// whose 1 MiB blocks are compressed by `threads` threads (the bytes do not
-/// depend on it).
+/// depend on it), and to the arrays `VTU_encoding::zlib_fast` compresses
+/// (Points, types, material; connectivity and offsets are stored).
 /// Returns false, writing nothing, if the mesh arrays have inconsistent
 /// sizes, and false if the stream fails.
 template <class K>
@@ -294,13 +324,19 @@ bool write_VTU(std::ostream& os, const Cleaved_mesh_3<K>& mesh, VTU_encoding enc
         s.put(double(CGAL::to_double(p.z())));
       }
     });
-    auto connectivity = LI::vtu_array<I>("Cells", "connectivity", 1, 4 * nt, [&](auto& s) {
-      for (const auto& t : mesh.tetrahedra)
-        for (auto v : t) s.put(I(v));
-    });
-    auto offsets = LI::vtu_array<I>("Cells", "offsets", 1, nt, [&](auto& s) {
-      for (std::uint64_t t = 0; t < nt; ++t) s.put(I(4 * (t + 1)));
-    });
+    auto connectivity = LI::vtu_array<I>(
+        "Cells", "connectivity", 1, 4 * nt,
+        [&](auto& s) {
+          for (const auto& t : mesh.tetrahedra)
+            for (auto v : t) s.put(I(v));
+        },
+        true);
+    auto offsets = LI::vtu_array<I>(
+        "Cells", "offsets", 1, nt,
+        [&](auto& s) {
+          for (std::uint64_t t = 0; t < nt; ++t) s.put(I(4 * (t + 1)));
+        },
+        true);
     auto types = LI::vtu_array<std::uint8_t>("Cells", "types", 1, nt, [&](auto& s) {
       for (std::uint64_t t = 0; t < nt; ++t) s.put(std::uint8_t(10));
     });
@@ -308,8 +344,8 @@ bool write_VTU(std::ostream& os, const Cleaved_mesh_3<K>& mesh, VTU_encoding enc
       for (auto m : mesh.materials) s.put(std::int32_t(m));
     });
     return LI::write_vtu_piece(os, "Written by Lattice Cleaving 3. CellData \"material\" = material label.",
-                               nv, nt, "material", encoding == VTU_encoding::raw ? 1 : 2, zlib_level, threads,
-                               points, connectivity, offsets, types, material);
+                               nv, nt, "material", encoding, zlib_level, threads, points, connectivity,
+                               offsets, types, material);
   };
   return wide ? go(std::int64_t()) : go(std::int32_t());
 }
@@ -354,16 +390,25 @@ bool write_VTU_interfaces(std::ostream& os, const Cleaved_mesh_3<K>& mesh,
         s.put(double(CGAL::to_double(p.z())));
       }
     });
-    auto vertex = LI::vtu_array<I>("PointData", "vertex", 1, nv, [&](auto& s) {
-      for (auto v : used) s.put(I(v));
-    });
-    auto connectivity = LI::vtu_array<I>("Cells", "connectivity", 1, 3 * nf, [&](auto& s) {
-      for (const auto& f : mesh.triangles)
-        for (auto v : f) s.put(I(local[v]));
-    });
-    auto offsets = LI::vtu_array<I>("Cells", "offsets", 1, nf, [&](auto& s) {
-      for (std::uint64_t i = 0; i < nf; ++i) s.put(I(3 * (i + 1)));
-    });
+    auto vertex = LI::vtu_array<I>(
+        "PointData", "vertex", 1, nv,
+        [&](auto& s) {
+          for (auto v : used) s.put(I(v));
+        },
+        true);
+    auto connectivity = LI::vtu_array<I>(
+        "Cells", "connectivity", 1, 3 * nf,
+        [&](auto& s) {
+          for (const auto& f : mesh.triangles)
+            for (auto v : f) s.put(I(local[v]));
+        },
+        true);
+    auto offsets = LI::vtu_array<I>(
+        "Cells", "offsets", 1, nf,
+        [&](auto& s) {
+          for (std::uint64_t i = 0; i < nf; ++i) s.put(I(3 * (i + 1)));
+        },
+        true);
     auto types = LI::vtu_array<std::uint8_t>("Cells", "types", 1, nf, [&](auto& s) {
       for (std::uint64_t i = 0; i < nf; ++i) s.put(std::uint8_t(5));
     });
@@ -379,14 +424,13 @@ bool write_VTU_interfaces(std::ostream& os, const Cleaved_mesh_3<K>& mesh,
         s.put(std::int32_t(std::lower_bound(patches.begin(), patches.end(), key) - patches.begin() + 1));
       }
     });
-    const int format = encoding == VTU_encoding::ascii ? 0 : encoding == VTU_encoding::raw ? 1 : 2;
     return LI::write_vtu_piece(
         os,
         "Written by Lattice Cleaving 3. Interface triangles: CellData \"materials\" = "
         "the materials a b on both sides (normal from a into b, -1 = outside), "
         "\"interface\" = patch id of the pair as in the medit file, PointData \"vertex\" = "
         "0-based vertex index in the tetrahedral mesh.",
-        nv, nf, "interface", format, zlib_level, threads, points, vertex, connectivity, offsets, types,
+        nv, nf, "interface", encoding, zlib_level, threads, points, vertex, connectivity, offsets, types,
         materials, interface_id);
   };
   return wide ? go(std::int64_t()) : go(std::int32_t());

@@ -163,13 +163,33 @@ class Fd_streambuf : public std::streambuf {
       }
       p += w;
       n -= std::size_t(w);
+      written_ += std::uint64_t(w);
     }
+    start_writeback();
     return true;
+  }
+  // Asks the kernel to start writing every full 32 MiB that was written
+  // (Linux: sync_file_range without waiting), so that the disk works while
+  // the writer encodes the rest and the fsync() of commit() only waits for
+  // the tail. Without it a file written faster than the kernel's own
+  // writeback starts (binary formats: hundreds of MB per second) is all
+  // dirty when fsync() begins, and writing it is not overlapped at all.
+  // Advisory: a failure here changes nothing (fsync() reports errors).
+  void start_writeback() {
+#if defined(__linux__) && defined(SYNC_FILE_RANGE_WRITE)
+    constexpr std::uint64_t chunk = std::uint64_t(32) << 20;
+    if (written_ - started_ < chunk) return;
+    const std::uint64_t end = written_ - written_ % chunk;
+    ::sync_file_range(fd_, off_t(started_), off_t(end - started_), SYNC_FILE_RANGE_WRITE);
+    started_ = end;
+#endif
   }
 
   int fd_;
   std::vector<char> buffer_;
   int error_ = 0;
+  std::uint64_t written_ = 0;  // bytes written to fd_
+  std::uint64_t started_ = 0;  // bytes whose writeback was started
 };
 
 }  // namespace internal

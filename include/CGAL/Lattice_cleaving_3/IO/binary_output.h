@@ -3,8 +3,8 @@
 //
 // Building blocks of the binary mesh writers (medit .meshb, VTU appended
 // data, Gmsh 4.1 binary): a buffered writer of native-endian numbers that
-// counts its bytes, and the zlib block compression of VTK's
-// vtkZLibDataCompressor. See doc/io_formats.md.
+// counts its bytes, and the zlib blocks of VTK's vtkZLibDataCompressor,
+// compressed or stored. See doc/io_formats.md.
 
 #ifndef CGAL_LATTICE_CLEAVING_3_IO_BINARY_OUTPUT_H
 #define CGAL_LATTICE_CLEAVING_3_IO_BINARY_OUTPUT_H
@@ -196,6 +196,110 @@ class Zlib_block_compressor {
   std::size_t last_size_ = 0;
   std::vector<unsigned char> data_;
   std::vector<std::uint64_t> sizes_;
+};
+
+/// Writes one data array as the blocks of vtkZLibDataCompressor without
+/// compressing them: every block is a zlib stream of stored deflate blocks
+/// (RFC 1950/1951: header 78 01, stored blocks of at most 65535 bytes, the
+/// Adler-32 of the data), which every zlib reader inflates. The compressed
+/// size of every block follows from its length (encoded_size()), so the
+/// header is written first and the data streamed through a 1 MiB buffer,
+/// at about the cost of a copy. Used for arrays that zlib would shrink
+/// too slowly to be worth it (the index arrays of VTU_encoding::zlib_fast).
+class Stored_zlib_block_writer {
+ public:
+  /// Writes the header of an array of `bytes` bytes to `out`.
+  Stored_zlib_block_writer(Binary_writer& out, std::uint64_t bytes,
+                           std::size_t block_size = std::size_t(1) << 20)
+      : out_(out), bytes_(bytes), block_size_(std::max<std::size_t>(block_size, 8)), block_(block_size_) {
+    const std::uint64_t blocks = (bytes_ + block_size_ - 1) / block_size_;
+    const std::uint64_t last = bytes_ % block_size_;
+    out_.put(blocks);
+    out_.put(std::uint64_t(block_size_));
+    out_.put(last);
+    for (std::uint64_t b = 0; b < blocks; ++b)
+      out_.put(stream_size(b + 1 < blocks || last == 0 ? block_size_ : std::size_t(last)));
+  }
+  Stored_zlib_block_writer(const Stored_zlib_block_writer&) = delete;
+  Stored_zlib_block_writer& operator=(const Stored_zlib_block_writer&) = delete;
+
+  /// Bytes of the zlib stream of stored blocks holding `n` bytes.
+  static std::uint64_t stream_size(std::size_t n) {
+    const std::uint64_t pieces = n == 0 ? 1 : (std::uint64_t(n) + max_stored - 1) / max_stored;
+    return 2 + 5 * pieces + n + 4;
+  }
+  /// Bytes of the header and blocks of an array of `bytes` bytes.
+  static std::uint64_t encoded_size(std::uint64_t bytes, std::size_t block_size = std::size_t(1) << 20) {
+    block_size = std::max<std::size_t>(block_size, 8);
+    const std::uint64_t blocks = (bytes + block_size - 1) / block_size;
+    const std::uint64_t last = bytes % block_size;
+    std::uint64_t total = 8 * (3 + blocks);
+    if (blocks > 0)
+      total += (blocks - 1) * stream_size(block_size) + stream_size(last == 0 ? block_size : last);
+    return total;
+  }
+
+  template <class T>
+  void put(T v) {
+    static_assert(std::is_arithmetic<T>::value, "numbers only");
+    if (fill_ + sizeof(T) <= block_size_) {
+      std::memcpy(block_.data() + fill_, &v, sizeof(T));
+      fill_ += sizeof(T);
+      if (fill_ == block_size_) emit();
+    } else {
+      bytes(&v, sizeof(T));
+    }
+  }
+  void bytes(const void* data, std::size_t n) {
+    const unsigned char* p = static_cast<const unsigned char*>(data);
+    while (n > 0) {
+      const std::size_t k = std::min(n, block_size_ - fill_);
+      std::memcpy(block_.data() + fill_, p, k);
+      fill_ += k;
+      p += k;
+      n -= k;
+      if (fill_ == block_size_) emit();
+    }
+  }
+  /// Writes the last block; throws std::logic_error if the bytes given
+  /// differ from those announced.
+  void finish() {
+    if (fill_ > 0) emit();
+    if (given_ != bytes_) throw std::logic_error("stored zlib array: size differs from its header");
+  }
+
+ private:
+  static constexpr std::size_t max_stored = 65535;
+  void emit() {
+    given_ += fill_;
+    out_.put(std::uint8_t(0x78));  // deflate, 32 KiB window
+    out_.put(std::uint8_t(0x01));  // no dictionary, fastest; (0x7801 % 31 == 0)
+    std::size_t at = 0;
+    do {
+      const std::size_t k = std::min(fill_ - at, max_stored);
+      const bool final_piece = at + k == fill_;
+      const std::uint16_t len = std::uint16_t(k), nlen = std::uint16_t(~len);
+      const unsigned char head[5] = {
+          static_cast<unsigned char>(final_piece ? 1 : 0), static_cast<unsigned char>(len & 0xff),
+          static_cast<unsigned char>(len >> 8), static_cast<unsigned char>(nlen & 0xff),
+          static_cast<unsigned char>(nlen >> 8)};
+      out_.bytes(head, 5);
+      out_.bytes(block_.data() + at, k);
+      at += k;
+    } while (at < fill_);
+    const uLong a = adler32(adler32(0L, Z_NULL, 0), block_.data(), static_cast<uInt>(fill_));
+    const unsigned char tail[4] = {static_cast<unsigned char>(a >> 24), static_cast<unsigned char>(a >> 16),
+                                   static_cast<unsigned char>(a >> 8), static_cast<unsigned char>(a)};
+    out_.bytes(tail, 4);
+    fill_ = 0;
+  }
+
+  Binary_writer& out_;
+  std::uint64_t bytes_;
+  std::size_t block_size_;
+  std::vector<unsigned char> block_;
+  std::size_t fill_ = 0;
+  std::uint64_t given_ = 0;
 };
 
 }  // namespace internal

@@ -20,8 +20,13 @@ namespace IO {
 /// (`format="ascii"`), or appended binary data (`<AppendedData
 /// encoding="raw">`, host byte order, `header_type="UInt64"`) either
 /// uncompressed or compressed in 1 MiB zlib blocks (`compressor=
-/// "vtkZLibDataCompressor"`), as VTK and ParaView write them.
-enum class VTU_encoding { ascii, raw, zlib };
+/// "vtkZLibDataCompressor"`), as VTK and ParaView write them. `zlib_fast`
+/// is the same zlib container with the index arrays (connectivity, offsets,
+/// vertex numbers) in stored (uncompressed) deflate blocks and only the
+/// arrays that compress cheaply (points, cell types, materials) compressed:
+/// half the size of the ASCII file at nearly the speed of raw data (see
+/// doc/io_formats.md, section 4.1); any zlib reader reads it.
+enum class VTU_encoding { ascii, raw, zlib, zlib_fast };
 
 }  // namespace IO
 
@@ -73,8 +78,8 @@ inline std::vector<std::string> mesh_output_files(const std::string& path) {
 /// say so); TetGen files are ASCII.
 struct Mesh_output_options {
   bool ascii = false;  ///< text instead of binary .vtu/.vtm/.msh
-  /// Encoding of binary VTU data: raw (default: the fastest to write) or
-  /// zlib-compressed (several times smaller, slower to write).
+  /// Encoding of binary VTU data: raw (default), zlib-compressed (several
+  /// times smaller, slower to write) or zlib_fast (index arrays stored).
   CGAL::IO::VTU_encoding vtu_binary = CGAL::IO::VTU_encoding::raw;
   int zlib_level = 1;  ///< 1 (fastest) .. 9 (smallest)
   /// Threads compressing VTU blocks (0: all hardware threads, at most 8);
