@@ -31,6 +31,7 @@
 #include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
 #include <CGAL/Lattice_cleaving_3/IO/write_mesh_files.h>
 #include <CGAL/Lattice_cleaving_3/check_mesh.h>
+#include <CGAL/Lattice_cleaving_3/IO/write_check_report.h>
 #include <CGAL/Lattice_cleaving_3/internal/BCC_lattice_3.h>
 #include <CGAL/Lattice_cleaving_3/sizing_field.h>
 #include <CGAL/Lattice_cleaving_3/version.h>

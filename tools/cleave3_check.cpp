@@ -6,6 +6,7 @@
 #include "cleave3_common.h"
 
 #include <CGAL/IO/read_medit.h>
+#include <CGAL/Lattice_cleaving_3/IO/write_check_report.h>
 #include <CGAL/Lattice_cleaving_3/check_mesh.h>
 
 #include <cerrno>

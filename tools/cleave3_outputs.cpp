@@ -7,6 +7,7 @@
 
 #include <CGAL/IO/write_surfaces.h>
 #include <CGAL/Lattice_cleaving_3/IO/atomic_file.h>
+#include <CGAL/Lattice_cleaving_3/IO/write_check_report.h>
 #include <CGAL/Lattice_cleaving_3/IO/write_mesh_files.h>
 
 #include <cerrno>
