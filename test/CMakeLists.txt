@@ -98,3 +98,14 @@ if(TARGET test_mesh_3_interop)
     ${CMAKE_CURRENT_BINARY_DIR}/generated/lc3_all_public_headers.h COPYONLY)
   target_include_directories(test_mesh_3_interop PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 endif()
+
+# Numbers quoted in README.md, doc/user_manual.md and doc/python.md (tetrahedron
+# counts, angles, messages) are what cleave3 gives now: scripts/regenerate_doc_numbers.py
+# rewrites them; this test fails when one is stale (times are not compared; the
+# slow --improve example is left to the script).
+if(LC3_SYSTEM_PYTHON)
+  add_test(NAME doc_numbers
+    COMMAND ${LC3_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/regenerate_doc_numbers.py --check --fast
+            --cleave3 $<TARGET_FILE:cleave3>)
+  set_tests_properties(doc_numbers PROPERTIES TIMEOUT 120)
+endif()
