@@ -20,7 +20,6 @@
 import gzip
 import os
 import re
-import shutil
 import struct
 import subprocess
 import sys
@@ -33,15 +32,11 @@ except ImportError as e:
     print(f"SKIP: {e.name} is not installed for {sys.executable}")
     sys.exit(77)
 
+from check_support import Checks  # noqa: E402
+
 cleave3, work = sys.argv[1], sys.argv[2]
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
-failures = []
-
-
-def expect(what, got, want):
-    if got != want:
-        failures.append(f"{what}: got {got!r}, expected {want!r}")
+checks = Checks(work)
+failures, expect, path = checks.failures, checks.expect, checks.path
 
 
 def run(*args):
@@ -49,10 +44,6 @@ def run(*args):
     if r.returncode != 0:
         failures.append(f"cleave3 {' '.join(args)} exited {r.returncode}: {r.stderr.strip()}")
     return r
-
-
-def path(name):
-    return os.path.join(work, name)
 
 
 # ---------------------------------------------------------------- the volume
@@ -307,9 +298,7 @@ expect("--info -I exit code", r.returncode, 0)
 expect("--info -I value range of the background field", "values: min 0.3, max 0.3" in r.stdout, True)
 expect("--info -I argmax counts", bool(re.search(r"materials \(argmax.*\n  1: \d+ \(.*ind1.nrrd\)", r.stdout)), True)
 
-if failures:
-    print("FAIL:\n  " + "\n  ".join(failures))
-    sys.exit(1)
+checks.exit_on_failures()
 print(f"meshio {meshio.__version__}: {len(inputs)} input formats give identical meshes; "
       f".mesh .meshb .vtu .vtm .msh (binary, raw/zlib/zlib-fast and ASCII) .node/.ele and {len(want_patch)} OFF surfaces "
       "read back consistently; -I OK")

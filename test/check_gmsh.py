@@ -25,10 +25,11 @@ if gmsh is None:
           "or scripts/install_dependencies.sh --with-gmsh)")
     sys.exit(77)
 
+from check_support import Checks  # noqa: E402
+
 cleave3, source, work = sys.argv[1:4]
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
-failures = []
+checks = Checks(work)
+failures = checks.failures
 
 
 def counts_msh41(path):
@@ -82,8 +83,6 @@ for src in (base + ".msh", base + "_ascii.msh", base + ".mesh"):
     if got != want:
         failures.append(f"gmsh re-export of {src}: (nodes, tets, triangles) = {got}, expected {want}")
 
-if failures:
-    print("FAIL:\n  " + "\n  ".join(failures))
-    sys.exit(1)
+checks.exit_on_failures()
 print(f"gmsh ({gmsh}) opened {base}.msh (binary), {base}_ascii.msh and {base}.mesh: {want[0]} nodes, "
       f"{want[1]} tetrahedra, {want[2]} triangles (.meshb: not readable by gmsh, see the header)")

@@ -17,12 +17,10 @@ n = 4
 subprocess.run([exe, path, str(n)], check=True, stdout=subprocess.DEVNULL)
 mesh = meshio.read(path, file_format="medit")
 
-failures = []
+from check_support import Checks  # noqa: E402
 
-
-def expect(what, got, want):
-    if got != want:
-        failures.append(f"{what}: got {got}, expected {want}")
+checks = Checks()
+expect = checks.expect
 
 
 expect("points", len(mesh.points), (n + 1) ** 3)
@@ -40,7 +38,5 @@ expect("interface triangles", tri_refs.count(3), 2 * n**2)
 expect("max vertex index", int(cells["tetra"].max()), (n + 1) ** 3 - 1)
 expect("min vertex index", int(cells["tetra"].min()), 0)
 
-if failures:
-    print("FAIL:\n  " + "\n  ".join(failures))
-    sys.exit(1)
+checks.exit_on_failures()
 print(f"meshio {meshio.__version__} read {path}: OK")

@@ -14,7 +14,6 @@
 # Usage: check_vtk.py CLEAVE3 INPUT WORK_DIR
 # Exit 0: pass, 1: fail, 77: skipped (no vtk or numpy for this interpreter).
 import os
-import shutil
 import subprocess
 import sys
 
@@ -26,19 +25,11 @@ except ImportError as e:
     print(f"SKIP: {e.name} is not installed for {sys.executable} (Debian: python3-vtk9)")
     sys.exit(77)
 
+from check_support import Checks  # noqa: E402
+
 cleave3, source, work = sys.argv[1:4]
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
-failures = []
-
-
-def expect(what, got, want):
-    if got != want:
-        failures.append(f"{what}: got {got!r}, expected {want!r}")
-
-
-def path(name):
-    return os.path.join(work, name)
+checks = Checks(work)
+expect, path = checks.expect, checks.path
 
 
 runs = {"raw": [], "zlib": ["--vtu-compression", "zlib"], "zlib_fast": ["--vtu-compression", "zlib-fast"],
@@ -131,8 +122,6 @@ for name in runs:
     expect(f"{name}.vtm interface points are mesh vertices",
            np.array_equal(vtk_to_numpy(tris.GetPoints().GetData()), reference["points"][vid]), True)
 
-if failures:
-    print("FAIL:\n  " + "\n  ".join(failures))
-    sys.exit(1)
+checks.exit_on_failures()
 print(f"VTK {vtk.vtkVersion.GetVTKVersion()} read .vtu and .vtm (zlib, zlib-fast, raw, ascii): "
       f"{len(reference['types'])} tetrahedra, identical arrays, positive volumes")

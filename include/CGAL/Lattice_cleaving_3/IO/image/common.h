@@ -112,6 +112,39 @@ struct Raw_volume {
   throw std::runtime_error(path + ": " + what);
 }
 
+/// Fails with "truncated data: expected `expected` bytes, got `got`".
+[[noreturn]] inline void fail_truncated(const std::string& path, std::size_t expected, std::size_t got) {
+  std::ostringstream s;
+  s << "truncated data: expected " << expected << " bytes, got " << got;
+  fail(path, s.str());
+}
+
+/// The raw bytes of a volume: `nbytes` bytes at `p` (of `avail`), or a
+/// "truncated data" error naming `path`.
+inline std::vector<unsigned char> raw_bytes(const std::string& path, const unsigned char* p,
+                                            std::size_t avail, std::size_t nbytes) {
+  if (avail < nbytes) fail_truncated(path, nbytes, avail);
+  return std::vector<unsigned char>(p, p + nbytes);
+}
+
+/// Skips the bytes that precede the data of a data file: NRRD `byte skip`,
+/// MetaImage `HeaderSize`. `skip == -1` (both formats) means that the data
+/// are the last `nbytes` bytes of the file (fails "truncated data", naming
+/// `path`, if there are fewer); otherwise `skip` bytes (at most all) are
+/// skipped. Moves `p` and shrinks `avail`.
+inline void skip_to_data(const std::string& path, long long skip, std::size_t nbytes, const unsigned char*& p,
+                         std::size_t& avail) {
+  if (skip == -1) {
+    if (avail < nbytes) fail_truncated(path, nbytes, avail);
+    p += avail - nbytes;
+    avail = nbytes;
+  } else {
+    const std::size_t bytes = std::min<std::size_t>(std::size_t(std::max(skip, 0LL)), avail);
+    p += bytes;
+    avail -= bytes;
+  }
+}
+
 inline void add_warning(std::string& w, const std::string& s) {
   if (!w.empty()) w += "; ";
   w += s;
@@ -500,6 +533,17 @@ inline bool read_header_line(const std::vector<unsigned char>& file, std::size_t
   return true;
 }
 
+/// Splits a header line `key SEPARATOR value` at the first separator (NRRD
+/// ": ", MetaImage "="), both sides trimmed; false if the line has none.
+inline bool split_header_field(const std::string& line, const std::string& separator, std::string& key,
+                               std::string& value) {
+  const std::size_t at = line.find(separator);
+  if (at == std::string::npos) return false;
+  key = trim(line.substr(0, at));
+  value = trim(line.substr(at + separator.size()));
+  return true;
+}
+
 /// The nbytes of voxel data at offset of a single-file image (the whole
 /// file gzip-compressed when gz), or a "truncated data" error.
 inline std::vector<unsigned char> single_file_payload(const std::vector<unsigned char>& file, bool gz,
@@ -508,12 +552,8 @@ inline std::vector<unsigned char> single_file_payload(const std::vector<unsigned
   std::vector<unsigned char> inflated;
   if (gz) inflated = inflate_data(file.data(), file.size(), offset + nbytes, path, false);
   const std::vector<unsigned char>& all = gz ? inflated : file;
-  if (all.size() < offset + nbytes) {
-    std::ostringstream s;
-    s << "truncated data: expected " << nbytes << " bytes, got "
-      << (all.size() > offset ? all.size() - offset : 0);
-    fail(path, s.str());
-  }
+  if (all.size() < offset + nbytes)
+    fail_truncated(path, nbytes, all.size() > offset ? all.size() - offset : 0);
   return std::vector<unsigned char>(all.begin() + std::ptrdiff_t(offset),
                                     all.begin() + std::ptrdiff_t(offset + nbytes));
 }

@@ -60,20 +60,14 @@ inline Raw_volume read_metaimage(const std::string& path, const std::vector<unsi
   std::string data_file;
   std::vector<double> spacing, element_size, offset;
   int lines = 0;
-  while (pos < file.size()) {
-    std::size_t e = pos;
-    while (e < file.size() && file[e] != '\n') ++e;
-    std::string line(reinterpret_cast<const char*>(file.data()) + pos, e - pos);
-    pos = e < file.size() ? e + 1 : e;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+  std::string line, key, value;
+  while (read_header_line(file, pos, line)) {
     ++lines;
     if (trim(line).empty()) continue;
-    const std::size_t eq = line.find('=');
-    if (eq == std::string::npos) {
+    if (!split_header_field(line, "=", key, value)) {
       if (lines == 1) fail(path, "not a MetaImage file (the first line is not 'Key = Value')");
       fail(path, "malformed MetaImage header line '" + line.substr(0, 80) + "' (expected 'Key = Value')");
     }
-    const std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
     const std::string k = lower(key);
     auto numbers = [&](std::vector<double>& out) {
       out.clear();
@@ -191,20 +185,9 @@ inline Raw_volume read_metaimage(const std::string& path, const std::vector<unsi
     detached = read_file(data_name);
     p = detached.data();
     avail = detached.size();
-    if (header_size == -1) {
-      if (compressed) fail(path, "MetaImage HeaderSize = -1 is not allowed with CompressedData");
-      if (avail < nbytes) {
-        std::ostringstream s;
-        s << "truncated data: expected " << nbytes << " bytes, got " << avail;
-        fail(data_name, s.str());
-      }
-      p += avail - nbytes;
-      avail = nbytes;
-    } else {
-      const std::size_t skip = std::min<std::size_t>(std::size_t(header_size), avail);
-      p += skip;
-      avail -= skip;
-    }
+    if (header_size == -1 && compressed)
+      fail(path, "MetaImage HeaderSize = -1 is not allowed with CompressedData");
+    skip_to_data(data_name, header_size, nbytes, p, avail);
   }
   if (!binary) {
     if (compressed) fail(path, "MetaImage CompressedData with BinaryData = False is not supported");
@@ -214,12 +197,7 @@ inline Raw_volume read_metaimage(const std::string& path, const std::vector<unsi
   if (compressed) {
     vol.bytes = inflate_data(p, avail, nbytes, data_name, true);
   } else {
-    if (avail < nbytes) {
-      std::ostringstream s;
-      s << "truncated data: expected " << nbytes << " bytes, got " << avail;
-      fail(data_name, s.str());
-    }
-    vol.bytes.assign(p, p + nbytes);
+    vol.bytes = raw_bytes(data_name, p, avail, nbytes);
   }
   if (msb == host_is_little_endian()) swap_bytes(vol.bytes, voxel_bytes(vol.type));
   return vol;

@@ -38,13 +38,12 @@ inline Raw_volume read_nrrd(const std::string& path, const std::vector<unsigned 
     }
     if (line[0] == '#') continue;
     if (line.find(":=") != std::string::npos) continue;  // key/value pairs
-    const std::size_t c = line.find(": ");
-    if (c == std::string::npos) {
+    std::string key, value;
+    if (!split_header_field(line, ": ", key, value)) {
       if (line.find(':') != std::string::npos && trim(line.substr(line.find(':') + 1)).empty()) continue;
       fail(path, "malformed NRRD header line '" + line.substr(0, 80) + "' (expected 'field: value')");
     }
-    const std::string key = lower(trim(line.substr(0, c)));
-    const std::string value = trim(line.substr(c + 2));
+    key = lower(key);
     if (key == "type") {
       type_name = value;
       if (!nrrd_type(value, vol.type)) fail(path, "unsupported NRRD voxel type '" + value + "'");
@@ -176,25 +175,8 @@ inline Raw_volume read_nrrd(const std::string& path, const std::vector<unsigned 
   const unsigned char* p = src->data() + std::min(off, src->size());
   std::size_t avail = src->size() - std::min(off, src->size());
   if (encoding == "raw") {
-    if (byte_skip == -1) {
-      if (avail < nbytes) {
-        std::ostringstream s;
-        s << "truncated data: expected " << nbytes << " bytes, got " << avail;
-        fail(data_name, s.str());
-      }
-      p += avail - nbytes;
-      avail = nbytes;
-    } else {
-      const std::size_t bs = std::min<std::size_t>(std::size_t(byte_skip), avail);
-      p += bs;
-      avail -= bs;
-    }
-    if (avail < nbytes) {
-      std::ostringstream s;
-      s << "truncated data: expected " << nbytes << " bytes, got " << avail;
-      fail(data_name, s.str());
-    }
-    vol.bytes.assign(p, p + nbytes);
+    skip_to_data(data_name, byte_skip, nbytes, p, avail);
+    vol.bytes = raw_bytes(data_name, p, avail, nbytes);
   } else if (encoding == "gzip" || encoding == "gz") {
     if (byte_skip < 0) fail(path, "NRRD byte skip -1 is only allowed with raw encoding");
     const std::size_t skip = std::size_t(byte_skip);

@@ -147,12 +147,7 @@ inline Raw_volume read_vtk_legacy(const std::string& path, const std::vector<uns
     vol.bytes = parse_ascii(path, p, avail, n, vol.type);
     return vol;
   }
-  if (avail < nbytes) {
-    std::ostringstream s;
-    s << "truncated data: expected " << nbytes << " bytes, got " << avail;
-    fail(path, s.str());
-  }
-  vol.bytes.assign(p, p + nbytes);
+  vol.bytes = raw_bytes(path, p, avail, nbytes);
   if (host_is_little_endian()) swap_bytes(vol.bytes, voxel_bytes(vol.type));
   return vol;
 }
