@@ -58,8 +58,9 @@ struct Quality_options {
   /// Per material: the volume swept by the interface vertices may be at most
   /// this fraction of the material's volume. Bounds the change of every
   /// material volume (relative) and of every Dice coefficient (about 1.5x).
-  /// 0 keeps every interface vertex in place.
-  double max_relative_volume_change = 1e-3;
+  /// 0 keeps every interface vertex in place. The default, 0.3%, keeps
+  /// both within issue 11's targets (0.5% and a Dice change of 0.005).
+  double max_relative_volume_change = 3e-3;
   /// Let the vertices of two-material interfaces slide on their interface.
   bool move_interface_vertices = true;
   /// Let the vertices on the box faces and edges slide on them.
@@ -70,11 +71,12 @@ struct Quality_options {
   /// and boundary triangles); false keeps the connectivity as it is.
   bool flips = true;
   /// Work cap: at most this many vertex visits per tetrahedron of the mesh
-  /// (at least 1000 visits); 0: no cap. A visit costs about as much as
-  /// cleaving 5-10 tetrahedra, so the default keeps the pass near or below
-  /// the meshing time on coarse meshes with many bad tetrahedra. The worst
-  /// tetrahedra come first, so a capped run has done the most useful work.
-  double max_visits_per_tetrahedron = 0.125;
+  /// (at least 1000 visits); 0: no cap. A visit costs about 100 us, as
+  /// much as the adaptive mesher spends on 10-30 tetrahedra, so the default
+  /// keeps the pass near or below the meshing time at the default criteria.
+  /// The worst tetrahedra come first (targets [15, 165] before tighter
+  /// ones), so a capped run has done the most useful work.
+  double max_visits_per_tetrahedron = 0.03;
   /// The domain box; default: the bounding box of the mesh points (exact
   /// coordinates: our meshes put boundary vertices exactly on the box).
   std::optional<CGAL::Bbox_3> box;

@@ -236,6 +236,7 @@ class Quality_smoother {
         if (settled_[v] != 0 && touched_[v] <= settled_[v]) continue;
         if (double(r->visits) >= visit_budget_) {
           r->work_limit_reached = true;
+          r->moves += accepted;  // the moves of this unfinished pass count too
           return;
         }
         ++r->visits;
