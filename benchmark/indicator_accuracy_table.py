@@ -76,7 +76,7 @@ def main():
         cells = []
         for c in choices:
             if c not in by_choice:
-                cells += ["-", "-", "-"]
+                cells += ["-"] if compact else ["-", "-", "-"]
                 continue
             v, d, loss, lost = summary(by_choice[c], phantom)
             name = inp + (" (%s)" % mode if modes else "")
@@ -109,6 +109,13 @@ def main():
         met = sum(1 for v in mine if v[3])
         print("- %s: %d of %d met" % (c, met, len(mine))
               + "".join("; not met: %s at %gx (%s)" % (v[0], v[2], v[4]) for v in mine if not v[3]))
+    print()
+    print("Largest volume loss at 2x cells (labels of >= %d voxels):" % min_voxels)
+    print()
+    for c in choices:
+        mine = [v for v in verdicts if v[1] == c and v[2] == 2]
+        if mine:
+            print("- %s: " % c + "; ".join("%s %s" % (v[0], v[4].replace("largest loss ", "")) for v in mine))
     return 0
 
 
