@@ -26,6 +26,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 find_package(CGAL REQUIRED)
 find_package(ZLIB REQUIRED)
+# Every stage runs on TBB (issue #14, doc/parallel.md); Debian's libtbb-dev.
+find_package(TBB REQUIRED)
 
 include(GNUInstallDirs)
 
@@ -37,7 +39,7 @@ target_include_directories(LatticeCleaving3 INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(LatticeCleaving3 INTERFACE cxx_std_17)
-target_link_libraries(LatticeCleaving3 INTERFACE CGAL::CGAL ZLIB::ZLIB)
+target_link_libraries(LatticeCleaving3 INTERFACE CGAL::CGAL ZLIB::ZLIB TBB::tbb)
 
 # Settings for our own executables only (never exported): warnings are bugs.
 # CGAL and Boost headers come in as system includes through imported targets.

@@ -24,6 +24,7 @@
 #include <CGAL/Lattice_cleaving_3/internal/cleaving_pipeline.h>
 #include <CGAL/Lattice_cleaving_3/internal/label_sizes.h>
 #include <CGAL/Lattice_cleaving_3/internal/octree_refinement.h>
+#include <CGAL/Lattice_cleaving_3/internal/parallel.h>
 #include <CGAL/Lattice_cleaving_3/internal/tetrahedron_budget.h>
 #include <CGAL/Lattice_cleaving_3/sizing_field.h>
 
@@ -245,51 +246,59 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
 
   check_lattice_size(lo, hi, h, criteria.max_lattice_vertices(), !criteria.grading(), options.memory_limit);
   Cleaved_mesh_3<K> mesh;
-  if (criteria.grading()) {
-    auto t0 = std::chrono::steady_clock::now();
-    if (progress) progress("computing the sizing field", 0);
-    const Data_sizing_inputs inputs = data_sizing_inputs(domain, criteria.max_tetrahedra() > 0);
-    stats.seconds_sizing = seconds_since(t0);
-    t0 = std::chrono::steady_clock::now();
-    if (progress) progress("building the adaptive octree", 0);
-    const Budget_choice budget = floor_for_budget(domain, lo, hi, h, criteria.max_tetrahedra(), params,
-                                                  inputs, criteria.max_lattice_vertices());
-    stats.interface_floor = budget.cell_size;
-    stats.predicted_tetrahedra = std::uint64_t(budget.predicted);
-    stats.budget_predictions = unsigned(budget.predictions);
-    const double fine = lattice_cell_for_floor(budget.cell_size, h, lo, hi, criteria.max_lattice_vertices());
-    const Octree_lattice_3 octree =
-        adaptive_background_mesh(domain, lo, hi, fine, budget.cell_size, params,
-                                 data_sizing(domain, inputs, budget.cell_size, h, params));
-    stats.seconds_grading = seconds_since(t0);
-    stats.lattice_cells = {octree.cells()[0], octree.cells()[1], octree.cells()[2]};
-    stats.lattice_spacing = octree.spacing();
-    stats.lattice_vertices = octree.number_of_vertices();
-    stats.lattice_tetrahedra = octree.number_of_tetrahedra();
-    stats.octree_levels = unsigned(octree.max_level());
-    stats.fine_cells = octree.leaves_per_level()[0];
-    for (std::size_t l = 0;
-         l < octree.tetrahedra_per_level().size() && l < stats.background_tetrahedra_per_level.size(); ++l) {
-      stats.background_tetrahedra_per_level[l] = octree.tetrahedra_per_level()[l];
-      stats.background_leaves_per_level[l] = octree.leaves_per_level()[l];
+  // Every stage runs on the arena's threads (internal/parallel.h); the
+  // bytes of the mesh do not depend on their number.
+  Thread_arena arena(options.threads);
+  arena.execute([&] {
+    if (criteria.grading()) {
+      auto t0 = std::chrono::steady_clock::now();
+      if (progress) progress("computing the sizing field", 0);
+      const Data_sizing_inputs inputs = data_sizing_inputs(domain, criteria.max_tetrahedra() > 0);
+      stats.seconds_sizing = seconds_since(t0);
+      t0 = std::chrono::steady_clock::now();
+      if (progress) progress("building the adaptive octree", 0);
+      const Budget_choice budget = floor_for_budget(domain, lo, hi, h, criteria.max_tetrahedra(), params,
+                                                    inputs, criteria.max_lattice_vertices());
+      stats.seconds_budget = seconds_since(t0);
+      stats.interface_floor = budget.cell_size;
+      stats.predicted_tetrahedra = std::uint64_t(budget.predicted);
+      stats.budget_predictions = unsigned(budget.predictions);
+      const double fine =
+          lattice_cell_for_floor(budget.cell_size, h, lo, hi, criteria.max_lattice_vertices());
+      const Octree_lattice_3 octree =
+          adaptive_background_mesh(domain, lo, hi, fine, budget.cell_size, params,
+                                   data_sizing(domain, inputs, budget.cell_size, h, params));
+      stats.seconds_grading = seconds_since(t0);
+      stats.lattice_cells = {octree.cells()[0], octree.cells()[1], octree.cells()[2]};
+      stats.lattice_spacing = octree.spacing();
+      stats.lattice_vertices = octree.number_of_vertices();
+      stats.lattice_tetrahedra = octree.number_of_tetrahedra();
+      stats.octree_levels = unsigned(octree.max_level());
+      stats.fine_cells = octree.leaves_per_level()[0];
+      for (std::size_t l = 0;
+           l < octree.tetrahedra_per_level().size() && l < stats.background_tetrahedra_per_level.size();
+           ++l) {
+        stats.background_tetrahedra_per_level[l] = octree.tetrahedra_per_level()[l];
+        stats.background_leaves_per_level[l] = octree.leaves_per_level()[l];
+      }
+      LC::Cleaving_parameters adaptive = params;
+      adaptive.warp_guard_angle_ = criteria.warp_guard_angle();
+      mesh = cleave_background_mesh<K>(domain, octree, adaptive, progress, stats);
+    } else {
+      const BCC_lattice_3 lattice(lo, hi, h);
+      stats.lattice_cells = lattice.cells();
+      stats.lattice_spacing = lattice.spacing();
+      stats.lattice_vertices = lattice.number_of_vertices();
+      stats.lattice_tetrahedra = lattice.number_of_tetrahedra();
+      stats.background_tetrahedra_per_level[0] = lattice.number_of_tetrahedra();
+      mesh = cleave_background_mesh<K>(domain, lattice, params, progress, stats);
     }
-    LC::Cleaving_parameters adaptive = params;
-    adaptive.warp_guard_angle_ = criteria.warp_guard_angle();
-    mesh = cleave_background_mesh<K>(domain, octree, adaptive, progress, options.threads, stats);
-  } else {
-    const BCC_lattice_3 lattice(lo, hi, h);
-    stats.lattice_cells = lattice.cells();
-    stats.lattice_spacing = lattice.spacing();
-    stats.lattice_vertices = lattice.number_of_vertices();
-    stats.lattice_tetrahedra = lattice.number_of_tetrahedra();
-    stats.background_tetrahedra_per_level[0] = lattice.number_of_tetrahedra();
-    mesh = cleave_background_mesh<K>(domain, lattice, params, progress, options.threads, stats);
-  }
-  // The optional quality pass (improve_quality.h, doc/quality.md).
-  if (const auto quality = LC::quality_options_from(np...)) {
-    if (progress) progress("improving quality", 0);
-    LC::improve_quality(mesh, *quality);
-  }
+    // The optional quality pass (improve_quality.h, doc/quality.md).
+    if (const auto quality = LC::quality_options_from(np...)) {
+      if (progress) progress("improving quality", 0);
+      LC::improve_quality(mesh, *quality);
+    }
+  });
   stats.seconds_total = seconds_since(t_start);
   if (progress) progress("done", 1);
   if (options.statistics) *options.statistics = stats;

@@ -44,6 +44,7 @@ struct Cleaving_statistics {
   double seconds_labels = 0, seconds_band = 0, seconds_interfaces = 0, seconds_snap_warp = 0,
          seconds_grading = 0, seconds_stencil = 0, seconds_total = 0;
   double seconds_sizing = 0;  // the sizing field from the data (adaptive meshes of voxel domains)
+  double seconds_budget = 0;  // the budget search (part of seconds_grading)
 
   friend std::ostream& operator<<(std::ostream& os, const Cleaving_statistics& s) {
     os << "lattice " << s.lattice_cells[0] << "x" << s.lattice_cells[1] << "x" << s.lattice_cells[2]

@@ -26,8 +26,8 @@ namespace CGAL {
 namespace Lattice_cleaving_3 {
 
 struct Execution_options {
-  /// Threads of the labelling stage; 0: all hardware threads (at most 8).
-  /// The mesh never depends on it.
+  /// Threads of every stage (doc/parallel.md); 0: all hardware threads.
+  /// The mesh never depends on it: the bytes are the same for any number.
   unsigned threads = 0;
   /// Called with (stage name, fraction done in [0,1]); may be empty.
   Progress_callback progress;

@@ -28,12 +28,22 @@
 //     At level 0 this is exactly the clipped BCC lattice of BCC_lattice_3.
 //  4. vertices: the integer half-cell coordinates of the used points,
 //     sorted and made unique (z, then y, then x): deterministic dense ids.
+//
+// In parallel (doc/parallel.md): refinement level by level over the
+// blocks of a level; balance level by level, the search for too coarse
+// neighbours in parallel and the splits serial; tetrahedra per leaf in
+// chunks concatenated in leaf order. The leaves of the refinement and of
+// the balance are sets (the coarsest balanced refinement is unique) and
+// are sorted, so no order of work shows in the result.
 
 #ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_OCTREE_LATTICE_3_H
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_OCTREE_LATTICE_3_H
 
 #include <CGAL/Lattice_cleaving_3/internal/background_mesh.h>
 #include <CGAL/Lattice_cleaving_3/internal/geometry.h>
+#include <CGAL/Lattice_cleaving_3/internal/parallel.h>
+
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <array>
@@ -296,27 +306,40 @@ class Octree_lattice_3 {
     return b.i + s <= n_[0] && b.j + s <= n_[1] && b.k + s <= n_[2];
   }
 
+  /// Top-down, one level at a time: the blocks of a level are asked in
+  /// parallel (`split` must answer concurrent calls).
   template <class Split>
   void refine(Split& split) {
     const std::uint32_t S = std::uint32_t(1) << max_level_;
-    std::vector<Octree_block> stack;
+    std::vector<Octree_block> level;
     for (std::uint32_t k = 0; k < n_[2]; k += S)
       for (std::uint32_t j = 0; j < n_[1]; j += S)
-        for (std::uint32_t i = 0; i < n_[0]; i += S) stack.push_back({i, j, k, max_level_});
-    std::reverse(stack.begin(), stack.end());
-    while (!stack.empty()) {
-      const Octree_block b = stack.back();
-      stack.pop_back();
-      if (b.level > 0 && (!inside(b) || split(b))) {
-        const std::uint32_t h = std::uint32_t(1) << (b.level - 1);
-        for (int c = 7; c >= 0; --c) {
-          const Octree_block child{b.i + ((c & 1) ? h : 0), b.j + ((c & 2) ? h : 0), b.k + ((c & 4) ? h : 0),
-                                   b.level - 1};
-          if (child.i < n_[0] && child.j < n_[1] && child.k < n_[2]) stack.push_back(child);
-        }
-        continue;
-      }
-      add_leaf(b);
+        for (std::uint32_t i = 0; i < n_[0]; i += S) level.push_back({i, j, k, max_level_});
+    while (!level.empty()) {
+      // Children of split blocks (kept: 1) and leaves (0), in block order.
+      const auto next = parallel_gather<std::pair<Octree_block, bool>>(
+          level.size(), 256,
+          [&](std::size_t b, std::size_t e, std::vector<std::pair<Octree_block, bool>>& out) {
+            for (std::size_t x = b; x < e; ++x) {
+              const Octree_block& block = level[x];
+              if (block.level > 0 && (!inside(block) || split(block))) {
+                const std::uint32_t h = std::uint32_t(1) << (block.level - 1);
+                for (int c = 0; c < 8; ++c) {
+                  const Octree_block child{block.i + ((c & 1) ? h : 0), block.j + ((c & 2) ? h : 0),
+                                           block.k + ((c & 4) ? h : 0), block.level - 1};
+                  if (child.i < n_[0] && child.j < n_[1] && child.k < n_[2]) out.push_back({child, true});
+                }
+              } else {
+                out.push_back({block, false});
+              }
+            }
+          });
+      level.clear();
+      for (const auto& [block, split_further] : next)
+        if (split_further)
+          level.push_back(block);
+        else
+          add_leaf(block);
     }
   }
 
@@ -334,38 +357,34 @@ class Octree_lattice_3 {
     return -1;
   }
 
-  /// 2:1 strong balance by splitting: for every leaf B of level l and each
-  /// of its 26 neighbouring blocks of level l, a leaf of level >= l + 2
-  /// holding that block is split (such a leaf holds the whole block since
-  /// both are aligned), and its children are checked in turn.
+  /// 2:1 strong balance by splitting, one level at a time from the finest:
+  /// for every leaf B of level l and each of its 26 neighbouring blocks of
+  /// level l, a leaf of level >= l + 2 holding that block is split (such a
+  /// leaf holds the whole block since both are aligned) until none is left;
+  /// its children of level > l are checked with their own level. Later
+  /// levels only split leaves coarser than l + 2, which hold no neighbour
+  /// of a level-l leaf any more. The search runs in parallel on the frozen
+  /// index, the splits serially.
   void balance() {
-    std::vector<std::uint32_t> work(leaves_.size());
-    for (std::uint32_t i = 0; i < work.size(); ++i) work[i] = std::uint32_t(work.size() - 1 - i);
     std::vector<bool> dead(leaves_.size(), false);
-    while (!work.empty()) {
-      const std::uint32_t li = work.back();
-      work.pop_back();
-      if (dead[li]) continue;
-      const Octree_block b = leaves_[li];
-      const std::int64_t s = std::int64_t(1) << b.level;
-      for (int d = 0; d < 27; ++d) {
-        if (d == 13) continue;
-        const std::int64_t x = std::int64_t(b.i) + (d % 3 - 1) * s,
-                           y = std::int64_t(b.j) + (d / 3 % 3 - 1) * s,
-                           z = std::int64_t(b.k) + (d / 9 - 1) * s;
-        if (x < 0 || y < 0 || z < 0 || x >= std::int64_t(n_[0]) || y >= std::int64_t(n_[1]) ||
-            z >= std::int64_t(n_[2]))
-          continue;
-        for (;;) {
-          const std::int64_t n =
-              coarse_leaf_at(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z), b.level + 2);
-          if (n < 0) break;
-          const Octree_block big = leaves_[std::size_t(n)];
-          dead[std::size_t(n)] = true;
+    for (int l = 0; l + 2 <= max_level_; ++l) {
+      for (;;) {
+        std::vector<std::uint32_t> at_level;
+        for (std::uint32_t i = 0; i < leaves_.size(); ++i)
+          if (!dead[i] && leaves_[i].level == l) at_level.push_back(i);
+        std::vector<std::uint32_t> coarse = parallel_gather<std::uint32_t>(
+            at_level.size(), 1024, [&](std::size_t b, std::size_t e, std::vector<std::uint32_t>& out) {
+              for (std::size_t x = b; x < e; ++x) too_coarse_neighbours(leaves_[at_level[x]], out);
+            });
+        if (coarse.empty()) break;
+        std::sort(coarse.begin(), coarse.end());
+        coarse.erase(std::unique(coarse.begin(), coarse.end()), coarse.end());
+        for (std::uint32_t n : coarse) {
+          const Octree_block big = leaves_[n];
+          dead[n] = true;
           leaf_index_.erase(block_key(big.i, big.j, big.k, big.level));
           const std::uint32_t h = std::uint32_t(1) << (big.level - 1);
           for (int c = 0; c < 8; ++c) {
-            work.push_back(std::uint32_t(leaves_.size()));
             dead.push_back(false);
             add_leaf({big.i + ((c & 1) ? h : 0), big.j + ((c & 2) ? h : 0), big.k + ((c & 4) ? h : 0),
                       big.level - 1});
@@ -378,6 +397,28 @@ class Octree_lattice_3 {
     for (std::size_t i = 0; i < leaves_.size(); ++i)
       if (!dead[i]) alive.push_back(leaves_[i]);
     leaves_.swap(alive);
+  }
+
+  /// The leaves of level >= l + 2 holding a neighbouring block of leaf b of
+  /// level l. Neighbours inside b's grandparent block (level l + 2) are
+  /// skipped: that block is no leaf, so the leaves inside it are finer.
+  void too_coarse_neighbours(const Octree_block& b, std::vector<std::uint32_t>& out) const {
+    const std::int64_t s = std::int64_t(1) << b.level;
+    const std::int64_t c[3] = {std::int64_t(b.i), std::int64_t(b.j), std::int64_t(b.k)};
+    const std::int64_t g = std::int64_t(4) * s;  // the grandparent's extent
+    for (int d = 0; d < 27; ++d) {
+      if (d == 13) continue;
+      const std::int64_t x[3] = {c[0] + (d % 3 - 1) * s, c[1] + (d / 3 % 3 - 1) * s, c[2] + (d / 9 - 1) * s};
+      bool outside_grandparent = false, in_box = true;
+      for (int a = 0; a < 3; ++a) {
+        if (x[a] < 0 || x[a] >= std::int64_t(n_[std::size_t(a)])) in_box = false;
+        if (x[a] / g != c[a] / g || x[a] < 0) outside_grandparent = true;
+      }
+      if (!in_box || !outside_grandparent) continue;
+      const std::int64_t n =
+          coarse_leaf_at(std::uint32_t(x[0]), std::uint32_t(x[1]), std::uint32_t(x[2]), b.level + 2);
+      if (n >= 0) out.push_back(std::uint32_t(n));
+    }
   }
 
   /// Leaves in (k, j, i) order of their low corners (unique: leaves are
@@ -516,35 +557,46 @@ class Octree_lattice_3 {
   }
 
   void tetrahedralise() {
-    std::vector<Raw_tet> raw;
-    raw.reserve(leaves_.size() * 24);
-    for (const Octree_block& b : leaves_) leaf_tetrahedra(b, raw);
-    keys_.reserve(raw.size());
-    for (const Raw_tet& t : raw)
-      for (Key k : t.v) keys_.push_back(k);
+    std::vector<Raw_tet> raw = parallel_gather<Raw_tet>(
+        leaves_.size(), 512, [&](std::size_t b, std::size_t e, std::vector<Raw_tet>& out) {
+          for (std::size_t x = b; x < e; ++x) leaf_tetrahedra(leaves_[x], out);
+        });
+    keys_.resize(4 * raw.size());
+    parallel_chunks(raw.size(), 1 << 14, [&](std::size_t b, std::size_t e) {
+      for (std::size_t t = b; t < e; ++t)
+        for (std::size_t i = 0; i < 4; ++i) keys_[4 * t + i] = raw[t].v[i];
+    });
     // Sort by (z, y, x): the key's natural order.
-    std::sort(keys_.begin(), keys_.end());
+    tbb::parallel_sort(keys_.begin(), keys_.end());
     keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
     keys_.shrink_to_fit();
     tets_.resize(raw.size());
     box_face_.resize(raw.size());
     tets_per_level_.assign(std::size_t(max_level_ + 1), 0);
-    for (std::size_t t = 0; t < raw.size(); ++t) {
-      std::array<std::uint32_t, 4> ids;
-      for (int i = 0; i < 4; ++i)
-        ids[std::size_t(i)] = std::uint32_t(
-            std::lower_bound(keys_.begin(), keys_.end(), raw[t].v[std::size_t(i)]) - keys_.begin());
-      // Positive orientation; the leaf centre stays first, so the box face
-      // (opposite it) stays face 0.
-      if (orientation_3(key_position(raw[t].v[0]), key_position(raw[t].v[1]), key_position(raw[t].v[2]),
-                        key_position(raw[t].v[3])) == CGAL::NEGATIVE)
-        std::swap(ids[2], ids[3]);
-      tets_[t] = ids;
-      box_face_[t] = raw[t].box;
-      ++tets_per_level_[raw[t].level];
-    }
+    for (const Raw_tet& t : raw) ++tets_per_level_[t.level];
+    parallel_chunks(raw.size(), 1 << 12, [&](std::size_t b, std::size_t e) {
+      for (std::size_t t = b; t < e; ++t) orient_and_number(raw[t], t);
+    });
     raw.clear();
     raw.shrink_to_fit();
+    build_incidence();
+  }
+
+  /// Tetrahedron t from its raw keys: dense vertex ids, positively oriented.
+  void orient_and_number(const Raw_tet& raw_t, std::size_t t) {
+    std::array<std::uint32_t, 4> ids;
+    for (int i = 0; i < 4; ++i)
+      ids[std::size_t(i)] = std::uint32_t(
+          std::lower_bound(keys_.begin(), keys_.end(), raw_t.v[std::size_t(i)]) - keys_.begin());
+    // The leaf centre stays first, so the box face (opposite it) stays face 0.
+    if (orientation_3(key_position(raw_t.v[0]), key_position(raw_t.v[1]), key_position(raw_t.v[2]),
+                      key_position(raw_t.v[3])) == CGAL::NEGATIVE)
+      std::swap(ids[2], ids[3]);
+    tets_[t] = ids;
+    box_face_[t] = raw_t.box;
+  }
+
+  void build_incidence() {
     // CSR incidence: vertex -> tetrahedra, in increasing tetrahedron order.
     incident_start_.assign(keys_.size() + 1, 0);
     for (const auto& t : tets_)

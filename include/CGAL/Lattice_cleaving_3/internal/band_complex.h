@@ -22,6 +22,9 @@
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_BAND_COMPLEX_H
 
 #include <CGAL/Lattice_cleaving_3/internal/background_mesh.h>
+#include <CGAL/Lattice_cleaving_3/internal/parallel.h>
+
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <array>
@@ -146,16 +149,18 @@ struct Band_complex {
 template <class Background_mesh>
 void build_band(const Background_mesh& lattice, const std::vector<Label>& labels,
                 const Violation_alphas& alphas, Band_complex& band) {
-  std::vector<Tet_id> cut_tets;
-  lattice.for_each_tetrahedron(
-      [&](Tet_id t, const std::array<Vertex_id, 4>& tv) {
-        const Label l0 = labels[std::size_t(tv[0])];
-        if (labels[std::size_t(tv[1])] != l0 || labels[std::size_t(tv[2])] != l0 ||
-            labels[std::size_t(tv[3])] != l0)
-          cut_tets.push_back(t);
-      },
-      [](double) {});
-  std::sort(cut_tets.begin(), cut_tets.end());
+  // Cut tetrahedra, in id order (chunks of ids, concatenated in order).
+  const std::vector<Tet_id> cut_tets =
+      parallel_gather<Tet_id>(std::size_t(lattice.number_of_tetrahedra()), std::size_t(1) << 14,
+                              [&](std::size_t b, std::size_t e, std::vector<Tet_id>& out) {
+                                for (std::size_t t = b; t < e; ++t) {
+                                  const std::array<Vertex_id, 4> tv = lattice.tetrahedron(Tet_id(t));
+                                  const Label l0 = labels[std::size_t(tv[0])];
+                                  if (labels[std::size_t(tv[1])] != l0 || labels[std::size_t(tv[2])] != l0 ||
+                                      labels[std::size_t(tv[3])] != l0)
+                                    out.push_back(Tet_id(t));
+                                }
+                              });
 
   // Band vertices, sorted by lattice id.
   band.bits.assign(std::size_t((lattice.number_of_vertices() + 63) / 64), 0);
@@ -170,41 +175,47 @@ void build_band(const Background_mesh& lattice, const std::vector<Label>& labels
   }
   band.vertices.resize(vids.size());
   band.points.resize(vids.size());
-  for (std::size_t i = 0; i < vids.size(); ++i) {
-    Band_vertex& bv = band.vertices[i];
-    bv.id = vids[i];
-    bv.original = lattice.position(vids[i]);
-    bv.label = labels[vids[i]];
-    bv.fixed_axes = std::uint8_t(lattice.fixed_axes(vids[i]));
-    band.points[i].pos = bv.original;
-    band.points[i].owner = std::uint32_t(i);
-    band.points[i].kind = Point_kind::VERTEX;
-  }
+  parallel_chunks(vids.size(), 1 << 12, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      Band_vertex& bv = band.vertices[i];
+      bv.id = vids[i];
+      bv.original = lattice.position(vids[i]);
+      bv.label = labels[vids[i]];
+      bv.fixed_axes = std::uint8_t(lattice.fixed_axes(vids[i]));
+      band.points[i].pos = bv.original;
+      band.points[i].owner = std::uint32_t(i);
+      band.points[i].kind = Point_kind::VERTEX;
+    }
+  });
 
   band.tets.resize(cut_tets.size());
-  for (std::size_t ti = 0; ti < cut_tets.size(); ++ti) {
-    Band_tet& bt = band.tets[ti];
-    bt.id = cut_tets[ti];
-    const auto lv = lattice.tetrahedron(cut_tets[ti]);
-    for (int i = 0; i < 4; ++i) bt.v[i] = std::uint32_t(band.band_vertex(lv[std::size_t(i)]));
-  }
+  parallel_chunks(cut_tets.size(), 1 << 12, [&](std::size_t b, std::size_t e) {
+    for (std::size_t ti = b; ti < e; ++ti) {
+      Band_tet& bt = band.tets[ti];
+      bt.id = cut_tets[ti];
+      const auto lv = lattice.tetrahedron(cut_tets[ti]);
+      for (int i = 0; i < 4; ++i) bt.v[i] = std::uint32_t(band.band_vertex(lv[std::size_t(i)]));
+    }
+  });
   {
     struct Slot {
       std::uint64_t key;
       std::uint32_t slot;  // tet * 6 + local edge
       bool operator<(const Slot& o) const { return key != o.key ? key < o.key : slot < o.slot; }
     };
-    std::vector<Slot> slots;
-    slots.reserve(band.tets.size() * 6);
-    for (std::uint32_t t = 0; t < band.tets.size(); ++t)
-      for (int e = 0; e < 6; ++e) {
-        std::uint32_t a = band.tets[t].v[tet_edge[e][0]], b = band.tets[t].v[tet_edge[e][1]];
-        band.tets[t].e[e] = no_record;
-        if (band.vertices[a].label == band.vertices[b].label) continue;  // virtual cut: no record
-        if (a > b) std::swap(a, b);  // band indices follow lattice id order
-        slots.push_back({(std::uint64_t(a) << 32) | b, t * 6 + std::uint32_t(e)});
-      }
-    std::sort(slots.begin(), slots.end());
+    // Slots are unique (tet, local edge), so the sorted order is too.
+    std::vector<Slot> slots = parallel_gather<Slot>(
+        band.tets.size(), 1 << 12, [&](std::size_t tb, std::size_t te, std::vector<Slot>& out) {
+          for (std::size_t t = tb; t < te; ++t)
+            for (int e = 0; e < 6; ++e) {
+              std::uint32_t a = band.tets[t].v[tet_edge[e][0]], b = band.tets[t].v[tet_edge[e][1]];
+              band.tets[t].e[e] = no_record;
+              if (band.vertices[a].label == band.vertices[b].label) continue;  // virtual cut: no record
+              if (a > b) std::swap(a, b);  // band indices follow lattice id order
+              out.push_back({(std::uint64_t(a) << 32) | b, std::uint32_t(t) * 6 + std::uint32_t(e)});
+            }
+        });
+    tbb::parallel_sort(slots.begin(), slots.end());
     band.edges.reserve(slots.size() / 3);
     for (std::size_t i = 0; i < slots.size(); ++i) {
       if (i == 0 || slots[i].key != slots[i - 1].key) {
@@ -231,20 +242,21 @@ void build_band(const Background_mesh& lattice, const std::vector<Label>& labels
         return key[0] == o.key[0] && key[1] == o.key[1] && key[2] == o.key[2];
       }
     };
-    std::vector<Slot> slots;
-    slots.reserve(band.tets.size() * 4);
-    for (std::uint32_t t = 0; t < band.tets.size(); ++t)
-      for (int i = 0; i < 4; ++i) {
-        Band_tet& bt = band.tets[t];
-        bt.f[i] = no_record;
-        std::array<std::uint32_t, 3> k{bt.v[(i + 1) % 4], bt.v[(i + 2) % 4], bt.v[(i + 3) % 4]};
-        const Label la = band.vertices[k[0]].label, lb = band.vertices[k[1]].label,
-                    lc = band.vertices[k[2]].label;
-        if (la == lb || lb == lc || la == lc) continue;  // no triple: the stencil picks a virtual one
-        std::sort(k.begin(), k.end());
-        slots.push_back({k, t * 4 + std::uint32_t(i)});
-      }
-    std::sort(slots.begin(), slots.end());
+    std::vector<Slot> slots = parallel_gather<Slot>(
+        band.tets.size(), 1 << 12, [&](std::size_t tb, std::size_t te, std::vector<Slot>& out) {
+          for (std::size_t t = tb; t < te; ++t)
+            for (int i = 0; i < 4; ++i) {
+              Band_tet& bt = band.tets[t];
+              bt.f[i] = no_record;
+              std::array<std::uint32_t, 3> k{bt.v[(i + 1) % 4], bt.v[(i + 2) % 4], bt.v[(i + 3) % 4]};
+              const Label la = band.vertices[k[0]].label, lb = band.vertices[k[1]].label,
+                          lc = band.vertices[k[2]].label;
+              if (la == lb || lb == lc || la == lc) continue;  // no triple: the stencil picks a virtual one
+              std::sort(k.begin(), k.end());
+              out.push_back({k, std::uint32_t(t) * 4 + std::uint32_t(i)});
+            }
+        });
+    tbb::parallel_sort(slots.begin(), slots.end());
     band.faces.reserve(slots.size() / 2 + 1);
     for (std::size_t i = 0; i < slots.size(); ++i) {
       if (i == 0 || !slots[i].same_key(slots[i - 1])) {

@@ -32,10 +32,10 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0) {
 template <class K, class Domain, class Background_mesh>
 Cleaved_mesh_3<K> cleave_background_mesh(const Domain& domain, const Background_mesh& lattice,
                                          const Cleaving_parameters& params, const Progress_callback& progress,
-                                         unsigned threads, Cleaving_statistics& stats) {
+                                         Cleaving_statistics& stats) {
   auto t0 = std::chrono::steady_clock::now();
   std::vector<Label> labels;
-  label_vertices(domain, lattice, labels, progress, threads);
+  label_vertices(domain, lattice, labels, progress);
   stats.seconds_labels = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
@@ -60,14 +60,13 @@ Cleaved_mesh_3<K> cleave_background_mesh(const Domain& domain, const Background_
   stats.seconds_snap_warp = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
-  Generalized_stencil stencil(band, stats);
   stats.band_bytes = band.memory_bytes();
   Cleaved_mesh_3<K> mesh;
   const int nm = domain.number_of_materials();
   std::vector<typename Cleaved_mesh_3<K>::Material> material_of_index(static_cast<std::size_t>(nm));
   for (int m = 0; m < nm; ++m) material_of_index[std::size_t(m)] = domain.material_label(m);
   build_mesh<K>(
-      lattice, labels, band, stencil, [&](Label l) { return material_of_index[l]; }, mesh, stats,
+      lattice, labels, band, [&](Label l) { return material_of_index[l]; }, mesh, stats,
       [&](double f) {
         if (progress) progress("writing tetrahedra", f);
       });

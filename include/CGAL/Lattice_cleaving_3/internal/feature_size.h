@@ -28,11 +28,17 @@
 //    instead of collapsing to 0 on the medial axis. By the triangle
 //    inequality it is never below the lfs of the nearest interface point.
 //
+// Parallel (doc/parallel.md): the rows of each separable pass, the voxel
+// loops and the medial rules are split into fixed chunks that write
+// disjoint voxels; the raster sweeps of the pruning run by wavefronts.
+//
 // Memory: 14 bytes per voxel at the peak (labels 2, two face-offset arrays
 // 6 + 6), 13 after the transform; the result is 4 bytes per voxel.
 
 #ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_FEATURE_SIZE_H
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_FEATURE_SIZE_H
+
+#include <CGAL/Lattice_cleaving_3/internal/parallel.h>
 
 #include <algorithm>
 #include <array>
@@ -83,7 +89,7 @@ Voxel_labels argmax_labels(const Indicator_domain& domain) {
   if (n > 65536) throw std::invalid_argument("feature size: more than 65536 indicator volumes");
   const auto& d = domain.dims();
   Voxel_labels labels(d, domain.spacing(), domain.origin());
-  for (std::size_t k = 0; k < d[2]; ++k)
+  parallel_chunks(d[2], 1, [&](std::size_t k, std::size_t) {
     for (std::size_t j = 0; j < d[1]; ++j)
       for (std::size_t i = 0; i < d[0]; ++i) {
         int best = 0;
@@ -97,6 +103,7 @@ Voxel_labels argmax_labels(const Indicator_domain& domain) {
         }
         labels.set(i, j, k, best);
       }
+  });
   return labels;
 }
 
@@ -106,14 +113,15 @@ template <class Labels>
 std::vector<std::uint16_t> compact_labels(const Labels& labels) {
   const auto& d = labels.dims();
   std::vector<std::uint16_t> out(d[0] * d[1] * d[2]);
-  std::size_t v = 0;
-  for (std::size_t k = 0; k < d[2]; ++k)
+  parallel_chunks(d[2], 1, [&](std::size_t k, std::size_t) {
+    std::size_t v = d[0] * d[1] * k;
     for (std::size_t j = 0; j < d[1]; ++j)
       for (std::size_t i = 0; i < d[0]; ++i, ++v) {
         const int m = labels.voxel_material(i, j, k);
         if (m < 0 || m > 65535) throw std::invalid_argument("feature size: material index out of 0..65535");
         out[v] = std::uint16_t(m);
       }
+  });
   return out;
 }
 
@@ -190,11 +198,14 @@ class Voxel_grid {
   std::size_t n_ = 0;
 };
 
-/// Scratch space of the 1D lower envelopes (one row).
+/// Scratch space of the 1D lower envelopes (one row), and the candidate
+/// offsets of a feature pass.
 struct Envelope_scratch {
   std::vector<double> position, height, key, z;
   std::vector<int> v, arg;
+  Face_offsets cand;
   void resize(std::size_t n) {
+    cand.resize(n);
     position.resize(n);
     height.resize(n);
     key.resize(n);
@@ -237,40 +248,53 @@ inline void lower_envelope(Envelope_scratch& e, int m, int n, double s2) {
   }
 }
 
-/// Runs f(row, n) on every row of `data` along axis a, each row copied to a
-/// contiguous buffer and written back. Rows along y and z are gathered 16
-/// at a time (consecutive x), so that memory is read in cache lines.
+/// Runs f(scratch, row, n) on every row of `data` along axis a, each row
+/// copied to a contiguous buffer and written back. Rows along y and z are
+/// gathered 16 at a time (consecutive x), so that memory is read in cache
+/// lines. Rows are independent: the planes normal to the third axis run in
+/// parallel, each with its own buffer and scratch.
 template <class Array, class F>
 void for_each_row(const Voxel_grid& g, int a, Array& data, F f) {
   const std::size_t n = g.dims()[std::size_t(a)], st = g.stride()[std::size_t(a)];
   const std::size_t block = a == 0 ? 1 : 16;
-  Array buffer(n * block);
   const std::size_t b_axis = a == 0 ? 1 : 0, c_axis = a == 2 ? 1 : 2;
   const std::size_t nb = g.dims()[b_axis], nc = g.dims()[c_axis];
-  for (std::size_t c = 0; c < nc; ++c)
+  parallel_chunks(nc, 1, [&](std::size_t c, std::size_t) {
+    Array buffer(n * block);
+    Envelope_scratch e;
+    e.resize(n);
     for (std::size_t b0 = 0; b0 < nb; b0 += block) {
       const std::size_t count = std::min(block, nb - b0);
       const std::size_t base = b0 * g.stride()[b_axis] + c * g.stride()[c_axis];
       for (std::size_t t = 0; t < n; ++t)
         for (std::size_t b = 0; b < count; ++b)
           buffer[b * n + t] = data[base + b * g.stride()[b_axis] + t * st];
-      for (std::size_t b = 0; b < count; ++b) f(buffer.data() + b * n, n);
+      for (std::size_t b = 0; b < count; ++b) f(e, buffer.data() + b * n, n);
       for (std::size_t t = 0; t < n; ++t)
         for (std::size_t b = 0; b < count; ++b)
           data[base + b * g.stride()[b_axis] + t * st] = buffer[b * n + t];
     }
+  });
+}
+
+/// f(v) for every voxel index v, in parallel (f writes voxel v only).
+template <class F>
+void for_each_voxel(const Voxel_grid& g, F f) {
+  parallel_chunks(g.size(), std::size_t(1) << 16, [&](std::size_t b, std::size_t e) {
+    for (std::size_t v = b; v < e; ++v) f(v);
+  });
 }
 
 /// First pass of the feature transform of the faces normal to axis o:
 /// along o, the sites are the faces between differing neighbours.
 inline void face_pass(const Voxel_grid& g, const std::vector<std::uint16_t>& labels, int o,
-                      Envelope_scratch& e, Face_offsets& out) {
+                      Face_offsets& out) {
   // The labels ride along in the offsets' storage: d[1] holds the label
   // until the row is processed.
   out.resize(g.size());
-  for (std::size_t v = 0; v < g.size(); ++v) out[v].d[1] = std::int16_t(int(labels[v]) - 32768);
+  for_each_voxel(g, [&](std::size_t v) { out[v].d[1] = std::int16_t(int(labels[v]) - 32768); });
   const double s = g.spacing()[std::size_t(o)];
-  for_each_row(g, o, out, [&](Face_offset* row, std::size_t n) {
+  for_each_row(g, o, out, [&](Envelope_scratch& e, Face_offset* row, std::size_t n) {
     int m = 0;
     for (std::size_t t = 0; t + 1 < n; ++t)
       if (row[t].d[1] != row[t + 1].d[1]) {
@@ -292,10 +316,10 @@ inline void face_pass(const Voxel_grid& g, const std::vector<std::uint16_t>& lab
 
 /// A later pass of the feature transform along axis a: each voxel takes,
 /// among the faces held by the voxels of its row, the nearest.
-inline void feature_pass(const Voxel_grid& g, Face_offsets& ft, int a, Envelope_scratch& e) {
+inline void feature_pass(const Voxel_grid& g, Face_offsets& ft, int a) {
   const double s = g.spacing()[std::size_t(a)];
-  Face_offsets cand(std::max(g.dims()[0], std::max(g.dims()[1], g.dims()[2])));
-  for_each_row(g, a, ft, [&](Face_offset* row, std::size_t n) {
+  for_each_row(g, a, ft, [&](Envelope_scratch& e, Face_offset* row, std::size_t n) {
+    Face_offsets& cand = e.cand;
     int m = 0;
     for (std::size_t t = 0; t < n; ++t) {
       if (row[t].empty()) continue;
@@ -320,17 +344,16 @@ inline void feature_pass(const Voxel_grid& g, Face_offsets& ft, int a, Envelope_
 /// label). Nine separable passes, three per face orientation.
 inline Face_offsets interface_feature_transform(const Voxel_grid& g,
                                                 const std::vector<std::uint16_t>& labels) {
-  Envelope_scratch e;
-  e.resize(std::max(g.dims()[0], std::max(g.dims()[1], g.dims()[2])));
   Face_offsets best, ft;
   for (int o = 0; o < 3; ++o) {
     Face_offsets& out = o == 0 ? best : ft;
-    face_pass(g, labels, o, e, out);
-    feature_pass(g, out, (o + 1) % 3, e);
-    feature_pass(g, out, (o + 2) % 3, e);
+    face_pass(g, labels, o, out);
+    feature_pass(g, out, (o + 1) % 3);
+    feature_pass(g, out, (o + 2) % 3);
     if (o == 0) continue;
-    for (std::size_t v = 0; v < g.size(); ++v)
+    for_each_voxel(g, [&](std::size_t v) {
       if (!ft[v].empty() && g.squared_length(ft[v]) < g.squared_length(best[v])) best[v] = ft[v];
+    });
   }
   return best;
 }
@@ -344,11 +367,9 @@ Face_offsets interface_feature_transform(const Labels& labels) {
 /// at the sites and +inf elsewhere (any finite heights work: the result is
 /// min_u |v - u|^2 + values[u]). Three separable passes.
 inline void squared_distance_transform(const Voxel_grid& g, std::vector<float>& values) {
-  Envelope_scratch e;
-  e.resize(std::max(g.dims()[0], std::max(g.dims()[1], g.dims()[2])));
   for (int a = 0; a < 3; ++a) {
     const double s = g.spacing()[std::size_t(a)];
-    for_each_row(g, a, values, [&](float* row, std::size_t n) {
+    for_each_row(g, a, values, [&](Envelope_scratch& e, float* row, std::size_t n) {
       int m = 0;
       for (std::size_t t = 0; t < n; ++t) {
         if (!(row[t] < std::numeric_limits<float>::infinity())) continue;
@@ -517,17 +538,22 @@ inline void mark_medial_pairs(const Medial_input& in, std::vector<std::uint8_t>&
   // The three axis pairs: diagonal pairs cost four times as much and mostly
   // add voxel-scale noise; centres between voxels are depth maxima.
   const std::array<std::array<int, 3>, 3> steps = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-  for (std::size_t k = 0; k < d[2]; ++k)
-    for (std::size_t j = 0; j < d[1]; ++j)
-      for (std::size_t i = 0; i < d[0]; ++i) {
-        if (in.ft[in.g.index(i, j, k)].empty()) continue;
-        for (const auto& e : steps) {
-          if ((e[0] < 0 && i == 0) || (e[0] > 0 && i + 1 >= d[0]) || (e[1] < 0 && j == 0) ||
-              (e[1] > 0 && j + 1 >= d[1]) || (e[2] > 0 && k + 1 >= d[2]))
-            continue;
-          in.test_pair(i, j, k, e, medial);
+  // A pair marks voxels of planes k and k + 1: even planes run in parallel,
+  // then odd ones, so that no two tasks write one voxel.
+  for (std::size_t parity = 0; parity < 2; ++parity)
+    parallel_chunks((d[2] + 1 - parity) / 2, 1, [&](std::size_t half, std::size_t) {
+      const std::size_t k = 2 * half + parity;
+      for (std::size_t j = 0; j < d[1]; ++j)
+        for (std::size_t i = 0; i < d[0]; ++i) {
+          if (in.ft[in.g.index(i, j, k)].empty()) continue;
+          for (const auto& e : steps) {
+            if ((e[0] < 0 && i == 0) || (e[0] > 0 && i + 1 >= d[0]) || (e[1] < 0 && j == 0) ||
+                (e[1] > 0 && j + 1 >= d[1]) || (e[2] > 0 && k + 1 >= d[2]))
+              continue;
+            in.test_pair(i, j, k, e, medial);
+          }
         }
-      }
+    });
 }
 
 /// The depth-maximum rule: a voxel at least as deep as its 26 neighbours of
@@ -543,7 +569,10 @@ inline void mark_depth_maxima(const Medial_input& in, std::vector<std::uint8_t>&
       for (int dx = -1; dx <= 1; ++dx)
         if (dx || dy || dz)
           offsets[std::size_t(n++)] = dx + std::ptrdiff_t(d[0]) * (dy + std::ptrdiff_t(d[1]) * dz);
-  for (std::size_t k = 1; k + 1 < d[2]; ++k)
+  // Each voxel reads the labels and depths of its neighbours but writes
+  // only its own mark: planes in parallel.
+  parallel_chunks(d[2] - 2, 1, [&](std::size_t k0, std::size_t) {
+    const std::size_t k = k0 + 1;
     for (std::size_t j = 1; j + 1 < d[1]; ++j)
       for (std::size_t i = 1; i + 1 < d[0]; ++i) {
         const std::size_t v = in.g.index(i, j, k);
@@ -559,6 +588,7 @@ inline void mark_depth_maxima(const Medial_input& in, std::vector<std::uint8_t>&
         }
         if (maximum) medial[v] = 1;
       }
+  });
 }
 
 /// Scale-axis pruning (see Feature_size_options): F(v) = max over w of the
@@ -574,10 +604,10 @@ inline void prune_medial_voxels(const Medial_input& in, const Feature_size_optio
   const auto& sp = g.spacing();
   const double tolerance = options.tolerance * std::min(sp[0], std::min(sp[1], sp[2]));
   scratch.resize(g.size());
-  for (std::size_t v = 0; v < g.size(); ++v) {
+  for_each_voxel(g, [&](std::size_t v) {
     const double r2 = g.squared_length(in.ft[v]);
     scratch[v] = std::isinf(r2) ? 0.0f : float(options.scale * std::sqrt(r2));
-  }
+  });
   struct Step {
     int dx, dy, dz;
     std::ptrdiff_t offset;
@@ -593,31 +623,45 @@ inline void prune_medial_voxels(const Medial_input& in, const Feature_size_optio
              float(std::sqrt(dx * dx * sp[0] * sp[0] + dy * dy * sp[1] * sp[1] + dz * dz * sp[2] * sp[2]))});
       }
   const std::ptrdiff_t nx = std::ptrdiff_t(d[0]), ny = std::ptrdiff_t(d[1]), nz = std::ptrdiff_t(d[2]);
+  auto sweep_row = [&](int sg, std::ptrdiff_t j, std::ptrdiff_t k) {
+    for (std::ptrdiff_t ii = 0; ii < nx; ++ii) {
+      const std::ptrdiff_t i = sg > 0 ? ii : nx - 1 - ii;
+      const std::ptrdiff_t v = i + nx * (j + ny * k);
+      const bool interior = i > 0 && j > 0 && k > 0 && i + 1 < nx && j + 1 < ny && k + 1 < nz;
+      const std::uint16_t label = in.labels[std::size_t(v)];
+      float best = scratch[std::size_t(v)];
+      for (const Step& s : steps) {
+        if (!interior) {
+          const std::ptrdiff_t x = i + sg * s.dx, y = j + sg * s.dy, z = k + sg * s.dz;
+          if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) continue;
+        }
+        const std::size_t w = std::size_t(v + sg * s.offset);
+        if (in.labels[w] == label) best = std::max(best, scratch[w] - s.length);
+      }
+      scratch[std::size_t(v)] = best;
+    }
+  };
+  // A raster sweep reads the 13 neighbours before each voxel: rows of one
+  // wavefront 2 k + j (sweep order) depend on earlier wavefronts only and
+  // run in parallel, with the serial sweep's result.
   for (int pass = 0; pass < 2; ++pass) {
     const int sg = pass == 0 ? 1 : -1;
-    for (std::ptrdiff_t kk = 0; kk < nz; ++kk)
-      for (std::ptrdiff_t jj = 0; jj < ny; ++jj)
-        for (std::ptrdiff_t ii = 0; ii < nx; ++ii) {
-          const std::ptrdiff_t i = pass == 0 ? ii : nx - 1 - ii, j = pass == 0 ? jj : ny - 1 - jj,
-                               k = pass == 0 ? kk : nz - 1 - kk;
-          const std::ptrdiff_t v = i + nx * (j + ny * k);
-          const bool interior = i > 0 && j > 0 && k > 0 && i + 1 < nx && j + 1 < ny && k + 1 < nz;
-          const std::uint16_t label = in.labels[std::size_t(v)];
-          float best = scratch[std::size_t(v)];
-          for (const Step& s : steps) {
-            if (!interior) {
-              const std::ptrdiff_t x = i + sg * s.dx, y = j + sg * s.dy, z = k + sg * s.dz;
-              if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) continue;
-            }
-            const std::size_t w = std::size_t(v + sg * s.offset);
-            if (in.labels[w] == label) best = std::max(best, scratch[w] - s.length);
-          }
-          scratch[std::size_t(v)] = best;
+    for (std::ptrdiff_t front = 0; front < 2 * (nz - 1) + ny; ++front) {
+      const std::ptrdiff_t k_first = std::max<std::ptrdiff_t>(0, (front - ny + 2) / 2),
+                           k_last = std::min<std::ptrdiff_t>(nz - 1, front / 2);
+      if (k_last < k_first) continue;
+      parallel_chunks(std::size_t(k_last - k_first + 1), 4, [&](std::size_t b, std::size_t e) {
+        for (std::size_t x = b; x < e; ++x) {
+          const std::ptrdiff_t kk = k_first + std::ptrdiff_t(x), jj = front - 2 * kk;
+          sweep_row(sg, pass == 0 ? jj : ny - 1 - jj, pass == 0 ? kk : nz - 1 - kk);
         }
+      });
+    }
   }
-  for (std::size_t v = 0; v < g.size(); ++v)
+  for_each_voxel(g, [&](std::size_t v) {
     if (medial[v] && double(scratch[v]) > options.scale * std::sqrt(g.squared_length(in.ft[v])) + tolerance)
       medial[v] = 0;
+  });
 }
 
 /// The medial voxels (1 byte each, 1 = medial) from the three rules.
@@ -645,13 +689,14 @@ std::vector<float> local_feature_size(const Labels& labels, const Feature_size_o
     ft = interface_feature_transform(g, compact);
     const std::vector<std::uint8_t> medial =
         medial_voxels(Medial_input(g, compact, ft, options), options, lfs);
-    lfs.assign(g.size(), std::numeric_limits<float>::infinity());
-    for (std::size_t v = 0; v < g.size(); ++v)
-      if (medial[v]) lfs[v] = 0.0f;
+    lfs.resize(g.size());
+    for_each_voxel(
+        g, [&](std::size_t v) { lfs[v] = medial[v] ? 0.0f : std::numeric_limits<float>::infinity(); });
   }
   squared_distance_transform(g, lfs);
-  for (std::size_t v = 0; v < g.size(); ++v)
+  for_each_voxel(g, [&](std::size_t v) {
     lfs[v] = float(std::sqrt(double(lfs[v])) + std::sqrt(g.squared_length(ft[v])));
+  });
   return lfs;
 }
 

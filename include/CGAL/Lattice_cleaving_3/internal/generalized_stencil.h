@@ -88,6 +88,12 @@ class Generalized_stencil {
  public:
   Generalized_stencil(Band_complex& band, Cleaving_statistics& stats) : band_(band), stats_(stats) {}
 
+  /// Steiner points go to `list` instead of the band, with the provisional
+  /// ids band.points.size() + their index in `list`: stencils of different
+  /// tetrahedra can then be computed concurrently (the band is only read),
+  /// and the caller appends the points in tetrahedron order and renumbers.
+  void collect_steiner_points(std::vector<Band_point>* list) { steiner_list_ = list; }
+
   /// Resolved cut point of local edge e of band tet t: the cut (real,
   /// possibly snapped), or, on an edge whose ends agree, the virtual cut at
   /// the end with the smaller lattice id (band indices follow lattice ids).
@@ -287,7 +293,8 @@ class Generalized_stencil {
           for (std::int32_t id : V) x = x + band_.position(id);
           x = 0.25 * x;
         }
-        const std::int32_t fresh = std::int32_t(band_.points.size());
+        const std::int32_t fresh =
+            std::int32_t(band_.points.size() + (steiner_list_ ? steiner_list_->size() : 0));
         if (!cone_is_valid(V, C, T, fresh, x)) continue;
         const double quality = cone_quality(V, C, T, fresh, x);
         if (best == no_point ||
@@ -304,7 +311,7 @@ class Generalized_stencil {
       sp.pos = steiner;
       sp.kind = Point_kind::STEINER;
       sp.owner = t;
-      band_.points.push_back(sp);
+      (steiner_list_ ? *steiner_list_ : band_.points).push_back(sp);
       ++stats_.steiner_points;
     } else if (best != no_point && best_index >= preferred) {
       ++stats_.quad_fallbacks;
@@ -324,6 +331,7 @@ class Generalized_stencil {
   /// counts as on the edge). Points on or near a common sub-simplex are
   /// collinear or coplanar by construction, whatever rounding says.
   unsigned carrier(std::int32_t p, const std::uint32_t* v, int n) const {
+    if (std::size_t(p) >= band_.points.size()) return (1u << n) - 1;  // a collected Steiner point
     const Band_point& bp = band_.points[std::size_t(p)];
     auto bit = [&](std::uint32_t x) {
       for (int i = 0; i < n; ++i)
@@ -485,6 +493,7 @@ class Generalized_stencil {
   Cleaving_statistics& stats_;
   const double good_enough_sin2_ = sin2_of_degrees(good_enough_angle);
   std::vector<std::int32_t> cand_;
+  std::vector<Band_point>* steiner_list_ = nullptr;
   unsigned mC_[6] = {}, mT_[4] = {};  // carriers of the current tet's cuts and triples
 };
 

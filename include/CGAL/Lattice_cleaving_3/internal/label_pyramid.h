@@ -16,6 +16,8 @@
 #ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_LABEL_PYRAMID_H
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_LABEL_PYRAMID_H
 
+#include <CGAL/Lattice_cleaving_3/internal/parallel.h>
+
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -89,18 +91,21 @@ class Label_pyramid {
     for (int a = 0; a < 3; ++a) u[std::size_t(a)] = (dims_[std::size_t(a)] + 3) / 4;
     std::vector<std::uint32_t> base(u[0] * u[1] * u[2], mixed);
     std::vector<std::uint8_t> seen(base.size(), 0);
-    for (std::size_t k = 0; k < dims_[2]; ++k)
-      for (std::size_t j = 0; j < dims_[1]; ++j)
-        for (std::size_t i = 0; i < dims_[0]; ++i) {
-          const std::size_t b = i / 4 + u[0] * (j / 4 + u[1] * (k / 4));
-          const std::uint32_t m = std::uint32_t(labels_->voxel_material(i, j, k));
-          if (!seen[b]) {
-            seen[b] = 1;
-            base[b] = m;
-          } else if (base[b] != m) {
-            base[b] = mixed;
+    // Planes of blocks in parallel: each reads its own four voxel planes.
+    parallel_chunks(u[2], 1, [&](std::size_t K, std::size_t) {
+      for (std::size_t k = 4 * K; k < std::min(dims_[2], 4 * K + 4); ++k)
+        for (std::size_t j = 0; j < dims_[1]; ++j)
+          for (std::size_t i = 0; i < dims_[0]; ++i) {
+            const std::size_t b = i / 4 + u[0] * (j / 4 + u[1] * K);
+            const std::uint32_t m = std::uint32_t(labels_->voxel_material(i, j, k));
+            if (!seen[b]) {
+              seen[b] = 1;
+              base[b] = m;
+            } else if (base[b] != m) {
+              base[b] = mixed;
+            }
           }
-        }
+    });
     levels_.push_back(std::move(base));
     level_dims_.push_back(u);
     while (u[0] > 1 || u[1] > 1 || u[2] > 1) {

@@ -15,6 +15,9 @@
 #ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_LABEL_SIZES_H
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_LABEL_SIZES_H
 
+#include <CGAL/Lattice_cleaving_3/internal/parallel.h>
+
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -31,15 +34,23 @@ namespace internal {
 template <class Labels>
 std::vector<std::uint32_t> label_sizes(const Labels& labels) {
   const std::array<std::size_t, 3> d = labels.dims();
-  std::vector<int> material(d[0] * d[1] * d[2]);
-  std::unordered_map<int, std::uint64_t> count;
-  std::size_t v = 0;
-  for (std::size_t k = 0; k < d[2]; ++k)
+  const std::size_t plane = d[0] * d[1];
+  std::vector<int> material(plane * d[2]);
+  // Counts per plane in parallel, summed in plane order.
+  std::vector<std::unordered_map<int, std::uint64_t>> counts(d[2]);
+  parallel_chunks(d[2], 1, [&](std::size_t k, std::size_t) {
+    std::size_t v = plane * k;
     for (std::size_t j = 0; j < d[1]; ++j)
-      for (std::size_t i = 0; i < d[0]; ++i, ++v) ++count[material[v] = labels.voxel_material(i, j, k)];
+      for (std::size_t i = 0; i < d[0]; ++i, ++v) ++counts[k][material[v] = labels.voxel_material(i, j, k)];
+  });
+  std::unordered_map<int, std::uint64_t> count;
+  for (const auto& c : counts)
+    for (const auto& [m, n] : c) count[m] += n;
   std::vector<std::uint32_t> size(material.size());
-  for (std::size_t u = 0; u < size.size(); ++u)
-    size[u] = std::uint32_t(std::min<std::uint64_t>(count[material[u]], 0xffffffffu));
+  parallel_chunks(size.size(), std::size_t(1) << 16, [&](std::size_t b, std::size_t e) {
+    for (std::size_t u = b; u < e; ++u)
+      size[u] = std::uint32_t(std::min<std::uint64_t>(count.find(material[u])->second, 0xffffffffu));
+  });
   return size;
 }
 

@@ -30,8 +30,8 @@ namespace internal {
 /// stencil faces into interface and box triangles, and the points.
 template <class K, class Background_mesh, class Material_of>
 void build_mesh(const Background_mesh& lattice, const std::vector<Label>& labels, Band_complex& band,
-                Generalized_stencil& stencil, const Material_of& material_of, Cleaved_mesh_3<K>& mesh,
-                Cleaving_statistics& stats, const std::function<void(double)>& progress) {
+                const Material_of& material_of, Cleaved_mesh_3<K>& mesh, Cleaving_statistics& stats,
+                const std::function<void(double)>& progress) {
   mesh.clear();
   // Reserve once: growing these arrays by doubling costs copies and, on
   // virtual machines, many page faults.
@@ -41,7 +41,7 @@ void build_mesh(const Background_mesh& lattice, const std::vector<Label>& labels
   Point_assembly<K, Background_mesh> points(lattice, band);
   Face_pairing<K> faces(mesh);
   faces.reserve(std::size_t(8 * stats.cut_tetrahedra));
-  stream_tetrahedra(lattice, labels, band, stencil, material_of, points, faces, mesh, stats, progress);
+  stream_tetrahedra(lattice, labels, band, material_of, points, faces, mesh, stats, progress);
   const Vec3 lo = lattice.lo(), hi = lattice.hi();
   faces.pair_background_faces([&](const std::array<typename Cleaved_mesh_3<K>::Index, 3>& f) {
     for (int a = 0; a < 3; ++a)

@@ -27,6 +27,7 @@
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_SIZING_GRID_H
 
 #include <CGAL/Lattice_cleaving_3/internal/BCC_lattice_3.h>
+#include <CGAL/Lattice_cleaving_3/internal/parallel.h>
 
 #include <algorithm>
 #include <array>
@@ -203,8 +204,9 @@ class Sizing_grid {
     const bool fine = o.label_sizes && o.label_sizes->size() == lfs.size();
     const std::uint32_t hi = std::max(lo, std::uint32_t(std::floor(max_ / quantum_)));
     size_.resize(lfs.size());
-    std::size_t v = 0;
-    for (std::size_t k = 0; k < dims_[2]; ++k)
+    // Planes in parallel: the sizing field must answer concurrent calls.
+    parallel_chunks(dims_[2], 1, [&](std::size_t k, std::size_t) {
+      std::size_t v = dims_[0] * dims_[1] * k;
       for (std::size_t j = 0; j < dims_[1]; ++j)
         for (std::size_t i = 0; i < dims_[0]; ++i, ++v) {
           double t = double(lfs[v]) / o.feature_scale;
@@ -223,6 +225,7 @@ class Sizing_grid {
           const std::uint32_t floor = fine && (*o.label_sizes)[v] <= o.fine_label_voxels ? lo_fine : lo;
           size_[v] = !(q < double(hi)) ? hi : (q > double(floor) ? std::uint32_t(q) : floor);
         }
+    });
   }
 
   // Two raster sweeps of the 26-neighbour chamfer metric (min-plus closure).
@@ -256,31 +259,49 @@ class Sizing_grid {
     sweep(backward, -1);
   }
 
+  /// One raster sweep of the chamfer limit. A voxel reads its 13 neighbours
+  /// earlier in the sweep: in the rows (j, k) before it in its plane and in
+  /// rows j - 1 .. j + 1 of the plane before. So the rows of one wavefront
+  /// 2 k + j (sweep order) depend only on earlier wavefronts and run in
+  /// parallel; the result is that of the serial sweep, bit for bit.
   template <class Steps>
   void sweep(const Steps& steps, int direction) {
+    const std::ptrdiff_t ny = std::ptrdiff_t(dims_[1]), nz = std::ptrdiff_t(dims_[2]);
+    for (std::ptrdiff_t front = 0; front < 2 * (nz - 1) + ny; ++front) {
+      // Rows (jj, kk) of the sweep with 2 kk + jj = front.
+      const std::ptrdiff_t k_first = std::max<std::ptrdiff_t>(0, (front - ny + 2) / 2),
+                           k_last = std::min<std::ptrdiff_t>(nz - 1, front / 2);
+      if (k_last < k_first) continue;
+      parallel_chunks(std::size_t(k_last - k_first + 1), 4, [&](std::size_t b, std::size_t e) {
+        for (std::size_t x = b; x < e; ++x) {
+          const std::ptrdiff_t kk = k_first + std::ptrdiff_t(x), jj = front - 2 * kk;
+          sweep_row(steps, direction, direction > 0 ? jj : ny - 1 - jj, direction > 0 ? kk : nz - 1 - kk);
+        }
+      });
+    }
+  }
+
+  template <class Steps>
+  void sweep_row(const Steps& steps, int direction, std::ptrdiff_t j, std::ptrdiff_t k) {
     const std::ptrdiff_t nx = std::ptrdiff_t(dims_[0]), ny = std::ptrdiff_t(dims_[1]),
                          nz = std::ptrdiff_t(dims_[2]);
     std::uint32_t* size = size_.data();
-    for (std::ptrdiff_t kk = 0; kk < nz; ++kk)
-      for (std::ptrdiff_t jj = 0; jj < ny; ++jj) {
-        const std::ptrdiff_t k = direction > 0 ? kk : nz - 1 - kk, j = direction > 0 ? jj : ny - 1 - jj;
-        const bool inner_row = j > 0 && k > 0 && j + 1 < ny && k + 1 < nz;
-        for (std::ptrdiff_t ii = 0; ii < nx; ++ii) {
-          const std::ptrdiff_t i = direction > 0 ? ii : nx - 1 - ii;
-          const std::ptrdiff_t v = i + nx * (j + ny * k);
-          std::uint64_t best = size[v];
-          if (inner_row && i > 0 && i + 1 < nx) {  // all 13 neighbours exist
-            for (const auto& s : steps) best = std::min(best, std::uint64_t(size[v + s.offset]) + s.weight);
-          } else {
-            for (const auto& s : steps) {
-              const std::ptrdiff_t x = i + s.dx, y = j + s.dy, z = k + s.dz;
-              if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) continue;
-              best = std::min(best, std::uint64_t(size[v + s.offset]) + s.weight);
-            }
-          }
-          size[v] = std::uint32_t(best);
+    const bool inner_row = j > 0 && k > 0 && j + 1 < ny && k + 1 < nz;
+    for (std::ptrdiff_t ii = 0; ii < nx; ++ii) {
+      const std::ptrdiff_t i = direction > 0 ? ii : nx - 1 - ii;
+      const std::ptrdiff_t v = i + nx * (j + ny * k);
+      std::uint64_t best = size[v];
+      if (inner_row && i > 0 && i + 1 < nx) {  // all 13 neighbours exist
+        for (const auto& s : steps) best = std::min(best, std::uint64_t(size[v + s.offset]) + s.weight);
+      } else {
+        for (const auto& s : steps) {
+          const std::ptrdiff_t x = i + s.dx, y = j + s.dy, z = k + s.dz;
+          if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) continue;
+          best = std::min(best, std::uint64_t(size[v + s.offset]) + s.weight);
         }
       }
+      size[v] = std::uint32_t(best);
+    }
   }
 
   void build_pyramid() {
@@ -290,12 +311,15 @@ class Sizing_grid {
     while (levels_.empty() || d[0] > 1 || d[1] > 1 || d[2] > 1) {
       const std::array<std::size_t, 3> u = {(d[0] + 1) / 2, (d[1] + 1) / 2, (d[2] + 1) / 2};
       std::vector<std::uint32_t> level(u[0] * u[1] * u[2], std::numeric_limits<std::uint32_t>::max());
-      for (std::size_t k = 0; k < d[2]; ++k)
-        for (std::size_t j = 0; j < d[1]; ++j)
-          for (std::size_t i = 0; i < d[0]; ++i) {
-            std::uint32_t& m = level[i / 2 + u[0] * (j / 2 + u[1] * (k / 2))];
-            m = std::min(m, (*below)[i + d[0] * (j + d[1] * k)]);
-          }
+      // Planes of the coarser level in parallel (each reads two planes below).
+      parallel_chunks(u[2], 1, [&](std::size_t K, std::size_t) {
+        for (std::size_t k = 2 * K; k < std::min(d[2], 2 * K + 2); ++k)
+          for (std::size_t j = 0; j < d[1]; ++j)
+            for (std::size_t i = 0; i < d[0]; ++i) {
+              std::uint32_t& m = level[i / 2 + u[0] * (j / 2 + u[1] * K)];
+              m = std::min(m, (*below)[i + d[0] * (j + d[1] * k)]);
+            }
+      });
       levels_.push_back(std::move(level));
       level_dims_.push_back(u);
       below = &levels_.back();

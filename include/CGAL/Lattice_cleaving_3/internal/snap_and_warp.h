@@ -31,6 +31,7 @@
 #include <CGAL/Lattice_cleaving_3/internal/band_complex.h>
 #include <CGAL/Lattice_cleaving_3/internal/geometry.h>
 #include <CGAL/Lattice_cleaving_3/internal/interface_points.h>
+#include <CGAL/Lattice_cleaving_3/internal/parallel.h>
 #include <CGAL/Lattice_cleaving_3/internal/violations.h>
 #include <CGAL/Lattice_cleaving_3/quality.h>
 
@@ -50,23 +51,24 @@ class Snap_and_warp {
                 const Cleaving_parameters& params, Cleaving_statistics& stats)
       : lattice_(lattice), band_(band), oracle_(oracle), params_(params), stats_(stats) {}
 
+  /// The interface points: numbered serially (cuts, triples, quadruples,
+  /// each in record order), then placed kind by kind in parallel. A point
+  /// reads only the band vertices and, for a triple without a solution,
+  /// the cuts of its face, which the kind before it placed.
   void compute_interface_points() {
     auto& B = band_;
     B.points.reserve(B.points.size() + B.edges.size() + B.faces.size() + B.tets.size() / 8 + 1024);
+    std::vector<std::int32_t> cuts, triples, quads;
     for (std::uint32_t e = 0; e < B.edges.size(); ++e) {
       const Band_edge& be = B.edges[e];
       if (B.label(be.v[0]) == B.label(be.v[1])) continue;
-      B.edges[e].cut = new_point(Point_kind::CUT, e);
-      solve(B.edges[e].cut);
-      ++stats_.cuts;
+      cuts.push_back(B.edges[e].cut = new_point(Point_kind::CUT, e));
     }
     for (std::uint32_t f = 0; f < B.faces.size(); ++f) {
       const Band_face& bf = B.faces[f];
       const Label a = B.label(bf.v[0]), b = B.label(bf.v[1]), c = B.label(bf.v[2]);
       if (a == b || b == c || a == c) continue;
-      B.faces[f].triple = new_point(Point_kind::TRIPLE, f);
-      solve(B.faces[f].triple);
-      ++stats_.triples;
+      triples.push_back(B.faces[f].triple = new_point(Point_kind::TRIPLE, f));
     }
     for (std::uint32_t t = 0; t < B.tets.size(); ++t) {
       const Band_tet& bt = B.tets[t];
@@ -75,10 +77,15 @@ class Snap_and_warp {
         for (int j = i + 1; j < 4; ++j)
           if (B.label(bt.v[i]) == B.label(bt.v[j])) distinct = false;
       if (!distinct) continue;
-      B.tets[t].quad = new_point(Point_kind::QUAD, t);
-      solve(B.tets[t].quad);
-      ++stats_.quadruples;
+      quads.push_back(B.tets[t].quad = new_point(Point_kind::QUAD, t));
     }
+    stats_.cuts += cuts.size();
+    stats_.triples += triples.size();
+    stats_.quadruples += quads.size();
+    for (const auto* points : {&cuts, &triples, &quads})
+      parallel_chunks(points->size(), 512, [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) solve((*points)[i]);
+      });
   }
 
   void vertex_phase() {

@@ -5,7 +5,10 @@
 // in id order. A tetrahedron outside the band is output as it is (its
 // vertices may have warped), with its box triangle if it has a face on the
 // box; a band tetrahedron is replaced by its generalized stencil, whose
-// faces go to the face pairing.
+// faces go to the face pairing. The stencils are computed ahead, a block
+// of band tetrahedra at a time in parallel (Stencil_block); the stream
+// itself, which numbers the interface points in order of first use, is
+// serial.
 
 #ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_TETRAHEDRON_STREAM_H
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_TETRAHEDRON_STREAM_H
@@ -15,6 +18,7 @@
 #include <CGAL/Lattice_cleaving_3/internal/band_complex.h>
 #include <CGAL/Lattice_cleaving_3/internal/face_pairing.h>
 #include <CGAL/Lattice_cleaving_3/internal/generalized_stencil.h>
+#include <CGAL/Lattice_cleaving_3/internal/parallel.h>
 #include <CGAL/Lattice_cleaving_3/internal/point_assembly.h>
 
 #include <array>
@@ -25,23 +29,78 @@ namespace CGAL {
 namespace Lattice_cleaving_3 {
 namespace internal {
 
+/// The stencils of band tetrahedra [first, first + count), computed in
+/// parallel, in chunks with their own stencil state; Steiner points are
+/// then appended to the band in tetrahedron order, with the ids a serial
+/// run gives them.
+struct Stencil_block {
+  std::size_t first = 0, count = 0;
+  std::vector<std::uint32_t> start;  // cone of band tet first + i: tets[start[i] .. start[i + 1])
+  std::vector<Stencil_tet> tets;
+  std::vector<std::uint8_t> resolved;
+
+  void compute(Band_complex& band, std::size_t first_tet, std::size_t n, Cleaving_statistics& stats) {
+    first = first_tet;
+    count = n;
+    constexpr std::size_t grain = 256;
+    struct Chunk {
+      std::vector<std::uint32_t> sizes;
+      std::vector<Stencil_tet> tets;
+      std::vector<std::uint8_t> resolved;
+      std::vector<Band_point> steiner;
+      Cleaving_statistics stats;
+    };
+    std::vector<Chunk> chunks(number_of_chunks(n, grain));
+    const std::int32_t provisional = std::int32_t(band.points.size());
+    parallel_chunks(n, grain, [&](std::size_t b, std::size_t e) {
+      Chunk& c = chunks[b / grain];
+      Generalized_stencil stencil(band, c.stats);
+      stencil.collect_steiner_points(&c.steiner);
+      for (std::size_t i = b; i < e; ++i) {
+        const std::size_t before = c.tets.size();
+        c.resolved.push_back(stencil.stencil(std::uint32_t(first + i), c.tets));
+        c.sizes.push_back(std::uint32_t(c.tets.size() - before));
+      }
+    });
+    start.assign(1, 0);
+    tets.clear();
+    resolved.clear();
+    for (Chunk& c : chunks) {
+      const std::int32_t final_id = std::int32_t(band.points.size());
+      for (Stencil_tet st : c.tets) {
+        for (std::int32_t& q : st.p)
+          if (q >= provisional) q = final_id + (q - provisional);
+        tets.push_back(st);
+      }
+      for (std::uint32_t size : c.sizes) start.push_back(start.back() + size);
+      resolved.insert(resolved.end(), c.resolved.begin(), c.resolved.end());
+      band.points.insert(band.points.end(), c.steiner.begin(), c.steiner.end());
+      stats.face_fallbacks += c.stats.face_fallbacks;
+      stats.quad_fallbacks += c.stats.quad_fallbacks;
+      stats.steiner_points += c.stats.steiner_points;
+    }
+  }
+};
+
 template <class K, class Background_mesh, class Material_of>
 void stream_tetrahedra(const Background_mesh& lattice, const std::vector<Label>& labels, Band_complex& band,
-                       Generalized_stencil& stencil, const Material_of& material_of,
-                       Point_assembly<K, Background_mesh>& points, Face_pairing<K>& faces,
-                       Cleaved_mesh_3<K>& mesh, Cleaving_statistics& stats,
+                       const Material_of& material_of, Point_assembly<K, Background_mesh>& points,
+                       Face_pairing<K>& faces, Cleaved_mesh_3<K>& mesh, Cleaving_statistics& stats,
                        const std::function<void(double)>& progress) {
   using Index = typename Cleaved_mesh_3<K>::Index;
-  std::vector<Stencil_tet> cone;
+  constexpr std::size_t block_size = std::size_t(1) << 15;  // band tets per parallel block (bounded memory)
+  Stencil_block block;
   std::size_t next_band = 0;
   auto band_tet = [&](std::uint32_t bt) {
-    cone.clear();
-    if (!stencil.stencil(bt, cone)) ++stats.unresolved_tetrahedra;
+    if (bt >= block.first + block.count)
+      block.compute(band, bt, std::min(block_size, band.tets.size() - bt), stats);
+    const std::size_t i = bt - block.first;
+    if (!block.resolved[i]) ++stats.unresolved_tetrahedra;
     const Band_tet& B = band.tets[bt];
-    for (std::uint32_t c = 0; c < cone.size(); ++c) {
-      const Stencil_tet& st = cone[c];
+    for (std::uint32_t c = block.start[i]; c < block.start[i + 1]; ++c) {
+      const Stencil_tet& st = block.tets[c];
       std::array<Index, 4> ids;
-      for (int i = 0; i < 4; ++i) ids[std::size_t(i)] = points.index_of(st.p[std::size_t(i)]);
+      for (int v = 0; v < 4; ++v) ids[std::size_t(v)] = points.index_of(st.p[std::size_t(v)]);
       const Index tet = Index(mesh.tetrahedra.size());
       mesh.tetrahedra.push_back(ids);
       mesh.materials.push_back(material_of(band.vertices[st.material_vertex].label));

@@ -1,0 +1,95 @@
+// Copyright (c) 2026 Lattice Cleaving 3 contributors.
+// SPDX-License-Identifier: MIT
+//
+// The two parallel loops every stage is written with (doc/parallel.md), on
+// TBB. Determinism comes from the loops, not from the stages' care: the
+// chunks of [0, n) depend only on n and the grain, never on the number of
+// threads, so a loop whose chunks write disjoint outputs (parallel_chunks)
+// or whose chunks' outputs are concatenated in chunk order
+// (parallel_gather) gives the same bytes on 1 thread and on 64.
+//
+// The number of threads is that of the enclosing Thread_arena (the whole
+// make_cleaved_mesh_3 call runs in one); outside any, TBB's default.
+
+#ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_PARALLEL_H
+#define CGAL_LATTICE_CLEAVING_3_INTERNAL_PARALLEL_H
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Lattice_cleaving_3 {
+namespace internal {
+
+/// Runs a callable on `threads` threads (0: all hardware threads).
+class Thread_arena {
+ public:
+  explicit Thread_arena(unsigned threads)
+      : threads_(threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency())),
+        arena_(int(threads_)) {}
+  unsigned threads() const { return threads_; }
+  template <class F>
+  decltype(auto) execute(F&& f) {
+    return arena_.execute(std::forward<F>(f));
+  }
+
+ private:
+  unsigned threads_;
+  tbb::task_arena arena_;
+};
+
+/// Number of chunks of [0, n) of `grain` items (the last may be shorter).
+inline std::size_t number_of_chunks(std::size_t n, std::size_t grain) {
+  grain = std::max<std::size_t>(1, grain);
+  return (n + grain - 1) / grain;
+}
+
+/// f(begin, end) on every chunk [c grain, min(n, (c + 1) grain)) of [0, n),
+/// in parallel, in no particular order.
+template <class F>
+void parallel_chunks(std::size_t n, std::size_t grain, F&& f) {
+  grain = std::max<std::size_t>(1, grain);
+  const std::size_t chunks = number_of_chunks(n, grain);
+  if (chunks <= 1) {
+    if (n > 0) f(std::size_t(0), n);
+    return;
+  }
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, chunks, 1),
+      [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t c = r.begin(); c != r.end(); ++c) f(c * grain, std::min(n, (c + 1) * grain));
+      },
+      tbb::simple_partitioner());
+}
+
+/// f(begin, end, out) appends the results of a chunk to `out`; the chunks'
+/// results, concatenated in chunk order (the order a serial loop gives).
+template <class T, class F>
+std::vector<T> parallel_gather(std::size_t n, std::size_t grain, F&& f) {
+  std::vector<std::vector<T>> parts(number_of_chunks(n, grain));
+  parallel_chunks(n, grain,
+                  [&](std::size_t b, std::size_t e) { f(b, e, parts[b / std::max<std::size_t>(1, grain)]); });
+  std::size_t total = 0;
+  for (const auto& p : parts) total += p.size();
+  std::vector<T> out;
+  out.reserve(total);
+  for (auto& p : parts) {
+    out.insert(out.end(), std::make_move_iterator(p.begin()), std::make_move_iterator(p.end()));
+    std::vector<T>().swap(p);
+  }
+  return out;
+}
+
+}  // namespace internal
+}  // namespace Lattice_cleaving_3
+}  // namespace CGAL
+
+#endif  // CGAL_LATTICE_CLEAVING_3_INTERNAL_PARALLEL_H
