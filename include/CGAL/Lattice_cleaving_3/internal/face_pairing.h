@@ -16,6 +16,8 @@
 
 #include <CGAL/Cleaved_mesh_3.h>
 
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -74,7 +76,8 @@ class Face_pairing {
   /// the halves seen once on the box from those facing plain tetrahedra.
   template <class On_box>
   void pair_background_faces(const On_box& on_box) {
-    std::sort(halves_.begin(), halves_.end());
+    // Keys are unique (a face of one tetrahedron), so any sort gives this order.
+    tbb::parallel_sort(halves_.begin(), halves_.end());
     for (std::size_t h = 0; h < halves_.size(); ++h) {
       const Half& x = halves_[h];
       if (h + 1 < halves_.size() && x.same(halves_[h + 1])) {

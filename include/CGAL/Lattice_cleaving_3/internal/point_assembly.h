@@ -12,8 +12,10 @@
 #include <CGAL/Cleaved_mesh_3.h>
 #include <CGAL/Lattice_cleaving_3/internal/band_complex.h>
 #include <CGAL/Lattice_cleaving_3/internal/geometry.h>
+#include <CGAL/Lattice_cleaving_3/internal/parallel.h>
 
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -55,16 +57,31 @@ class Point_assembly {
   void assemble(Cleaved_mesh_3<K>& mesh) const {
     using Point_3 = typename K::Point_3;
     mesh.points.resize(std::size_t(nv_ + extra_.size()));
-    for (std::uint64_t v = 0; v < nv_; ++v) {
-      const Vec3 p = lattice_.position(v);
-      mesh.points[std::size_t(v)] = Point_3(p[0], p[1], p[2]);
-    }
-    for (std::size_t i = 0; i < band_.vertices.size(); ++i) {
-      const Vec3& p = band_.points[i].pos;
-      mesh.points[std::size_t(band_.vertices[i].id)] = Point_3(p[0], p[1], p[2]);
-    }
-    for (std::size_t i = 0; i < extra_.size(); ++i)
-      mesh.points[std::size_t(nv_ + i)] = Point_3(extra_[i][0], extra_[i][1], extra_[i][2]);
+    // Three passes with disjoint writes each (band vertices are distinct);
+    // in parallel for kernels of plain doubles (a lazy exact kernel's
+    // points share reference-counted state).
+    auto parallel_chunks = [](std::size_t n, std::size_t grain, auto&& f) {
+      if constexpr (std::is_same<typename K::FT, double>::value)
+        internal::parallel_chunks(n, grain, f);
+      else if (n > 0)
+        f(std::size_t(0), n);
+    };
+    parallel_chunks(std::size_t(nv_), std::size_t(1) << 14, [&](std::size_t b, std::size_t e) {
+      for (std::size_t v = b; v < e; ++v) {
+        const Vec3 p = lattice_.position(Vertex_id(v));
+        mesh.points[v] = Point_3(p[0], p[1], p[2]);
+      }
+    });
+    parallel_chunks(band_.vertices.size(), std::size_t(1) << 14, [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        const Vec3& p = band_.points[i].pos;
+        mesh.points[std::size_t(band_.vertices[i].id)] = Point_3(p[0], p[1], p[2]);
+      }
+    });
+    parallel_chunks(extra_.size(), std::size_t(1) << 14, [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i)
+        mesh.points[std::size_t(nv_ + i)] = Point_3(extra_[i][0], extra_[i][1], extra_[i][2]);
+    });
   }
 
  private:
