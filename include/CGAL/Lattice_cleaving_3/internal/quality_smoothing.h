@@ -157,18 +157,23 @@ class Quality_smoother {
     visit_budget_ = s_.max_visits_per_tetrahedron > 0
                         ? std::max(1000.0, s_.max_visits_per_tetrahedron * double(nt))
                         : std::numeric_limits<double>::infinity();
-    // The worst first: targets [15, 165] (when the given ones are tighter)
-    // with a cheap, small set of bad tetrahedra, then the given targets.
+    // The worst first: stages at targets [10, 165] and then [15, 165] (those
+    // looser than the given ones), each with a cheap, small set of bad
+    // tetrahedra, then the given targets. The stages end in different local
+    // optima: [10, 165] alone reaches the maximum target where [15, 165]
+    // does not, [15, 165] raises the minimum further.
     const double lo = s_.min_dihedral_target, hi = s_.max_dihedral_target;
-    if (lo > 15 || hi < 165) {
+    for (const double stage_lo : {10.0, 15.0}) {
+      constexpr double stage_hi = 165.0;
+      if (!(lo > stage_lo || hi < stage_hi)) continue;
       double a, b;
       std::size_t n;
-      set_targets(std::min(lo, 15.0), std::max(hi, 165.0));
+      set_targets(std::min(lo, stage_lo), std::max(hi, stage_hi));
       screen_all(&a, &b, &n);
       if (n > 0) smooth(&r, &moved, s_.max_passes);
       set_targets(lo, hi);
       screen_all(&a, &b, &n);
-      // What the first stage reached is not given back.
+      // What a stage reached is not given back.
       min_guard_ = std::max(min_guard_, a);
       max_guard_ = std::min(max_guard_, b);
     }
