@@ -1069,6 +1069,21 @@ TEST(BinaryWriters, VtuAppendedRawAndZlibHoldTheMeshArrays) {
     EXPECT_EQ(type, "UInt8");
     EXPECT_EQ(vtu_appended_array(f, "material", &type), bytes_of(mesh.materials));
     EXPECT_EQ(type, "Int32");
+    if (encoding == CGAL::IO::VTU_encoding::zlib_fast) {
+      // With threads the largest compressed array (Points) is compressed
+      // while the others are written and comes last: other offsets, same
+      // arrays, as many appended bytes.
+      std::ostringstream threaded;
+      ASSERT_TRUE(CGAL::IO::write_VTU(threaded, mesh, encoding, 1, 3));
+      const std::string g = threaded.str();
+      EXPECT_EQ(g.size() - g.find("<AppendedData"), f.size() - f.find("<AppendedData"));
+      EXPECT_NE(g, f);
+      for (const char* name : {"Points", "connectivity", "offsets", "types", "material"})
+        EXPECT_EQ(vtu_appended_array(g, name, &type), vtu_appended_array(f, name, &type)) << name;
+      const std::size_t points_offset = g.find("offset=\"", g.find("Name=\"Points\""));
+      const std::size_t material_offset = g.find("offset=\"", g.find("Name=\"material\""));
+      EXPECT_GT(std::stoull(g.substr(points_offset + 8)), std::stoull(g.substr(material_offset + 8)));
+    }
   }
   // Interface triangles: compact vertices, the pairs, the patch ids.
   const auto patches = LC::internal::medit_patches(mesh.triangle_materials);
@@ -1076,7 +1091,8 @@ TEST(BinaryWriters, VtuAppendedRawAndZlibHoldTheMeshArrays) {
   for (auto encoding : {CGAL::IO::VTU_encoding::zlib, CGAL::IO::VTU_encoding::zlib_fast}) {
     SCOPED_TRACE(encoding == CGAL::IO::VTU_encoding::zlib ? "interfaces, zlib" : "interfaces, zlib_fast");
     std::ostringstream os;
-    ASSERT_TRUE(CGAL::IO::write_VTU_interfaces(os, mesh, encoding));
+    ASSERT_TRUE(CGAL::IO::write_VTU_interfaces(os, mesh, encoding, 1,
+                                               encoding == CGAL::IO::VTU_encoding::zlib_fast ? 2u : 1u));
     const std::string f = os.str();
     std::string type;
     const std::string vertex = vtu_appended_array(f, "vertex", &type);

@@ -18,9 +18,11 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <exception>
 #include <limits>
 #include <ostream>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <type_traits>
 #include <utility>
@@ -112,30 +114,75 @@ bool write_vtu_piece(std::ostream& os, const std::string& comment, std::uint64_t
   constexpr std::size_t n = sizeof...(Emit);
   const char* sections[n] = {arrays.section...};
   const bool stored[n] = {(encoding == VTU_encoding::zlib_fast && arrays.indices)...};
-  // zlib: every compressed array compressed first, since the header gives
-  // the offsets (a stored array's size follows from its length).
-  std::vector<std::vector<unsigned char>> blobs;
-  std::uint64_t offsets[n + 1] = {0};
+  const std::uint64_t bytes[n] = {arrays.values * vtk_type_size(arrays.type)...};
+  // zlib_fast with threads: the largest compressed array is compressed by a
+  // second thread while the others are written, and is appended last (its
+  // offset is the sum of the others' sizes; VTK and meshio find every array
+  // by its offset). The bytes do not depend on the thread count.
+  std::size_t deferred = n;  // none
+  if (encoding == VTU_encoding::zlib_fast && threads > 1) {
+    std::uint64_t largest = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!stored[i] && bytes[i] > largest) {
+        largest = bytes[i];
+        deferred = i;
+      }
+  }
+  // zlib: the other compressed arrays are compressed first, since the
+  // header gives the offsets (a stored array's size follows from its length).
+  std::vector<std::vector<unsigned char>> blobs(n);
+  // The deferred array is compressed by a worker from the start, alongside
+  // the compression of the others and the writing; its emit() reads only
+  // the data of that array, which nothing else touches meanwhile. Joined on
+  // every path.
+  struct Joiner {
+    std::thread thread;
+    ~Joiner() {
+      if (thread.joinable()) thread.join();
+    }
+  } worker;
+  std::exception_ptr worker_error;
+  if (format == 2 && deferred < n) {
+    std::size_t index = 0;
+    auto launch = [&](auto& a) {
+      if (index++ != deferred) return;
+      worker.thread = std::thread([&a, &blobs, &worker_error, deferred, level] {
+        try {
+          Zlib_block_compressor z(level, std::size_t(1) << 20, 1);
+          a.emit(z);
+          blobs[deferred] = z.finish();
+        } catch (...) {
+          worker_error = std::current_exception();
+        }
+      });
+    };
+    (launch(arrays), ...);
+  }
+  std::uint64_t offsets[n] = {0};
   if (format == 2) {
-    blobs.reserve(n);
+    std::uint64_t size[n] = {0};
     std::size_t index = 0;
     auto compress = [&](auto& a) {
       const std::size_t i = index++;
       if (stored[i]) {
-        blobs.emplace_back();
-        offsets[i + 1] =
-            offsets[i] + Stored_zlib_block_writer::encoded_size(a.values * vtk_type_size(a.type));
-        return;
+        size[i] = Stored_zlib_block_writer::encoded_size(bytes[i]);
+      } else if (i != deferred) {
+        Zlib_block_compressor z(level, std::size_t(1) << 20, threads);
+        a.emit(z);
+        blobs[i] = z.finish();
+        size[i] = blobs[i].size();
       }
-      Zlib_block_compressor z(level, std::size_t(1) << 20, threads);
-      a.emit(z);
-      blobs.push_back(z.finish());
-      offsets[i + 1] = offsets[i] + blobs.back().size();
     };
     (compress(arrays), ...);
+    std::uint64_t at = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (i != deferred) {
+        offsets[i] = at;
+        at += size[i];
+      }
+    if (deferred < n) offsets[deferred] = at;
   } else if (format == 1) {
-    const std::uint64_t bytes[n] = {arrays.values * vtk_type_size(arrays.type)...};
-    for (std::size_t i = 0; i < n; ++i) offsets[i + 1] = offsets[i] + 8 + bytes[i];
+    for (std::size_t i = 0; i + 1 < n; ++i) offsets[i + 1] = offsets[i] + 8 + bytes[i];
   }
   const bool little = Lattice_cleaving_3::IO::internal::host_is_little_endian();
   {
@@ -201,16 +248,20 @@ bool write_vtu_piece(std::ostream& os, const std::string& comment, std::uint64_t
     std::size_t index = 0;
     auto append = [&](auto& a) {
       const std::size_t i = index++;
+      if (i == deferred) return;
       if (!stored[i]) {
         b.bytes(blobs[i].data(), blobs[i].size());
         std::vector<unsigned char>().swap(blobs[i]);
         return;
       }
-      Stored_zlib_block_writer z(b, a.values * vtk_type_size(a.type));
+      Stored_zlib_block_writer z(b, bytes[i]);
       a.emit(z);
       z.finish();
     };
     (append(arrays), ...);
+    if (worker.thread.joinable()) worker.thread.join();
+    if (worker_error) std::rethrow_exception(worker_error);
+    if (deferred < n) b.bytes(blobs[deferred].data(), blobs[deferred].size());
   } else if (format == 1) {
     Binary_writer b(os);
     auto raw = [&](auto& a) {
@@ -303,7 +354,9 @@ bool write_VTU(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
 /// `zlib_level` (1 fastest .. 9 smallest) applies to `VTU_encoding::zlib`,
 /// whose 1 MiB blocks are compressed by `threads` threads (the bytes do not
 /// depend on it), and to the arrays `VTU_encoding::zlib_fast` compresses
-/// (Points, types, material; connectivity and offsets are stored).
+/// (Points, types, material; connectivity and offsets are stored; with
+/// `threads > 1` the Points are compressed by a worker thread while the
+/// rest is written, and appended last).
 /// Returns false, writing nothing, if the mesh arrays have inconsistent
 /// sizes, and false if the stream fails.
 template <class K>
