@@ -641,23 +641,10 @@ inline void prune_medial_voxels(const Medial_input& in, const Feature_size_optio
       scratch[std::size_t(v)] = best;
     }
   };
-  // A raster sweep reads the 13 neighbours before each voxel: rows of one
-  // wavefront 2 k + j (sweep order) depend on earlier wavefronts only and
-  // run in parallel, with the serial sweep's result.
-  for (int pass = 0; pass < 2; ++pass) {
-    const int sg = pass == 0 ? 1 : -1;
-    for (std::ptrdiff_t front = 0; front < 2 * (nz - 1) + ny; ++front) {
-      const std::ptrdiff_t k_first = std::max<std::ptrdiff_t>(0, (front - ny + 2) / 2),
-                           k_last = std::min<std::ptrdiff_t>(nz - 1, front / 2);
-      if (k_last < k_first) continue;
-      parallel_chunks(std::size_t(k_last - k_first + 1), 4, [&](std::size_t b, std::size_t e) {
-        for (std::size_t x = b; x < e; ++x) {
-          const std::ptrdiff_t kk = k_first + std::ptrdiff_t(x), jj = front - 2 * kk;
-          sweep_row(sg, pass == 0 ? jj : ny - 1 - jj, pass == 0 ? kk : nz - 1 - kk);
-        }
-      });
-    }
-  }
+  // Each sweep reads the 13 neighbours before each voxel: by wavefronts.
+  for (int sg : {1, -1})
+    for_each_row_by_wavefront(ny, nz, sg > 0,
+                              [&](std::ptrdiff_t j, std::ptrdiff_t k) { sweep_row(sg, j, k); });
   for_each_voxel(g, [&](std::size_t v) {
     if (medial[v] && double(scratch[v]) > options.scale * std::sqrt(g.squared_length(in.ft[v])) + tolerance)
       medial[v] = 0;

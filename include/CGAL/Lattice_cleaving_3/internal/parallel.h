@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -86,6 +87,30 @@ std::vector<T> parallel_gather(std::size_t n, std::size_t grain, F&& f) {
     std::vector<T>().swap(p);
   }
   return out;
+}
+
+/// The rows (j, k) of an ny x nz grid of rows in the order of a raster sweep
+/// (forward: k, then j increasing; backward: both decreasing), for sweeps
+/// where each voxel reads the 13 neighbours before it: the voxel before it
+/// in its row, the row before it in its plane and rows j - 1 .. j + 1 of the
+/// plane before. Row (j, k) then depends only on rows of smaller 2 k + j
+/// (sweep order), so the rows of one wavefront 2 k + j run in parallel and
+/// the result is that of the serial sweep, bit for bit. f(j, k) sweeps one
+/// row in its own direction.
+template <class F>
+void for_each_row_by_wavefront(std::ptrdiff_t ny, std::ptrdiff_t nz, bool forward, F&& f) {
+  for (std::ptrdiff_t front = 0; front < 2 * (nz - 1) + ny; ++front) {
+    // Rows (jj, kk) in sweep coordinates with 2 kk + jj = front.
+    const std::ptrdiff_t k_first = std::max<std::ptrdiff_t>(0, (front - ny + 2) / 2),
+                         k_last = std::min<std::ptrdiff_t>(nz - 1, front / 2);
+    if (k_last < k_first) continue;
+    parallel_chunks(std::size_t(k_last - k_first + 1), 4, [&](std::size_t b, std::size_t e) {
+      for (std::size_t x = b; x < e; ++x) {
+        const std::ptrdiff_t kk = k_first + std::ptrdiff_t(x), jj = front - 2 * kk;
+        f(forward ? jj : ny - 1 - jj, forward ? kk : nz - 1 - kk);
+      }
+    });
+  }
 }
 
 }  // namespace internal

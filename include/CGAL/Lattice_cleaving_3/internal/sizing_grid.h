@@ -259,26 +259,13 @@ class Sizing_grid {
     sweep(backward, -1);
   }
 
-  /// One raster sweep of the chamfer limit. A voxel reads its 13 neighbours
-  /// earlier in the sweep: in the rows (j, k) before it in its plane and in
-  /// rows j - 1 .. j + 1 of the plane before. So the rows of one wavefront
-  /// 2 k + j (sweep order) depend only on earlier wavefronts and run in
-  /// parallel; the result is that of the serial sweep, bit for bit.
+  /// One raster sweep of the chamfer limit, by wavefronts of rows
+  /// (for_each_row_by_wavefront: a voxel reads its 13 neighbours earlier in
+  /// the sweep), with the serial sweep's result.
   template <class Steps>
   void sweep(const Steps& steps, int direction) {
-    const std::ptrdiff_t ny = std::ptrdiff_t(dims_[1]), nz = std::ptrdiff_t(dims_[2]);
-    for (std::ptrdiff_t front = 0; front < 2 * (nz - 1) + ny; ++front) {
-      // Rows (jj, kk) of the sweep with 2 kk + jj = front.
-      const std::ptrdiff_t k_first = std::max<std::ptrdiff_t>(0, (front - ny + 2) / 2),
-                           k_last = std::min<std::ptrdiff_t>(nz - 1, front / 2);
-      if (k_last < k_first) continue;
-      parallel_chunks(std::size_t(k_last - k_first + 1), 4, [&](std::size_t b, std::size_t e) {
-        for (std::size_t x = b; x < e; ++x) {
-          const std::ptrdiff_t kk = k_first + std::ptrdiff_t(x), jj = front - 2 * kk;
-          sweep_row(steps, direction, direction > 0 ? jj : ny - 1 - jj, direction > 0 ? kk : nz - 1 - kk);
-        }
-      });
-    }
+    for_each_row_by_wavefront(std::ptrdiff_t(dims_[1]), std::ptrdiff_t(dims_[2]), direction > 0,
+                              [&](std::ptrdiff_t j, std::ptrdiff_t k) { sweep_row(steps, direction, j, k); });
   }
 
   template <class Steps>
