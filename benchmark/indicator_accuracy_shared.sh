@@ -32,6 +32,7 @@ mode="${1:-run}"
 case "$mode" in run|report) ;; *) echo "usage: $0 [run [VOLUME ...]|report]" >&2; exit 2;; esac
 csv=benchmark/results/indicators/shared_partial.csv
 txt=benchmark/results/indicators/shared_partial.txt
+err="${TMPDIR:-/tmp}/indicator_accuracy_shared.$$.err"  # each run's stderr (its last line goes to $txt on failure)
 
 if [ "$mode" = run ]; then
   data_dir="${LC3_DATA_DIR:-$(cd .. && pwd)/shared/data}"
@@ -67,8 +68,8 @@ if [ "$mode" = run ]; then
     ( ulimit -v "$mem_kb"
       exec nice -n 10 /usr/bin/time -f "# peak RSS %M KB, wall %e s, CPU %U+%S s" -a -o "$txt" \
         "$bin" --indicators "$2" --cells "$3" --feature-scale "$fs" --threads 1 --csv "$csv" \
-        "$data_dir/$1.nrrd" ) >> "$txt" 2>> "$txt.err" || st=$?
-    [ $st = 0 ] || echo "# exit $st ($(tail -1 "$txt.err" 2>/dev/null))" >> "$txt"
+        "$data_dir/$1.nrrd" ) >> "$txt" 2>> "$err" || st=$?
+    [ $st = 0 ] || echo "# exit $st ($(tail -1 "$err" 2>/dev/null))" >> "$txt"
     return $st
   }
   for v in "${volumes[@]}"; do
@@ -89,7 +90,7 @@ if [ "$mode" = run ]; then
       have "$v" "$ind" 2 || { echo "[indicators] $v $ind cell 2x voxel" >&2; one "$v" "$ind" 2 || true; }
     done
   done
-  rm -f "$txt.err"
+  rm -f "$err"
 fi
 
 exec /usr/bin/python3 - <<'PY'
