@@ -18,6 +18,9 @@
 # finest cell. Where a run at cell = voxel fails (memory cap, LC3_INDICATOR_MEMORY_KB), the next
 # cell of LC3_INDICATOR_FALLBACK_CELLS is tried and its row is labelled with its cell.
 #
+# Do not check out other versions of the results files while a run appends to them (git rebase,
+# checkout): the run keeps writing to the replaced file, and its rows are lost.
+#
 # Builds benchmark/indicator_accuracy from git archive HEAD into LC3_INDICATOR_BUILD_DIR (default
 # /tmp/lc3-indicator-build; -j1, ccache), unless LC3_INDICATOR_ACCURACY names a binary. Environment:
 #   LC3_DATA_DIR                  the shared volumes (default ../shared/data)
@@ -43,7 +46,9 @@ if [ "$mode" = run ]; then
   [ ${#volumes[@]} -gt 0 ] || volumes=(mcx_colin27 mcx_usc195_head mcx_digimouse iso2mesh_head3
                                         iso2mesh_brain_aseg vtk_frog_tissue)
   bin="${LC3_INDICATOR_ACCURACY:-}"
+  built="$bin"
   if [ -z "$bin" ]; then
+    built="built from $(git rev-parse --short=12 HEAD)"
     build_dir="${LC3_INDICATOR_BUILD_DIR:-/tmp/lc3-indicator-build}"
     rm -rf "$build_dir/src.new"; mkdir -p "$build_dir/src.new" "$build_dir/src"
     git archive HEAD | tar -x -C "$build_dir/src.new"
@@ -63,7 +68,7 @@ if [ "$mode" = run ]; then
   }
   one() {  # volume indicators cell -> exit status of the run
     local st=0
-    echo "# $(date -u '+%F %T') UTC, $(git rev-parse --short=12 HEAD): $bin --indicators $2 --cells $3" \
+    echo "# $(date -u '+%F %T') UTC, $built: $bin --indicators $2 --cells $3" \
       "--feature-scale $fs --threads 1 $1.nrrd (ulimit -v $mem_kb, nice 10; load $(cut -d' ' -f1-3 /proc/loadavg))" >> "$txt"
     ( ulimit -v "$mem_kb"
       exec nice -n 10 /usr/bin/time -f "# peak RSS %M KB, wall %e s, CPU %U+%S s" -a -o "$txt" \
