@@ -104,7 +104,9 @@ sys.path.insert(0, "benchmark")
 import accuracy_report
 
 def table(csv):
-    out = subprocess.run(["/usr/bin/python3", "benchmark/indicator_accuracy_table.py", csv, "--compact"],
+    import accuracy_vs_size
+    expect = ["--expect", ",".join(accuracy_vs_size.SHARED)] if "shared" in csv else []
+    out = subprocess.run(["/usr/bin/python3", "benchmark/indicator_accuracy_table.py", csv, "--compact"] + expect,
                          stdout=subprocess.PIPE, text=True, check=True)
     return out.stdout.strip()
 

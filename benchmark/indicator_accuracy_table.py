@@ -3,7 +3,7 @@
 # SPDX-License-Identifier: MIT
 """Markdown tables and target checks from indicator_accuracy CSV files.
 
-    benchmark/indicator_accuracy_table.py RESULTS.csv [--min-voxels 1000] [--compact]
+    benchmark/indicator_accuracy_table.py RESULTS.csv [--min-voxels 1000] [--compact] [--expect A,B,...]
 
 Per input and cell size, side by side for every indicator choice in the
 file: the largest |volume error| and the smallest Dice among labels of at
@@ -11,6 +11,7 @@ least --min-voxels voxels (octant sampling), and the labels lost. Then the
 issue 10 targets: at cell = voxel every such label within 2% of its voxel
 volume and min Dice >= 0.96; at 2x cells no such label losing more than 25%.
 Phantom inputs (phantom:NAME) are reported for label 1 and 2 regardless of size.
+--expect: the inputs every choice should have at cell = voxel (the missing ones are listed).
 --compact: one column per choice, "volume error / min Dice" (lost labels in brackets).
 When the file holds runs of several lattice modes (the CSV's grading column: graded, uniform,
 graded-fsF for indicator_accuracy --feature-scale F), a "lattice" column tells them apart.
@@ -29,6 +30,11 @@ def main():
     if "--min-voxels" in args:
         i = args.index("--min-voxels")
         min_voxels = int(args[i + 1])
+        del args[i : i + 2]
+    expect = []
+    if "--expect" in args:
+        i = args.index("--expect")
+        expect = [x for x in args[i + 1].split(",") if x]
         del args[i : i + 2]
     if len(args) != 1:
         print(__doc__)
@@ -107,8 +113,12 @@ def main():
         if not mine:
             continue
         met = sum(1 for v in mine if v[3])
+        measured = {k[0] for k, by in runs.items() if c in by and k[1] == 1}
+        missing = [e for e in expect if e not in measured]
         print("- %s: %d of %d met" % (c, met, len(mine))
-              + "".join("; not met: %s at %gx (%s)" % (v[0], v[2], v[4]) for v in mine if not v[3]))
+              + "".join("; not met: %s at %gx (%s)" % (v[0], v[2], v[4]) for v in mine if not v[3])
+              + ("; **not measured** at cell = voxel: %s (so not established on every volume)" % ", ".join(missing)
+                 if missing else ""))
     print()
     print("Largest volume loss at 2x cells (labels of >= %d voxels):" % min_voxels)
     print()
