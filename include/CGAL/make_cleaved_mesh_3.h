@@ -32,6 +32,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -176,21 +177,39 @@ Octree_lattice_3 adaptive_background_mesh(const Domain& domain, const Vec3& lo, 
   return Octree_lattice_3(only..., lo, hi, h, refinement.max_level(), refinement, octree_alignment);
 }
 
+/// The interface floor of the tetrahedron budget, and the leaves of the
+/// octree predicted at it (null without a budget), which the mesher
+/// completes instead of building them again.
+struct Floor_choice {
+  Budget_choice budget;
+  std::unique_ptr<Octree_lattice_3> leaves;
+};
+
 /// The interface floor for the tetrahedron budget (tetrahedron_budget.h):
 /// h0 when the predicted mesh fits, else the smallest floor that fits.
 template <class Domain>
-Budget_choice floor_for_budget(const Domain& domain, const Vec3& lo, const Vec3& hi, double h0,
-                               std::size_t budget, const Cleaving_parameters& params,
-                               const Data_sizing_inputs& in, std::size_t max_vertices) {
-  if (budget == 0) return {h0, 0, 0};
+Floor_choice floor_for_budget(const Domain& domain, const Vec3& lo, const Vec3& hi, double h0,
+                              std::size_t budget, const Cleaving_parameters& params,
+                              const Data_sizing_inputs& in, std::size_t max_vertices) {
+  Floor_choice choice;
+  if (budget == 0) {
+    choice.budget = {h0, 0, 0};
+    return choice;
+  }
+  std::vector<std::pair<double, std::unique_ptr<Octree_lattice_3>>> predicted;
   auto predict = [&](double floor) {
     const double h = lattice_cell_for_floor(floor, h0, lo, hi, max_vertices);
-    const Octree_lattice_3 leaves =
+    auto leaves = std::make_unique<Octree_lattice_3>(
         adaptive_background_mesh(domain, lo, hi, h, floor, params, data_sizing(domain, in, floor, h0, params),
-                                 Octree_lattice_3::Leaves_only());
-    return predicted_tetrahedra(leaves.leaves_per_level());
+                                 Octree_lattice_3::Leaves_only()));
+    const double n = predicted_tetrahedra(leaves->leaves_per_level());
+    predicted.emplace_back(floor, std::move(leaves));
+    return n;
   };
-  return cell_size_for_budget(h0, double(budget), predict);
+  choice.budget = cell_size_for_budget(h0, double(budget), predict);
+  for (auto& [floor, leaves] : predicted)
+    if (floor == choice.budget.cell_size) choice.leaves = std::move(leaves);
+  return choice;
 }
 
 }  // namespace internal
@@ -257,17 +276,23 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
       stats.seconds_sizing = seconds_since(t0);
       t0 = std::chrono::steady_clock::now();
       if (progress) progress("building the adaptive octree", 0);
-      const Budget_choice budget = floor_for_budget(domain, lo, hi, h, criteria.max_tetrahedra(), params,
-                                                    inputs, criteria.max_lattice_vertices());
+      Floor_choice floor = floor_for_budget(domain, lo, hi, h, criteria.max_tetrahedra(), params, inputs,
+                                            criteria.max_lattice_vertices());
+      const Budget_choice& budget = floor.budget;
       stats.seconds_budget = seconds_since(t0);
       stats.interface_floor = budget.cell_size;
       stats.predicted_tetrahedra = std::uint64_t(budget.predicted);
       stats.budget_predictions = unsigned(budget.predictions);
       const double fine =
           lattice_cell_for_floor(budget.cell_size, h, lo, hi, criteria.max_lattice_vertices());
-      const Octree_lattice_3 octree =
-          adaptive_background_mesh(domain, lo, hi, fine, budget.cell_size, params,
-                                   data_sizing(domain, inputs, budget.cell_size, h, params));
+      // The leaves of the accepted prediction, else (no budget) built now.
+      Octree_lattice_3 octree =
+          floor.leaves ? std::move(*floor.leaves)
+                       : adaptive_background_mesh(domain, lo, hi, fine, budget.cell_size, params,
+                                                  data_sizing(domain, inputs, budget.cell_size, h, params),
+                                                  Octree_lattice_3::Leaves_only());
+      floor.leaves.reset();
+      octree.complete();
       stats.seconds_grading = seconds_since(t0);
       stats.lattice_cells = {octree.cells()[0], octree.cells()[1], octree.cells()[2]};
       stats.lattice_spacing = octree.spacing();

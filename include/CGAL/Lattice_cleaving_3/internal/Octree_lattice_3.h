@@ -181,6 +181,12 @@ class Octree_lattice_3 {
     collect_leaves();
   }
 
+  /// Adds the tetrahedra to an octree built with Leaves_only (no-op when it
+  /// has them): the same background mesh as the full constructor gives.
+  void complete() {
+    if (tets_.empty()) tetrahedralise();
+  }
+
   /// The fine cells per axis of the octree lattice of cell h over [lo, hi]
   /// (see the constructor for `align`).
   static std::array<std::uint32_t, 3> fine_cells(const Vec3& lo, const Vec3& hi, double h, int align = 0) {
