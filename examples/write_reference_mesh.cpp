@@ -9,6 +9,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/write_cleaved_mesh_3.h>
 #include <CGAL/Lattice_cleaving_3/IO/atomic_file.h>
+#include <CGAL/Lattice_cleaving_3/IO/write_check_report.h>
 #include <CGAL/Lattice_cleaving_3/check_mesh.h>
 #include <CGAL/Lattice_cleaving_3/reference_meshes.h>
 

@@ -11,6 +11,7 @@
 #include <CGAL/Implicit_functions_cleaving_domain_3.h>
 #include <CGAL/Labeled_image_cleaving_domain_3.h>
 #include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
+#include <CGAL/Lattice_cleaving_3/IO/write_check_report.h>
 #include <CGAL/Lattice_cleaving_3/check_mesh.h>
 #include <CGAL/make_cleaved_mesh_3.h>
 #include <gtest/gtest.h>

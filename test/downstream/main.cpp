@@ -10,6 +10,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/write_cleaved_mesh_3.h>
 #include <CGAL/Implicit_functions_cleaving_domain_3.h>
+#include <CGAL/Lattice_cleaving_3/IO/write_check_report.h>
 #include <CGAL/Lattice_cleaving_3/check_mesh.h>
 #include <CGAL/make_cleaved_mesh_3.h>
 

@@ -463,9 +463,4 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
 }  // namespace Lattice_cleaving_3
 }  // namespace CGAL
 
-// Compatibility: the report writers (write_report_json, write_report_text)
-// moved to <CGAL/Lattice_cleaving_3/IO/write_check_report.h>; include that
-// header where they are used. This include goes once no user relies on it.
-#include <CGAL/Lattice_cleaving_3/IO/write_check_report.h>
-
 #endif  // CGAL_LATTICE_CLEAVING_3_CHECK_MESH_H
