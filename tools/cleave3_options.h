@@ -32,7 +32,7 @@ struct Cleave3_options {
   std::string histogram;                    ///< --histogram CSV path, empty if not asked
   std::string plot;                         ///< --plot PNG path, empty if not asked
   std::vector<std::int32_t> strip;          ///< --strip labels
-  unsigned threads = 0;                     ///< --threads; 0: library default (all hardware threads, <= 8)
+  unsigned threads = 0;                     ///< --threads; 0: library default (all hardware threads)
   bool uniform = false;                     ///< --uniform: no octree grading
   std::string label_indicators;             ///< --label-indicators NAME (Label_indicators); empty: faithful
   std::optional<double> max_cell_size;      ///< --max-cell-size, > 0; unset: no cap
