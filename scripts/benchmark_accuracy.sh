@@ -32,6 +32,8 @@
 #                           as such and not retried
 #   LC3_CLEAVE3, LC3_MESH_ACCURACY, LC3_PEER_MESH3, LC3_BASELINE_CLEAVE3
 #                           use these binaries instead of building them
+#   LC3_BUILD_NOTE          what the binaries are, stored in each new run (default: built from HEAD); give
+#                           it with prebuilt binaries
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$(pwd)"
@@ -97,7 +99,7 @@ if need scale && [ ! -f "$build_dir/volumes/iso2mesh_brain_aseg_512.nrrd" ]; the
   "$python" benchmark/upsample_volume.py "$data_dir/iso2mesh_brain_aseg.nrrd" 2 "$build_dir/volumes/iso2mesh_brain_aseg_512.nrrd"
 fi
 
-"$python" "${driver[@]}" run --curves "$curves" --build-note "cleave3 and mesh_accuracy: $(git rev-parse --short=12 HEAD); today: $baseline_ref" ${LC3_ACCURACY_VOLUMES:+--volumes "$LC3_ACCURACY_VOLUMES"} \
+"$python" "${driver[@]}" run --curves "$curves" --build-note "${LC3_BUILD_NOTE:-cleave3 and mesh_accuracy: $(git rev-parse --short=12 HEAD); today: $baseline_ref}" ${LC3_ACCURACY_VOLUMES:+--volumes "$LC3_ACCURACY_VOLUMES"} \
   --mesh3-bin "$mesh3" --cleave3-bin "$cleave3" --accuracy-bin "$accuracy" --baseline-bin "$baseline" \
   ${LC3_ADAPTIVE_PARAM:+--adaptive-param "$LC3_ADAPTIVE_PARAM"} \
   ${LC3_ADAPTIVE_VALUES:+--adaptive-values "$LC3_ADAPTIVE_VALUES"} \
