@@ -298,4 +298,28 @@ TEST(Adaptive, BudgetKeepsTheMeshNearItsSize) {
   EXPECT_EQ(before, after);
 }
 
+TEST(Adaptive, BudgetTooSmallForTheLabelsKeepsThem) {
+  // 2000 tetrahedra cannot hold the abdomen's 42 labels: the search must
+  // neither push the floor past the box (the sizing grid's quantum would
+  // then outgrow the small labels' cell and lose them) nor lose a label;
+  // it takes its smallest prediction, larger than the budget.
+  const LC::Label_image image =
+      LC::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/totalseg_abdomen_small.nrrd");
+  CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
+  const Result full = run(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::max_tetrahedra = 0));
+  const Result r = run(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::max_tetrahedra = 2000));
+  expect_valid(r);
+  const auto& d = image.dims;
+  const auto& sp = image.spacing;
+  const double extent = std::max({d[0] * sp[0], d[1] * sp[1], d[2] * sp[2]});
+  EXPECT_LE(r.stats.interface_floor, 1.01 * extent);
+  EXPECT_LT(r.mesh.tetrahedra.size(), full.mesh.tetrahedra.size());
+  std::set<int> before, after;
+  for (const auto& [label, m] : full.report.materials)
+    if (m.volume > 0) before.insert(label);
+  for (const auto& [label, m] : r.report.materials)
+    if (m.volume > 0) after.insert(label);
+  EXPECT_EQ(before, after);
+}
+
 }  // namespace

@@ -32,10 +32,10 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <utility>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -206,7 +206,8 @@ Floor_choice floor_for_budget(const Domain& domain, const Vec3& lo, const Vec3& 
     predicted.emplace_back(floor, std::move(leaves));
     return n;
   };
-  choice.budget = cell_size_for_budget(h0, double(budget), predict);
+  choice.budget = cell_size_for_budget(h0, double(budget), predict,
+                                       std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}));
   for (auto& [floor, leaves] : predicted)
     if (floor == choice.budget.cell_size) choice.leaves = std::move(leaves);
   return choice;

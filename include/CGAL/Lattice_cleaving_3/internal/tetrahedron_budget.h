@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -50,8 +51,16 @@ struct Budget_choice {
 /// The smallest finest cell h >= h0 (up to the search's resolution of a few
 /// percent of the budget) with predict(h) <= budget; predict(h) is the
 /// predicted output size with finest cell h. Gives h0 when it fits.
+/// `h_max` caps the cell: a floor beyond the box coarsens nothing more, and
+/// far beyond it the sizing grid's quantum would grow past the small labels'
+/// cell (they would be lost). The prediction need not fall with the cell
+/// (labels smaller than two floor cells keep the fine cell, and more labels
+/// are that small at a coarser floor): when no prediction fits, the cell of
+/// the smallest prediction is taken and the mesh is larger than the budget.
 template <class Predict>
-Budget_choice cell_size_for_budget(double h0, double budget, Predict&& predict) {
+Budget_choice cell_size_for_budget(double h0, double budget, Predict&& predict,
+                                   double h_max = std::numeric_limits<double>::infinity()) {
+  h_max = std::max(h_max, 1.01 * h0);
   Budget_choice best;
   double h = h0, n = predict(h);
   best.predictions = 1;
@@ -59,6 +68,11 @@ Budget_choice cell_size_for_budget(double h0, double budget, Predict&& predict) 
     best.cell_size = h, best.predicted = n;
     return best;
   }
+  double min_h = h, min_n = n;  // the smallest prediction so far
+  auto note = [&](double hh, double nn) {
+    ++best.predictions;
+    if (nn < min_n) min_h = hh, min_n = nn;
+  };
   // Aim a little below the budget so that the accepted prediction lands in
   // [0.85, 1] x budget; at most 8 predictions.
   const double target = 0.93 * budget;
@@ -71,16 +85,26 @@ Budget_choice cell_size_for_budget(double h0, double budget, Predict&& predict) 
     h_prev = h, n_prev = n;
     h = fits_h > 0 ? std::min(next, fits_h) : next;
     if (!(h > h0)) h = h0 * 1.01;
+    h = std::min(h, h_max);
     n = predict(h);
-    ++best.predictions;
+    note(h, n);
     if (n <= budget && (fits_h == 0 || h < fits_h)) fits_h = h, fits_n = n;
     if (n <= budget && n >= 0.85 * budget) break;
+    if (h >= h_max && n > budget) break;  // nothing coarser is possible
   }
   if (fits_h == 0) {
-    // Not reached in the steps given (a prediction that does not fall with
-    // h): double the cell until it fits, a bounded number of times.
-    fits_h = h;
-    for (int i = 0; i < 20 && (fits_n = predict(fits_h)) > budget; ++i) fits_h *= 2, ++best.predictions;
+    // Not reached in the steps given: double the cell until it fits, a
+    // bounded number of times, up to h_max; else the smallest prediction.
+    for (double x = std::min(2 * h, h_max); h < h_max; x = std::min(2 * x, h_max)) {
+      const double nx = predict(x);
+      note(x, nx);
+      if (nx <= budget) {
+        fits_h = x, fits_n = nx;
+        break;
+      }
+      if (x >= h_max || best.predictions >= 28) break;
+    }
+    if (fits_h == 0) fits_h = min_h, fits_n = min_n;
   }
   best.cell_size = fits_h, best.predicted = fits_n;
   return best;
