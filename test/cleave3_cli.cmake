@@ -158,6 +158,11 @@ if(NOT lost_report MATCHES "\"warnings\": \\[\"label 2 is lost: 16348 voxels[^]]
 endif()
 file(REMOVE ${WORK_DIR}/lost.mesh)
 expect(1 "label 4 is lost.*--strict: 4 warnings" ${mickey} -o ${WORK_DIR}/lost.mesh --cell-size 1e9 --strict)
+# A budget too small for the labels: every label is kept, and the exceeded
+# budget is a warning (the mesh is larger than asked).
+expect(0 "warning: the tetrahedron budget of 500 \\(--max-tetrahedra\\) cannot be met without losing labels"
+       ${mickey} -o ${WORK_DIR}/budget.mesh --max-tetrahedra 500 --quiet)
+file(REMOVE ${WORK_DIR}/budget.mesh)
 if(NOT EXISTS ${WORK_DIR}/lost.mesh)
   message(SEND_ERROR "--strict: the mesh was not written")
 endif()

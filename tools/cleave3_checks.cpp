@@ -63,4 +63,15 @@ std::vector<std::string> volume_warnings(const Input_summary& input,
   return warnings;
 }
 
+std::string budget_warning(std::size_t budget, const CGAL::Lattice_cleaving_3::Cleaving_statistics& stats,
+                           std::size_t tetrahedra) {
+  if (budget == 0 || stats.predicted_tetrahedra <= budget) return {};
+  std::ostringstream s;
+  s.imbue(std::locale::classic());
+  s << "the tetrahedron budget of " << budget << " (--max-tetrahedra) cannot be met without losing labels: "
+    << "the mesh has " << tetrahedra << " tetrahedra (the smallest prediction was "
+    << stats.predicted_tetrahedra << ")";
+  return s.str();
+}
+
 }  // namespace cleave3

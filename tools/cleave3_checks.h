@@ -12,7 +12,10 @@
 #include "cleave3_domain.h"
 #include "cleave3_options.h"
 
+#include <CGAL/Lattice_cleaving_3/Cleaving_statistics.h>
 #include <CGAL/Lattice_cleaving_3/check_mesh.h>
+
+#include <cstddef>
 
 #include <string>
 #include <vector>
@@ -36,6 +39,12 @@ constexpr double volume_warning_tolerance = 0.10;
 std::vector<std::string> volume_warnings(const Input_summary& input,
                                          const CGAL::Lattice_cleaving_3::Mesh_check_report& report,
                                          const std::vector<std::int32_t>& strip);
+
+/// A sentence when the tetrahedron budget (criteria max_tetrahedra, 0 =
+/// none) could not be met: the search took its smallest prediction, above
+/// the budget, because no coarser interface keeps every label. Else empty.
+std::string budget_warning(std::size_t budget, const CGAL::Lattice_cleaving_3::Cleaving_statistics& stats,
+                           std::size_t tetrahedra);
 
 }  // namespace cleave3
 
