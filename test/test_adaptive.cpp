@@ -279,6 +279,14 @@ TEST(Adaptive, BudgetSearchFindsTheFloor) {
 
 // The budget on a real volume: the abdomen at a quarter of its unbudgeted
 // size is within 25% of the budget, valid, and keeps every label.
+/// The labels with a positive volume in a mesh.
+std::set<int> labels_present(const Result& r) {
+  std::set<int> labels;
+  for (const auto& [label, m] : r.report.materials)
+    if (m.volume > 0) labels.insert(label);
+  return labels;
+}
+
 TEST(Adaptive, BudgetKeepsTheMeshNearItsSize) {
   const LC::Label_image image =
       LC::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/totalseg_abdomen_small.nrrd");
@@ -290,12 +298,7 @@ TEST(Adaptive, BudgetKeepsTheMeshNearItsSize) {
   EXPECT_GT(r.stats.interface_floor, domain.sampling_step());
   EXPECT_LE(double(r.mesh.tetrahedra.size()), 1.25 * double(budget));
   EXPECT_GE(double(r.mesh.tetrahedra.size()), 0.6 * double(budget));
-  std::set<int> before, after;
-  for (const auto& [label, m] : full.report.materials)
-    if (m.volume > 0) before.insert(label);
-  for (const auto& [label, m] : r.report.materials)
-    if (m.volume > 0) after.insert(label);
-  EXPECT_EQ(before, after);
+  EXPECT_EQ(labels_present(full), labels_present(r));
 }
 
 TEST(Adaptive, BudgetTooSmallForTheLabelsKeepsThem) {
@@ -314,12 +317,7 @@ TEST(Adaptive, BudgetTooSmallForTheLabelsKeepsThem) {
   const double extent = std::max({d[0] * sp[0], d[1] * sp[1], d[2] * sp[2]});
   EXPECT_LE(r.stats.interface_floor, 1.01 * extent);
   EXPECT_LT(r.mesh.tetrahedra.size(), full.mesh.tetrahedra.size());
-  std::set<int> before, after;
-  for (const auto& [label, m] : full.report.materials)
-    if (m.volume > 0) before.insert(label);
-  for (const auto& [label, m] : r.report.materials)
-    if (m.volume > 0) after.insert(label);
-  EXPECT_EQ(before, after);
+  EXPECT_EQ(labels_present(full), labels_present(r));
 }
 
 }  // namespace
