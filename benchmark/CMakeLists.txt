@@ -22,6 +22,9 @@ if(TARGET peers)
   find_package(CGAL REQUIRED COMPONENTS ImageIO)
   find_library(LC3_TETGEN_LIBRARY NAMES tet REQUIRED)
   target_link_libraries(peers PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO ${LC3_TETGEN_LIBRARY})
+  # Mesh_3's Parallel_tag (peers --mesher mesh3 --threads N): CGAL_LINKED_WITH_TBB.
+  include(CGAL_TBB_support)
+  target_link_libraries(peers PRIVATE CGAL::TBB_support)
   # The former programs' names, for the scripts that still call them
   # (scripts/benchmark_accuracy.sh, benchmark/accuracy_vs_size.py): links to
   # peers, which takes its mesher from its name. (A source tree synced

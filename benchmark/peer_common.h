@@ -37,6 +37,14 @@ inline std::size_t peak_rss_bytes() {
   return std::size_t(u.ru_maxrss) * 1024;
 }
 
+/// User + system CPU seconds of this process so far (all its threads).
+inline double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 inline double now_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -59,8 +67,10 @@ struct Args {
         std::exit(2);
       }
       a = a.substr(2);
-      if (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0) kv[a] = argv[++i];
-      else kv[a] = "1";
+      if (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0)
+        kv[a] = argv[++i];
+      else
+        kv[a] = "1";
     }
   }
   bool has(const std::string& k) const { return kv.count(k) > 0; }
@@ -79,7 +89,8 @@ struct Args {
 };
 
 /// Writes "key value" lines (appends: several programs may add to one file).
-inline void append_result(const std::string& path, const std::vector<std::pair<std::string, std::string>>& r) {
+inline void append_result(const std::string& path,
+                          const std::vector<std::pair<std::string, std::string>>& r) {
   std::ofstream out(path, std::ios::app);
   out.imbue(std::locale::classic());
   for (const auto& [k, v] : r) out << k << " " << v << "\n";

@@ -33,10 +33,20 @@ namespace lc3_mesh_3 {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Domain = CGAL::Labeled_mesh_domain_3<K>;
-using Tr = CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type;
-using C3t3 = CGAL::Mesh_complex_3_in_triangulation_3<Tr>;
-using Criteria = CGAL::Mesh_criteria_3<Tr>;
 using Mesh = CGAL::Cleaved_mesh_3<K>;
+
+/// The triangulation, complex and criteria for one concurrency tag
+/// (CGAL::Sequential_tag, or CGAL::Parallel_tag: needs CGAL_LINKED_WITH_TBB
+/// and TBB linked, CGAL::TBB_support).
+template <class Concurrency_tag>
+struct Types {
+  using Tr = typename CGAL::Mesh_triangulation_3<Domain, CGAL::Default, Concurrency_tag>::type;
+  using C3t3 = CGAL::Mesh_complex_3_in_triangulation_3<Tr>;
+  using Criteria = CGAL::Mesh_criteria_3<Tr>;
+};
+using Tr = Types<CGAL::Sequential_tag>::Tr;
+using C3t3 = Types<CGAL::Sequential_tag>::C3t3;
+using Criteria = Types<CGAL::Sequential_tag>::Criteria;
 
 /// A label image as Mesh_3 sees it.
 struct Image {
@@ -81,18 +91,21 @@ inline Image image_3(const CGAL::Lattice_cleaving_3::Label_image& in, bool whole
 
 /// The criteria of the peer benchmark from one size S (mm): facet_angle 30,
 /// facet_size S, facet_distance (S/3 in the benchmark), cell_radius_edge_ratio
-/// 3, cell_size S.
-inline Criteria criteria(double size, double facet_distance) {
+/// 3, cell_size S. `Criteria_` is the Mesh_criteria_3 of the triangulation
+/// (Types<Tag>::Criteria).
+template <class Criteria_ = Criteria>
+Criteria_ criteria(double size, double facet_distance) {
   namespace P = CGAL::parameters;
-  return Criteria(P::facet_angle = 30, P::facet_size = size, P::facet_distance = facet_distance,
-                  P::cell_radius_edge_ratio = 3, P::cell_size = size);
+  return Criteria_(P::facet_angle = 30, P::facet_size = size, P::facet_distance = facet_distance,
+                   P::cell_radius_edge_ratio = 3, P::cell_size = size);
 }
 
 /// The cells of the complex as a mesh in the coordinates of the label image
 /// `image` was made from, with label 0 restored; tetrahedra only (the
 /// triangles from_c3t3 computes are dropped, as the peers' medit files have
 /// none).
-inline Mesh to_image_mesh(const C3t3& c3t3, const Image& image) {
+template <class C3t3_>
+Mesh to_image_mesh(const C3t3_& c3t3, const Image& image) {
   Mesh m = CGAL::Lattice_cleaving_3::from_c3t3<K>(c3t3);
   for (auto& p : m.points)
     p = K::Point_3(p.x() + image.offset[0], p.y() + image.offset[1], p.z() + image.offset[2]);

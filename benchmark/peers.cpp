@@ -7,8 +7,10 @@
 // a result file (scripts/benchmark_peers.sh, benchmark/peers_report.py).
 //
 //   peers --mesher cleave --input IMAGE.nrrd --cell-size H --out MESH.mesh --result FILE [--uniform]
-//   [--threads N] peers --mesher mesh3 --input IMAGE.nrrd --mode calibrate --target-tets N --result FILE
+//         [--threads N] [--improve-out IMPROVED.mesh --improve-result FILE2]
+//   peers --mesher mesh3 --input IMAGE.nrrd --mode calibrate --target-tets N --result FILE [--tolerance F]
 //   peers --mesher mesh3 --input IMAGE.nrrd --mode default|seeded|odt --size S --out MESH.mesh --result FILE
+//         [--threads N]
 //   peers --mesher tetgen --input OURS.mesh --out MESH.mesh --result FILE [--switches pYq1.414]
 //
 // Without --mesher, the program's name chooses (peer_cleave, peer_mesh3,
@@ -16,7 +18,10 @@
 // scripts that call the former three programs).
 //
 // cleave: CGAL::make_cleaved_mesh_3 with the default criteria (or a cell
-// size; --uniform: no grading), single-threaded by default.
+// size; --uniform: no grading), single-threaded by default. With
+// --improve-out, also the same mesh after improve_quality (the pass of
+// `cleave3 --improve`, default options), its own result file: seconds =
+// meshing + pass.
 //
 // mesh3: the image is read with our reader and converted in memory to a
 // CGAL::Image_3 padded by one voxel of value 0 on every side, with label 0
@@ -27,7 +32,8 @@
 // facet_distance S/3, cell_radius_edge_ratio 3, cell_size S. Modes:
 //   calibrate  refinement only (no optimizers) with S chosen by a few
 //              log-log secant ("bisection") steps so that the tet count is
-//              within 2x of --target-tets (3 steps at most); prints S.
+//              within a factor --tolerance (default 1.25) of --target-tets
+//              (4 runs at most; the closest is taken); prints S.
 //   default    make_mesh_3 (perturb + exude, CGAL's default; their time
 //              limits = the refinement time, so counts vary run to run).
 //   seeded     initialize_triangulation_from_labeled_image (one seed per
@@ -37,6 +43,8 @@
 //              exude (default initialisation: on Colin27 the seeded
 //              initialisation gave 3x the tets of the default one at the
 //              same size, and ODT on top of it did not fit the time budget).
+// --threads N > 1: a CGAL::Parallel_tag triangulation, TBB limited to N
+// threads (tbb::global_control); modes default and calibrate only.
 //
 // tetgen: TetGen on a PLC made of OUR mesh's interface and boundary
 // triangles, one region seed per connected material region (the centroid of
@@ -55,6 +63,7 @@
 #include <CGAL/IO/write_cleaved_mesh_3.h>
 #include <CGAL/Labeled_image_cleaving_domain_3.h>
 #include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
+#include <CGAL/Lattice_cleaving_3/improve_quality.h>
 #include <CGAL/Mesh_3/initialize_triangulation_from_labeled_image.h>
 #include <CGAL/make_cleaved_mesh_3.h>
 #include <CGAL/make_mesh_3.h>
@@ -65,7 +74,10 @@
 #include <cmath>
 #include <memory>
 #include <numeric>
+#include <type_traits>
 #include <unordered_map>
+
+#include <tbb/global_control.h>
 
 // Last: tetgen.h defines macros (REAL, ...) that no header after it sees.
 #define TETLIBRARY
@@ -91,10 +103,12 @@ void run_cleave(const Args& a) {
   const CGAL::Cleaving_criteria_3<K> criteria(P::cell_size = a.real("cell-size", 0),
                                               P::grading = !a.has("uniform"));
   LC::Cleaving_statistics stats;
+  const double c0 = cpu_seconds();
   const double t0 = now_seconds();
   const Mesh mesh = CGAL::make_cleaved_mesh_3(domain, criteria, P::threads = unsigned(a.real("threads", 1)),
                                               P::statistics = &stats);
   const double seconds = now_seconds() - t0;
+  const double cpu = cpu_seconds() - c0;
   const std::size_t rss = peak_rss_bytes();
   write_mesh(a.need("out"), mesh);
   append_result(a.need("result"), {{"mesher", "cleaving"},
@@ -102,12 +116,40 @@ void run_cleave(const Args& a) {
                                                     " cell " + num(a.real("cell-size", 0)) + ", threads(" +
                                                     num(a.real("threads", 1)) + ")"},
                                    {"seconds", num(seconds)},
+                                   {"cpu_seconds", num(cpu)},
                                    {"peak_rss_bytes", std::to_string(rss)},
                                    {"octree_levels", std::to_string(stats.octree_levels)},
                                    {"tets", std::to_string(mesh.tetrahedra.size())}});
+  if (!a.has("improve-out")) return;
+  // The quality pass on a copy of the same mesh: what `cleave3 --improve`
+  // and `CGAL::parameters::improve_quality = true` do after meshing.
+  Mesh improved = mesh;
+  const double t1 = now_seconds();
+  const LC::Quality_statistics q = LC::improve_quality(improved);
+  const double pass_seconds = now_seconds() - t1;
+  write_mesh(a.need("improve-out"), improved);
+  append_result(a.need("improve-result"),
+                {{"mesher", "cleaving_improved"},
+                 {"settings", std::string(a.has("uniform") ? "uniform" : "graded") + " cell " +
+                                  num(a.real("cell-size", 0)) + ", threads(" + num(a.real("threads", 1)) +
+                                  ") + improve_quality (default Quality_options)"},
+                 {"seconds", num(seconds + pass_seconds)},
+                 {"pass_seconds", num(pass_seconds)},
+                 {"pass_vertices_moved", std::to_string(q.vertices_moved)},
+                 {"pass_flips", std::to_string(q.flips)},
+                 {"pass_work_limit_reached", q.work_limit_reached ? "1" : "0"},
+                 {"pass_max_relative_volume_change", num(q.max_relative_volume_change, 4)},
+                 {"peak_rss_bytes", std::to_string(peak_rss_bytes())},
+                 {"octree_levels", std::to_string(stats.octree_levels)},
+                 {"tets", std::to_string(improved.tetrahedra.size())}});
 }
 
-void run_mesh3(const Args& a) {
+// Mesh_3 with the triangulation of `Tag` (Sequential_tag or Parallel_tag).
+template <class Tag>
+void run_mesh3_with(const Args& a, unsigned threads) {
+  using C3t3 = typename M3::Types<Tag>::C3t3;
+  using Criteria = typename M3::Types<Tag>::Criteria;
+  constexpr bool parallel = std::is_same_v<Tag, CGAL::Parallel_tag>;
   const LC::Label_image in = LC::read_label_image(a.need("input"));
   const M3::Image conv = M3::image_3(in, true);
   const M3::Domain domain = M3::Domain::create_labeled_image_mesh_domain(conv.image);
@@ -117,20 +159,23 @@ void run_mesh3(const Args& a) {
   if (mode == "calibrate") {
     const double target = a.real("target-tets", 0);
     if (!(target > 0)) throw std::runtime_error("--target-tets needed");
+    // Close enough: within this factor of the target (default 1.25).
+    const double tolerance = a.real("tolerance", 1.25);
+    if (!(tolerance > 1)) throw std::runtime_error("--tolerance must be > 1");
     double box = 1;
     for (int d = 0; d < 3; ++d) box *= double(in.dims[std::size_t(d)]) * in.spacing[std::size_t(d)];
     // A regular tet of edge e has volume e^3/8.49; cell_size bounds the circumradius (0.61 e).
     double s = a.real("size", 0.61 * std::cbrt(8.49 * box / target));
     std::vector<std::pair<double, double>> tries;  // (s, tets)
     for (int step = 0; step < 4; ++step) {
-      M3::C3t3 c3t3 =
-          CGAL::make_mesh_3<M3::C3t3>(domain, M3::criteria(s, s / 3), P::no_perturb(), P::no_exude());
+      C3t3 c3t3 =
+          CGAL::make_mesh_3<C3t3>(domain, M3::criteria<Criteria>(s, s / 3), P::no_perturb(), P::no_exude());
       const double n = double(c3t3.number_of_cells_in_complex());
       std::cerr << "peers --mesher mesh3: calibrate step " << step << ": size " << s << " -> " << n
                 << " tets (target " << target << ")\n";
       tries.emplace_back(s, n);
-      if (n > target / 1.25 && n < target * 1.25) break;  // close enough: the final runs add/remove ~5-10%
-      double slope = -3;                                  // tets ~ s^-3 (volume) ... s^-2 (surface)
+      if (n > target / tolerance && n < target * tolerance) break;  // the final runs add/remove ~5-10%
+      double slope = -3;                                            // tets ~ s^-3 (volume) ... s^-2 (surface)
       if (tries.size() >= 2) {
         const auto& [s0, n0] = tries[tries.size() - 2];
         const double sl = std::log(n / n0) / std::log(s / s0);
@@ -150,33 +195,55 @@ void run_mesh3(const Args& a) {
 
   const double s = a.real("size", 0);
   if (!(s > 0)) throw std::runtime_error("--size needed");
-  const M3::Criteria criteria = M3::criteria(s, s / 3);
+  const Criteria criteria = M3::criteria<Criteria>(s, s / 3);
+  const double c0 = cpu_seconds();
   const double t0 = now_seconds();
-  M3::C3t3 c3t3;
+  C3t3 c3t3;
   std::string settings;
   if (mode == "default") {
-    c3t3 = CGAL::make_mesh_3<M3::C3t3>(domain, criteria);
+    c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria);
     settings = "make_mesh_3 default (perturb+exude)";
-  } else if (mode == "seeded") {
-    ::initialize_triangulation_from_labeled_image(c3t3, domain, conv.image, criteria, (unsigned char)0);
-    CGAL::refine_mesh_3(c3t3, domain, criteria);
-    settings = "seeded from the image + refine_mesh_3 (perturb+exude)";
-  } else if (mode == "odt") {
-    c3t3 = CGAL::make_mesh_3<M3::C3t3>(domain, criteria, P::odt(P::max_iteration_number = 10));
-    settings = "make_mesh_3 + ODT (10 it.) + perturb + exude";
+  } else if constexpr (!parallel) {
+    if (mode == "seeded") {
+      ::initialize_triangulation_from_labeled_image(c3t3, domain, conv.image, criteria, (unsigned char)0);
+      CGAL::refine_mesh_3(c3t3, domain, criteria);
+      settings = "seeded from the image + refine_mesh_3 (perturb+exude)";
+    } else if (mode == "odt") {
+      c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, P::odt(P::max_iteration_number = 10));
+      settings = "make_mesh_3 + ODT (10 it.) + perturb + exude";
+    } else {
+      throw std::runtime_error("unknown --mode " + mode);
+    }
   } else {
-    throw std::runtime_error("unknown --mode " + mode);
+    // Only the default run is compiled for Parallel_tag (each mode is one
+    // more instantiation of Mesh_3 in this heavy translation unit).
+    throw std::runtime_error("--threads > 1: only --mode default or calibrate, not " + mode);
   }
   const double seconds = now_seconds() - t0;
+  const double cpu = cpu_seconds() - c0;
   const std::size_t rss = peak_rss_bytes();
   const Mesh mesh = M3::to_image_mesh(c3t3, conv);
   write_mesh(a.need("out"), mesh);
   const std::size_t tets = mesh.tetrahedra.size();
+  settings += parallel ? ", Parallel_tag, " + std::to_string(threads) + " threads" : ", Sequential_tag";
   append_result(result, {{"mesher", "mesh3_" + mode},
                          {"settings", settings + ", size " + num(s, 4) + " mm (fs=cs=size, fd=size/3)"},
+                         {"threads", std::to_string(threads)},
                          {"seconds", num(seconds)},
+                         {"cpu_seconds", num(cpu)},
                          {"peak_rss_bytes", std::to_string(rss)},
                          {"tets", std::to_string(tets)}});
+}
+
+// --threads N (default 1): 1 is Sequential_tag, N > 1 Parallel_tag with TBB
+// limited to N threads.
+void run_mesh3(const Args& a) {
+  const double t = a.real("threads", 1);
+  if (!(t >= 1 && t <= 1024 && t == std::floor(t))) throw std::runtime_error("--threads must be 1..1024");
+  const unsigned threads = unsigned(t);
+  if (threads == 1) return run_mesh3_with<CGAL::Sequential_tag>(a, 1);
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  run_mesh3_with<CGAL::Parallel_tag>(a, threads);
 }
 
 struct Dsu {
