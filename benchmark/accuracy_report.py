@@ -397,7 +397,11 @@ def indicator_section(doc):
     for c in csvs:
         from accuracy_vs_size import SHARED
         expect = ["--expect", ",".join(SHARED)] if "shared" in os.path.basename(c) else []
-        out = subprocess.run(["/usr/bin/python3", script, c, "--compact"] + expect, stdout=subprocess.PIPE, text=True)
+        txt = c[:-len(".csv")] + ".txt"
+        if "shared" in os.path.basename(c) and os.path.exists(txt):
+            expect += ["--runs", os.path.relpath(txt, root)]  # labelling time, peak memory, failed runs
+        out = subprocess.run(["/usr/bin/python3", script, c, "--compact"] + expect, stdout=subprocess.PIPE, text=True,
+                             cwd=root)
         if out.returncode == 0:
             parts += ["#### `%s`" % os.path.relpath(c, root), "", out.stdout.strip(), ""]
     parts.append(IND_END)

@@ -15,7 +15,7 @@
 # interface in cells of the finest size (the cell given), as in the uniform lattice, while the
 # homogeneous regions grow (the mode column reads graded-fs1e6). The runs of earlier revisions in
 # the CSV (mode "graded") are of the post-hoc graded mesher, whose interfaces were also all at the
-# finest cell. Where a run at cell = voxel fails (memory cap, LC3_INDICATOR_MEMORY_KB), the next
+# finest cell. Where a run at cell = voxel fails (memory caps, LC3_INDICATOR_RSS_KB and _MEMORY_KB), the next
 # cell of LC3_INDICATOR_FALLBACK_CELLS is tried and its row is labelled with its cell.
 #
 # Do not check out other versions of the results files while a run appends to them (git rebase,
@@ -26,7 +26,11 @@
 #   LC3_DATA_DIR                  the shared volumes (default ../shared/data)
 #   LC3_INDICATORS                comma list (default faithful,bspline2)
 #   LC3_INDICATOR_FEATURE_SCALE   default 1e6
-#   LC3_INDICATOR_MEMORY_KB       address-space cap of one run (ulimit -v, default 10000000)
+#   LC3_INDICATOR_MEMORY_KB       address-space cap of one run (ulimit -v, default 16000000)
+#   LC3_INDICATOR_RSS_KB          resident-set cap of one run (default 8000000): a watchdog polls the
+#                                 run's RSS every 0.25 s and stops it above the cap (a run's address
+#                                 space is well above its RSS: under an 8 GB ulimit -v, mcx_colin27 failed
+#                                 with bad_alloc at 4.2 GB resident)
 #   LC3_INDICATOR_FALLBACK_CELLS  cells tried after 1 when it fails (default 1.25,1.5)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -40,7 +44,8 @@ err="${TMPDIR:-/tmp}/indicator_accuracy_shared.$$.err"  # each run's stderr (its
 if [ "$mode" = run ]; then
   data_dir="${LC3_DATA_DIR:-$(cd .. && pwd)/shared/data}"
   fs="${LC3_INDICATOR_FEATURE_SCALE:-1e6}"
-  mem_kb="${LC3_INDICATOR_MEMORY_KB:-10000000}"
+  mem_kb="${LC3_INDICATOR_MEMORY_KB:-16000000}"
+  rss_kb="${LC3_INDICATOR_RSS_KB:-8000000}"
   fallback="${LC3_INDICATOR_FALLBACK_CELLS:-1.25,1.5}"
   volumes=("$@")
   [ ${#volumes[@]} -gt 0 ] || volumes=(mcx_colin27 mcx_usc195_head mcx_digimouse iso2mesh_head3
@@ -69,12 +74,29 @@ if [ "$mode" = run ]; then
   one() {  # volume indicators cell -> exit status of the run
     local st=0
     echo "# $(date -u '+%F %T') UTC, $built: $bin --indicators $2 --cells $3" \
-      "--feature-scale $fs --threads 1 $1.nrrd (ulimit -v $mem_kb, nice 10; load $(cut -d' ' -f1-3 /proc/loadavg))" >> "$txt"
+      "--feature-scale $fs --threads 1 $1.nrrd (ulimit -v $mem_kb, RSS watchdog $rss_kb KB, nice 10;" \
+      "load $(cut -d' ' -f1-3 /proc/loadavg))" >> "$txt"
     ( ulimit -v "$mem_kb"
       exec nice -n 10 /usr/bin/time -f "# peak RSS %M KB, wall %e s, CPU %U+%S s" -a -o "$txt" \
         "$bin" --indicators "$2" --cells "$3" --feature-scale "$fs" --threads 1 --csv "$csv" \
-        "$data_dir/$1.nrrd" ) >> "$txt" 2>> "$err" || st=$?
-    [ $st = 0 ] || echo "# exit $st ($(tail -1 "$err" 2>/dev/null))" >> "$txt"
+        "$data_dir/$1.nrrd" ) >> "$txt" 2>> "$err" &
+    local pid=$! over=0 rss
+    # the watchdog: /usr/bin/time is $pid, the measured binary its child; stop it when its RSS passes the cap
+    while kill -0 "$pid" 2>/dev/null; do
+      rss=$(ps -o rss= --ppid "$pid" 2>/dev/null | awk '{s += $1} END {print s + 0}')
+      if [ "$rss" -gt "$rss_kb" ]; then
+        over=$rss
+        pkill -TERM -P "$pid" 2>/dev/null || true
+        break
+      fi
+      sleep 0.25
+    done
+    wait "$pid" || st=$?
+    if [ $over != 0 ]; then
+      echo "# exit $st (RSS watchdog: resident set $over KB over the cap of $rss_kb KB, stopped)" >> "$txt"
+    elif [ $st != 0 ]; then
+      echo "# exit $st ($(tail -1 "$err" 2>/dev/null))" >> "$txt"
+    fi
     return $st
   }
   for v in "${volumes[@]}"; do
@@ -106,7 +128,9 @@ import accuracy_report
 def table(csv):
     import accuracy_vs_size
     expect = ["--expect", ",".join(accuracy_vs_size.SHARED)] if "shared" in csv else []
-    out = subprocess.run(["/usr/bin/python3", "benchmark/indicator_accuracy_table.py", csv, "--compact"] + expect,
+    txt = csv[:-len(".csv")] + ".txt"
+    runs = ["--runs", txt] if "shared" in csv and os.path.exists(txt) else []  # labelling time, peak memory, failures
+    out = subprocess.run(["/usr/bin/python3", "benchmark/indicator_accuracy_table.py", csv, "--compact"] + expect + runs,
                          stdout=subprocess.PIPE, text=True, check=True)
     return out.stdout.strip()
 

@@ -4,6 +4,7 @@
 """Markdown tables and target checks from indicator_accuracy CSV files.
 
     benchmark/indicator_accuracy_table.py RESULTS.csv [--min-voxels 1000] [--compact] [--expect A,B,...]
+                                          [--runs RESULTS.txt]
 
 Per input and cell size, side by side for every indicator choice in the
 file: the largest |volume error| and the smallest Dice among labels of at
@@ -15,8 +16,16 @@ Phantom inputs (phantom:NAME) are reported for label 1 and 2 regardless of size.
 --compact: one column per choice, "volume error / min Dice" (lost labels in brackets).
 When the file holds runs of several lattice modes (the CSV's grading column: graded, uniform,
 graded-fsF for indicator_accuracy --feature-scale F), a "lattice" column tells them apart.
+--runs: the run log of benchmark/indicator_accuracy_shared.sh (indicator_accuracy's summary lines,
+each after a "# DATE UTC, ...: indicator_accuracy --indicators X --cells C ... V.nrrd" line and followed
+by "# peak RSS" or "# exit"): a table of labelling time (Cleaving_statistics::seconds_labels, one run
+per case, median where a case ran more than once) and peak memory per indicator choice for the runs in
+the CSV, the cost target of issue 10 (labelling within 1.5x of bspline2's time), and the runs that failed
+(not measured, with the reason).
 """
 import csv
+import re
+import statistics
 import sys
 from collections import OrderedDict, defaultdict
 
@@ -35,6 +44,11 @@ def main():
     if "--expect" in args:
         i = args.index("--expect")
         expect = [x for x in args[i + 1].split(",") if x]
+        del args[i : i + 2]
+    runs_log = None
+    if "--runs" in args:
+        i = args.index("--runs")
+        runs_log = args[i + 1]
         del args[i : i + 2]
     if len(args) != 1:
         print(__doc__)
@@ -102,8 +116,14 @@ def main():
                     verdicts.append((name, c, cell, ok, "largest loss %.2f%% (label %d)" % (-100 * min(loss[0], 0),
                                                                                           loss[1])))
         print("| %s | %s%g | %s |" % (inp, mode + " | " if modes else "", cell, " | ".join(cells)))
-    if not verdicts:
-        return 0
+    if verdicts:
+        print_verdicts(verdicts, choices, runs, expect, min_voxels)
+    if runs_log:
+        print_runs(runs_log, runs, choices)
+    return 0
+
+
+def print_verdicts(verdicts, choices, runs, expect, min_voxels):
     print()
     print("Targets (labels of >= %d voxels; cell = voxel: |dV| <= 2%% and min Dice >= 0.96; "
           "2x: loss <= 25%%):" % min_voxels)
@@ -126,7 +146,112 @@ def main():
         mine = [v for v in verdicts if v[1] == c and v[2] == 2]
         if mine:
             print("- %s: " % c + "; ".join("%s %s" % (v[0], v[4].replace("largest loss ", "")) for v in mine))
-    return 0
+
+
+HEADER = re.compile(r"^# .*indicator_accuracy --indicators (\S+) --cells (\S+) (?:--feature-scale (\S+) )?.*?"
+                    r"(\S+?)(?:\.nii\.gz|\.nrrd|\.nii) \((ulimit -v \d+)")
+PEAK = re.compile(r"^# peak RSS (\d+) KB, wall (\S+) s")
+EXIT = re.compile(r"^# exit (\d+) \((.*)\)$")
+
+
+def read_runs(path):
+    """The runs of an indicator_accuracy_shared.sh log: dicts with input, indicators, cell, mode,
+    label_s, total_s, peak_kb (None when not logged) and, for a failed run, exit and reason."""
+    out, pending, last = [], None, None  # pending: a logged command without its result yet
+    with open(path) as f:
+        for line in f:
+            line = line.rstrip("\n")
+            m = HEADER.match(line)
+            if m:
+                fs = m.group(3)
+                pending = {"input": m.group(4), "indicators": m.group(1), "cell": float(m.group(2)),
+                           "mode": "graded-fs" + fs if fs else "graded", "cap": m.group(5), "peak_kb": None}
+                last = None
+                continue
+            m = PEAK.match(line)
+            if m:
+                if pending is not None:
+                    pending["peak_kb"] = int(m.group(1))
+                elif last is not None:
+                    last["peak_kb"] = int(m.group(1))
+                continue
+            m = EXIT.match(line)
+            if m and pending is not None:
+                pending.update({"exit": int(m.group(1)), "reason": m.group(2).strip()})
+                out.append(pending)
+                pending = None
+                continue
+            t = line.split()
+            if len(t) < 12 or t[0] in ("input", "#"):
+                continue
+            try:
+                run = {"input": t[0], "indicators": t[1], "cell": float(t[2]), "mode": t[3],
+                       "label_s": float(t[-2]), "total_s": float(t[-1]), "peak_kb": None}
+            except ValueError:
+                continue
+            if pending is not None and (pending["input"], pending["indicators"], pending["cell"]) == (
+                    run["input"], run["indicators"], run["cell"]):
+                pending.update(run)
+                run = pending  # its peak follows
+            pending, last = None, run
+            out.append(run)
+    return out
+
+
+def print_runs(path, runs, choices):
+    log = read_runs(path)
+    done = [r for r in log if "exit" not in r and "label_s" in r and (r["input"], r["cell"], r["mode"]) in runs]
+    old, new = "bspline2", "faithful"
+    print()
+    print("Labelling time (`Cleaving_statistics::seconds_labels`, s; median where a case ran more than once) "
+          "and peak RSS (GB) per run, from `%s`:" % path)
+    print()
+    print("| input | cell (voxels) | " + " | ".join("%s: labelling s / total s / peak GB" % c for c in choices)
+          + (" | labelling %s / %s |" % (new, old) if old in choices and new in choices else " |"))
+    print("|" + "---|" * (2 + len(choices) + (old in choices and new in choices)))
+    ratios = []
+    for key in runs:
+        inp, cell, mode = key
+        med = {}
+        cols = []
+        for c in choices:
+            mine = [r for r in done if (r["input"], r["cell"], r["mode"], r["indicators"]) == (inp, cell, mode, c)]
+            if not mine:
+                cols.append("-")
+                continue
+            lab = statistics.median(r["label_s"] for r in mine)
+            tot = statistics.median(r["total_s"] for r in mine)
+            peaks = [r["peak_kb"] for r in mine if r["peak_kb"]]
+            med[c] = lab
+            cols.append("%.3f / %.1f / %s%s" % (lab, tot, "%.2f" % (max(peaks) / 1e6) if peaks else "-",
+                                                " (n=%d)" % len(mine) if len(mine) > 1 else ""))
+        ratio = ""
+        if old in med and new in med and med[old] > 0:
+            ratios.append((med[new] / med[old], inp, cell, mode))
+            ratio = " | %.2fx" % (med[new] / med[old])
+        elif old in choices and new in choices:
+            ratio = " | -"
+        print("| %s | %g | %s%s |" % (inp + (" (%s)" % mode if len({k[2] for k in runs}) > 1 else ""), cell,
+                                      " | ".join(cols), ratio))
+    if ratios:
+        over = [r for r in ratios if r[0] > 1.5]
+        worst = max(ratios)
+        print()
+        print("Cost target (labelling with %s within 1.5x of %s, per run): %s; %d of %d within, largest ratio "
+              "%.2fx (%s at %gx)%s." % (new, old, "met" if not over else "**not met**", len(ratios) - len(over),
+                                        len(ratios), worst[0], worst[1], worst[2],
+                                        "".join("; over: %s at %gx %.2fx" % (r[1], r[2], r[0]) for r in over)))
+    failed = [r for r in log if "exit" in r]
+    measured = {(r["input"], r["indicators"], r["cell"]) for r in done}
+    if failed:
+        print()
+        print("Runs that failed (not measured at that cell; the table shows the next cell that fitted, if any):")
+        print()
+        for r in failed:
+            later = " (measured later)" if (r["input"], r["indicators"], r["cell"]) in measured else ""
+            peak = ", peak RSS %.2f GB" % (r["peak_kb"] / 1e6) if r["peak_kb"] else ""
+            print("- %s %s at %gx: exit %d under %s KB%s (%s)%s" % (r["input"], r["indicators"], r["cell"],
+                                                                   r["exit"], r["cap"], peak, r["reason"], later))
 
 
 if __name__ == "__main__":
