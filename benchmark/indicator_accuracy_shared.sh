@@ -9,7 +9,7 @@
 #   benchmark/indicator_accuracy_shared.sh [run [VOLUME ...]]   runs what the CSV lacks, then report
 #   benchmark/indicator_accuracy_shared.sh report               the tables from the CSV files only
 #
-# The lattice: the uniform BCC lattice at cell = voxel does not fit the 10 GB cap on the 256^3-class
+# The lattice: the uniform BCC lattice at cell = voxel does not fit in memory on the 256^3-class
 # volumes (doc/benchmarks.md, cleaving table: 100-520M tetrahedra estimated at 110-150 bytes each),
 # so the runs are graded with --feature-scale 1e6: the data's sizing field divided by 1e6 puts every
 # interface in cells of the finest size (the cell given), as in the uniform lattice, while the
