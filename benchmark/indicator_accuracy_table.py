@@ -91,6 +91,7 @@ def main():
         ) + " |")
         print("|" + "---|" * (2 + modes + 3 * len(choices)))
     verdicts = []
+    measured = []  # (input, choice, cell, worst volume error, min Dice, largest loss) of the non-phantom runs
     for (inp, cell, mode), by_choice in runs.items():
         phantom = inp.startswith("phantom:")
         cells = []
@@ -107,6 +108,7 @@ def main():
                 cells.append("%.4f (%d)" % d if d else "-")
                 cells.append(str(lost))
             if not phantom and v:
+                measured.append((inp, c, cell, v, d, loss))
                 if cell == 1:
                     ok = abs(v[0]) <= 0.02 and d[0] >= 0.96
                     verdicts.append((name, c, cell, ok, "|dV| %.2f%% (label %d), min Dice %.4f (label %d)" % (
@@ -116,11 +118,55 @@ def main():
                     verdicts.append((name, c, cell, ok, "largest loss %.2f%% (label %d)" % (-100 * min(loss[0], 0),
                                                                                           loss[1])))
         print("| %s | %s%g | %s |" % (inp, mode + " | " if modes else "", cell, " | ".join(cells)))
+    if measured:
+        print_targets(measured, choices, expect, min_voxels)
     if verdicts:
         print_verdicts(verdicts, choices, runs, expect, min_voxels)
     if runs_log:
         print_runs(runs_log, runs, choices)
     return 0
+
+
+def print_targets(measured, choices, expect, min_voxels):
+    """Issue 10's accuracy targets, one line each per indicator choice, over every volume measured."""
+    print()
+    print("Issue #10 targets over the volumes measured (labels of >= %d voxels):" % min_voxels)
+    print()
+    for c in choices:
+        mine = [m for m in measured if m[1] == c]
+        one = [m for m in mine if m[2] == 1]
+        two = [m for m in mine if m[2] == 2]
+        if not mine:
+            continue
+        inputs = list(OrderedDict.fromkeys([m[0] for m in mine] + expect))
+        parts = []
+        if one:
+            wv = max(one, key=lambda m: abs(m[3][0]))
+            bad = [m for m in one if abs(m[3][0]) > 0.02]
+            parts.append("volumes at cell = voxel within 2%%: %s, largest |dV| %.2f%% (%s, label %d) over %d volumes%s" % (
+                "**not met**" if bad else "met", 100 * abs(wv[3][0]), wv[0], wv[3][1], len(one),
+                " (over 2%%: %s)" % ", ".join("%s %.2f%%" % (m[0], 100 * abs(m[3][0])) for m in bad) if bad else ""))
+            wd = min(one, key=lambda m: m[4][0])
+            bad = [m for m in one if m[4][0] < 0.96]
+            parts.append("min Dice at cell = voxel >= 0.96: %s, %.4f (%s, label %d)%s" % (
+                "**not met**" if bad else "met", wd[4][0], wd[0], wd[4][1],
+                " (below: %s)" % ", ".join("%s %.4f" % (m[0], m[4][0]) for m in bad) if bad else ""))
+        if two:
+            wl = min(two, key=lambda m: m[5][0])
+            bad = [m for m in two if m[5][0] < -0.25]
+            parts.append("2x cells, no loss over 25%%: %s, largest loss %.2f%% (%s, label %d) over %d volumes%s" % (
+                "**not met**" if bad else "met", -100 * min(wl[5][0], 0), wl[0], wl[5][1], len(two),
+                " (over 25%%: %s)" % ", ".join("%s %.2f%%" % (m[0], -100 * m[5][0]) for m in bad) if bad else ""))
+        miss1 = [i for i in inputs if i not in {m[0] for m in one}]
+        miss2 = [i for i in inputs if i not in {m[0] for m in two}]
+        other = [m for m in mine if m[2] not in (1, 2)]
+        if miss1:
+            parts.append("**not measured** at cell = voxel: %s" % ", ".join(
+                i + "".join(" (at %gx: %+.2f%%, min Dice %.4f)" % (m[2], 100 * m[3][0], m[4][0]) for m in other
+                            if m[0] == i) for i in miss1))
+        if miss2:
+            parts.append("**not measured** at 2x: %s" % ", ".join(miss2))
+        print("- %s: " % c + "; ".join(parts))
 
 
 def print_verdicts(verdicts, choices, runs, expect, min_voxels):
