@@ -11,22 +11,30 @@
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Cleaved_mesh_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Lattice_cleaving_3/IO/parallel_output.h>
+#include <CGAL/Lattice_cleaving_3/internal/parallel.h>
 #include <CGAL/Lattice_cleaving_3/mesh_faces.h>
 #include <CGAL/Lattice_cleaving_3/quality.h>
 #include <CGAL/number_utils.h>
 
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -138,8 +146,8 @@ struct Mesh_check_report {
 
 namespace internal {
 
-/// Neumaier's compensated sum: the total volume of 10M tetrahedra must still
-/// match the box volume to ~1e-15, which plain summation does not guarantee.
+/// Neumaier's compensated sum (the serial checker's sum before it became
+/// exact; kept for callers that want a fast, nearly exact running sum).
 class Compensated_sum {
  public:
   void add(double x) {
@@ -155,6 +163,124 @@ class Compensated_sum {
  private:
   double sum_ = 0.0;
   double compensation_ = 0.0;
+};
+
+/// The exact sum of doubles, rounded once at the end (to nearest, ties to
+/// even): a fixed-point accumulator in units of 2^-1074, the smallest
+/// subnormal, so that every finite double is an integer in it. The result
+/// does not depend on the order of the terms, nor on how partial sums are
+/// split and combined: the checker sums the volumes of chunks of tetrahedra
+/// on threads and gets the same bits for any number of threads. A NaN or
+/// infinite term makes the sum NaN (as the compensated sum did). Adding a
+/// term costs a few integer operations.
+class Exact_sum {
+ public:
+  void add(double x) {
+    if (x == 0) return;
+    if (!std::isfinite(x)) {
+      non_finite_ = true;
+      return;
+    }
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    const bool negative = (bits >> 63) != 0;
+    const unsigned exponent = unsigned((bits >> 52) & 0x7ff);
+    std::uint64_t mantissa = bits & ((std::uint64_t(1) << 52) - 1);
+    unsigned shift = 0;  // |x| = mantissa * 2^(shift - 1074)
+    if (exponent != 0) {
+      mantissa |= std::uint64_t(1) << 52;
+      shift = exponent - 1;
+    }
+    const unsigned limb = shift / 32;
+    const unsigned __int128 v = static_cast<unsigned __int128>(mantissa) << (shift % 32);
+    const std::int64_t p0 = std::int64_t(std::uint64_t(v) & 0xffffffffu);
+    const std::int64_t p1 = std::int64_t(std::uint64_t(v >> 32) & 0xffffffffu);
+    const std::int64_t p2 = std::int64_t(std::uint64_t(v >> 64));
+    if (negative) {
+      d_[limb] -= p0;
+      d_[limb + 1] -= p1;
+      d_[limb + 2] -= p2;
+    } else {
+      d_[limb] += p0;
+      d_[limb + 1] += p1;
+      d_[limb + 2] += p2;
+    }
+    // Each limb moves by less than 2^32 per term: carry long before 2^63.
+    if (++pending_ == (std::uint32_t(1) << 30)) normalize();
+  }
+  void add(const Exact_sum& other) {
+    Exact_sum o = other;
+    o.normalize();
+    normalize();
+    for (std::size_t i = 0; i < limbs; ++i) d_[i] += o.d_[i];
+    non_finite_ = non_finite_ || o.non_finite_;
+    normalize();
+  }
+  /// The sum rounded to the nearest double (ties to even); NaN if a term was
+  /// not finite, +-infinity if the sum overflows.
+  double value() const {
+    if (non_finite_) return std::numeric_limits<double>::quiet_NaN();
+    Exact_sum a = *this;
+    a.normalize();
+    const bool negative = a.d_[limbs - 1] < 0;
+    if (negative) {
+      for (auto& x : a.d_) x = -x;
+      a.normalize();
+    }
+    std::size_t top = limbs;
+    while (top > 0 && a.d_[top - 1] == 0) --top;
+    if (top == 0) return 0.0;
+    // Bit i of the magnitude (limbs are now in [0, 2^32)).
+    auto bit = [&](std::ptrdiff_t i) -> std::uint64_t {
+      return i < 0 ? 0 : (std::uint64_t(a.d_[std::size_t(i) / 32]) >> (std::size_t(i) % 32)) & 1u;
+    };
+    std::ptrdiff_t msb = std::ptrdiff_t(top - 1) * 32;
+    for (std::uint64_t t = std::uint64_t(a.d_[top - 1]) >> 1; t != 0; t >>= 1) ++msb;
+    double magnitude;
+    if (msb < 53) {
+      std::uint64_t m = 0;
+      for (std::ptrdiff_t i = msb; i >= 0; --i) m = (m << 1) | bit(i);
+      magnitude = std::ldexp(double(m), -1074);  // exact: m < 2^53
+    } else {
+      const std::ptrdiff_t low = msb - 52;  // the 53 bits [low, msb]
+      std::uint64_t m = 0;
+      for (std::ptrdiff_t i = msb; i >= low; --i) m = (m << 1) | bit(i);
+      const bool round = bit(low - 1) != 0;
+      bool sticky = false;
+      for (std::ptrdiff_t i = low - 2; i >= 0 && !sticky; --i) {
+        if (i % 32 == 31 && a.d_[std::size_t(i) / 32] == 0) {
+          i -= 31;  // a zero limb
+          continue;
+        }
+        sticky = bit(i) != 0;
+      }
+      std::ptrdiff_t e = low;
+      if (round && (sticky || (m & 1u))) {
+        if (++m == (std::uint64_t(1) << 53)) {
+          m >>= 1;
+          ++e;
+        }
+      }
+      magnitude = std::ldexp(double(m), int(e) - 1074);  // exact, or infinity
+    }
+    return negative ? -magnitude : magnitude;
+  }
+
+ private:
+  // 2^-1074 .. 2^1024 is 2098 bits; 72 limbs of 32 bits leave room for 2^32
+  // terms and the sign.
+  static constexpr std::size_t limbs = 72;
+  void normalize() {
+    for (std::size_t i = 0; i + 1 < limbs; ++i) {
+      const std::int64_t low = d_[i] & 0xffffffff;
+      d_[i + 1] += (d_[i] - low) / (std::int64_t(1) << 32);
+      d_[i] = low;
+    }
+    pending_ = 0;
+  }
+  std::array<std::int64_t, limbs> d_{};
+  std::uint32_t pending_ = 0;
+  bool non_finite_ = false;
 };
 
 inline double signed_volume(const Double_point_3& a, const Double_point_3& b, const Double_point_3& c,
@@ -187,21 +313,54 @@ class Message_log {
   std::size_t max_;
 };
 
-}  // namespace internal
+/// Appends `part` to `out` up to `max` messages: per-chunk messages taken in
+/// chunk order are the first messages of the serial loop.
+inline void append_messages(std::vector<std::string>& out, std::vector<std::string>& part, std::size_t max) {
+  for (auto& m : part) {
+    if (out.size() >= max) break;
+    out.push_back(std::move(m));
+  }
+  std::vector<std::string>().swap(part);
+}
 
-/// Checks a tetrahedral mesh: exact orientation of every tetrahedron,
-/// index sanity, duplicated and unreferenced vertices, face conformity
-/// (non-manifold faces, cracks and holes), volumes, dihedral angles, and the
-/// consistency of the interface triangles. Runs in O(n log n) time with a few
-/// bytes per face of extra memory (no map of faces); see doc/mesh_checker.md.
+/// Tetrahedra per chunk of the checker's loops, and vertices per chunk of
+/// its face matching. Fixed: the chunks, hence the results, never depend on
+/// the number of threads.
+constexpr std::size_t check_grain = 16384;
+constexpr std::size_t check_vertex_grain = 4096;
+
+/// What one chunk of tetrahedra contributes to the report.
+struct Tetrahedron_chunk {
+  std::size_t index_errors = 0, repeated = 0, inverted = 0, flat = 0, small = 0, large = 0;
+  double dihedral_min = std::numeric_limits<double>::infinity();
+  double dihedral_max = -std::numeric_limits<double>::infinity();
+  Dihedral_angle_histogram histogram;
+  Exact_sum volume;
+  struct Material {
+    int label;
+    std::size_t tetrahedra;
+    Exact_sum volume;
+  };
+  std::vector<Material> materials;  // in order of first appearance in the chunk
+  std::vector<std::string> messages;
+};
+
+/// What one chunk of vertices of the face matching contributes.
+struct Face_chunk {
+  std::size_t nonmanifold = 0, boundary = 0, open = 0, interface = 0, missing_interface = 0,
+              missing_boundary = 0, duplicated = 0, not_faces = 0, extra = 0, inconsistent = 0;
+  std::vector<std::string> messages;
+};
+
+/// check_mesh() on the threads of the enclosing arena.
 template <class K>
-Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_options& options = {}) {
-  using namespace internal;
+Mesh_check_report check_mesh_in_arena(const Cleaved_mesh_3<K>& mesh, const Mesh_check_options& options) {
   using Index = typename Cleaved_mesh_3<K>::Index;
   constexpr int outside = Cleaved_mesh_3<K>::outside_material;
+  const std::size_t max_messages = options.max_messages;
 
   Mesh_check_report r;
-  Message_log log(r.messages, options.max_messages);
+  Message_log log(r.messages, max_messages);
   const std::size_t nv = mesh.points.size();
   const std::size_t nt = mesh.tetrahedra.size();
   const std::size_t ntri = mesh.triangles.size();
@@ -219,121 +378,198 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
     return t < mesh.materials.size() ? mesh.materials[t] : outside;
   };
 
-  // Points as doubles, and the box.
+  // Points as doubles, and the box: per-chunk extremes combined in chunk
+  // order with the serial loop's std::min / std::max, which keep the first
+  // of equal values (and, as the serial loop, a NaN only at the first point).
   std::vector<Double_point_3> P(nv);
-  for (std::size_t i = 0; i < nv; ++i) P[i] = to_double_point(mesh.points[i]);
-  if (options.box) {
-    r.box = *options.box;
-  } else if (nv > 0) {
-    double lo[3] = {P[0][0], P[0][1], P[0][2]}, hi[3] = {lo[0], lo[1], lo[2]};
-    for (const auto& p : P)
-      for (int c = 0; c < 3; ++c) {
-        lo[c] = std::min(lo[c], p[c]);
-        hi[c] = std::max(hi[c], p[c]);
+  {
+    using Extremes = std::array<double, 6>;
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<Extremes> parts(number_of_chunks(nv, check_grain), Extremes{inf, inf, inf, -inf, -inf, -inf});
+    parallel_chunks(nv, check_grain, [&](std::size_t b, std::size_t e) {
+      Extremes& x = parts[b / check_grain];
+      for (std::size_t i = b; i < e; ++i) {
+        P[i] = to_double_point(mesh.points[i]);
+        for (std::size_t c = 0; c < 3; ++c) {
+          x[c] = std::min(x[c], P[i][c]);
+          x[c + 3] = std::max(x[c + 3], P[i][c]);
+        }
       }
-    r.box = CGAL::Bbox_3(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
-  } else {
-    r.box = CGAL::Bbox_3(0, 0, 0, 0, 0, 0);
+    });
+    if (options.box) {
+      r.box = *options.box;
+    } else if (nv > 0) {
+      double lo[3] = {P[0][0], P[0][1], P[0][2]}, hi[3] = {lo[0], lo[1], lo[2]};
+      for (const auto& x : parts)
+        for (std::size_t c = 0; c < 3; ++c) {
+          lo[c] = std::min(lo[c], x[c]);
+          hi[c] = std::max(hi[c], x[c + 3]);
+        }
+      r.box = CGAL::Bbox_3(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
+    } else {
+      r.box = CGAL::Bbox_3(0, 0, 0, 0, 0, 0);
+    }
   }
   r.box_volume =
       (r.box.xmax() - r.box.xmin()) * (r.box.ymax() - r.box.ymin()) * (r.box.zmax() - r.box.zmin());
 
-  // Per-tetrahedron checks. `usable[t]`: indices valid and distinct, so the
-  // tetrahedron takes part in face matching and geometry.
+  // Per-tetrahedron checks, in chunks. `usable[t]`: indices valid and
+  // distinct, so the tetrahedron takes part in face matching and geometry.
   std::vector<char> usable(nt, 0);
-  std::vector<char> referenced(nv, 0);
-  Compensated_sum total_volume;
-  std::map<int, Compensated_sum> material_volume;
+  std::unique_ptr<std::atomic<unsigned char>[]> referenced(new std::atomic<unsigned char>[nv]());
+  std::vector<Tetrahedron_chunk> tet_chunks(number_of_chunks(nt, check_grain));
+  parallel_chunks(nt, check_grain, [&](std::size_t b, std::size_t e) {
+    Tetrahedron_chunk& c = tet_chunks[b / check_grain];
+    Message_log clog(c.messages, max_messages);
+    Tetrahedron_chunk::Material* last = nullptr;
+    for (std::size_t t = b; t < e; ++t) {
+      const auto& T = mesh.tetrahedra[t];
+      bool in_range = true;
+      for (Index v : T) {
+        if (v >= nv)
+          in_range = false;
+        else
+          referenced[v].store(1, std::memory_order_relaxed);
+      }
+      if (!in_range) {
+        ++c.index_errors;
+        clog("tetrahedron ", t + 1, " has a vertex index outside [1, ", nv, "]");
+        continue;
+      }
+      if (T[0] == T[1] || T[0] == T[2] || T[0] == T[3] || T[1] == T[2] || T[1] == T[3] || T[2] == T[3]) {
+        ++c.repeated;
+        clog("tetrahedron ", t + 1, " repeats a vertex index");
+        continue;
+      }
+      usable[t] = 1;
+      const CGAL::Orientation o =
+          CGAL::orientation(to_epick<K>(mesh.points[T[0]]), to_epick<K>(mesh.points[T[1]]),
+                            to_epick<K>(mesh.points[T[2]]), to_epick<K>(mesh.points[T[3]]));
+      if (o == CGAL::NEGATIVE) {
+        ++c.inverted;
+        clog("tetrahedron ", t + 1, " is inverted (negative orientation)");
+      } else if (o == CGAL::COPLANAR) {
+        ++c.flat;
+        clog("tetrahedron ", t + 1, " is flat (its four vertices are coplanar)");
+      }
+      const double vol = signed_volume(P[T[0]], P[T[1]], P[T[2]], P[T[3]]);
+      c.volume.add(vol);
+      // Neighbouring tetrahedra mostly share a material: search the chunk's
+      // short list only when it changes.
+      const int m = material_of(t);
+      if (last == nullptr || last->label != m) {
+        last = nullptr;
+        for (auto& x : c.materials)
+          if (x.label == m) last = &x;
+        if (last == nullptr) {
+          c.materials.push_back({m, 0, Exact_sum()});
+          last = &c.materials.back();
+        }
+      }
+      last->volume.add(vol);
+      ++last->tetrahedra;
+
+      const std::array<double, 6> a = dihedral_angles(P[T[0]], P[T[1]], P[T[2]], P[T[3]]);
+      double lo = a[0], hi = a[0];
+      for (double x : a) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+        c.histogram.add(x);
+      }
+      c.dihedral_min = std::min(c.dihedral_min, lo);
+      c.dihedral_max = std::max(c.dihedral_max, hi);
+      if (lo < options.min_dihedral_threshold) ++c.small;
+      if (hi > options.max_dihedral_threshold) ++c.large;
+    }
+  });
+  // Combined in chunk order.
   r.dihedral_min = std::numeric_limits<double>::infinity();
   r.dihedral_max = -std::numeric_limits<double>::infinity();
-  int last_material = 0;
-  Compensated_sum* last_sum = nullptr;
-  Material_statistics* last_stats = nullptr;
-  for (std::size_t t = 0; t < nt; ++t) {
-    const auto& T = mesh.tetrahedra[t];
-    bool in_range = true;
-    for (Index v : T) {
-      if (v >= nv)
-        in_range = false;
-      else
-        referenced[v] = 1;
+  Exact_sum total_volume;
+  std::map<int, Exact_sum> material_volume;
+  for (auto& c : tet_chunks) {
+    r.index_errors += c.index_errors;
+    r.repeated_index_tetrahedra += c.repeated;
+    r.inverted_tetrahedra += c.inverted;
+    r.flat_tetrahedra += c.flat;
+    r.small_angle_tetrahedra += c.small;
+    r.large_angle_tetrahedra += c.large;
+    r.dihedral_min = std::min(r.dihedral_min, c.dihedral_min);
+    r.dihedral_max = std::max(r.dihedral_max, c.dihedral_max);
+    r.histogram.add(c.histogram);
+    total_volume.add(c.volume);
+    for (const auto& m : c.materials) {
+      r.materials[m.label].tetrahedra += m.tetrahedra;
+      material_volume[m.label].add(m.volume);
     }
-    if (!in_range) {
-      ++r.index_errors;
-      log("tetrahedron ", t + 1, " has a vertex index outside [1, ", nv, "]");
-      continue;
-    }
-    if (T[0] == T[1] || T[0] == T[2] || T[0] == T[3] || T[1] == T[2] || T[1] == T[3] || T[2] == T[3]) {
-      ++r.repeated_index_tetrahedra;
-      log("tetrahedron ", t + 1, " repeats a vertex index");
-      continue;
-    }
-    usable[t] = 1;
-    const CGAL::Orientation o =
-        CGAL::orientation(to_epick<K>(mesh.points[T[0]]), to_epick<K>(mesh.points[T[1]]),
-                          to_epick<K>(mesh.points[T[2]]), to_epick<K>(mesh.points[T[3]]));
-    if (o == CGAL::NEGATIVE) {
-      ++r.inverted_tetrahedra;
-      log("tetrahedron ", t + 1, " is inverted (negative orientation)");
-    } else if (o == CGAL::COPLANAR) {
-      ++r.flat_tetrahedra;
-      log("tetrahedron ", t + 1, " is flat (its four vertices are coplanar)");
-    }
-    const double vol = signed_volume(P[T[0]], P[T[1]], P[T[2]], P[T[3]]);
-    total_volume.add(vol);
-    // Neighbouring tetrahedra mostly share a material: look the map up only
-    // when it changes (map nodes are stable, the pointers stay valid).
-    const int m = material_of(t);
-    if (m != last_material || last_sum == nullptr) {
-      last_material = m;
-      last_sum = &material_volume[m];
-      last_stats = &r.materials[m];
-    }
-    last_sum->add(vol);
-    ++last_stats->tetrahedra;
-
-    const std::array<double, 6> a = dihedral_angles(P[T[0]], P[T[1]], P[T[2]], P[T[3]]);
-    double lo = a[0], hi = a[0];
-    for (double x : a) {
-      lo = std::min(lo, x);
-      hi = std::max(hi, x);
-      r.histogram.add(x);
-    }
-    r.dihedral_min = std::min(r.dihedral_min, lo);
-    r.dihedral_max = std::max(r.dihedral_max, hi);
-    if (lo < options.min_dihedral_threshold) ++r.small_angle_tetrahedra;
-    if (hi > options.max_dihedral_threshold) ++r.large_angle_tetrahedra;
+    append_messages(r.messages, c.messages, max_messages);
   }
+  std::vector<Tetrahedron_chunk>().swap(tet_chunks);
   if (r.dihedral_min > r.dihedral_max) r.dihedral_min = r.dihedral_max = 0.0;  // no usable tetrahedron
   r.volume = total_volume.value();
   for (auto& mv : material_volume) r.materials[mv.first].volume = mv.second.value();
   r.volume_relative_error =
       r.box_volume > 0 ? std::abs(r.volume - r.box_volume) / r.box_volume : (r.volume == 0 ? 0.0 : 1.0);
 
-  for (std::size_t v = 0; v < nv; ++v)
-    if (!referenced[v]) ++r.unreferenced_vertices;
+  {
+    std::vector<std::size_t> unreferenced(number_of_chunks(nv, check_grain), 0);
+    parallel_chunks(nv, check_grain, [&](std::size_t b, std::size_t e) {
+      std::size_t n = 0;
+      for (std::size_t v = b; v < e; ++v)
+        if (!referenced[v].load(std::memory_order_relaxed)) ++n;
+      unreferenced[b / check_grain] = n;
+    });
+    for (std::size_t n : unreferenced) r.unreferenced_vertices += n;
+  }
+  referenced.reset();
   if (r.unreferenced_vertices > 0) log(r.unreferenced_vertices, " vertices are used by no tetrahedron");
 
-  // Duplicated vertices: sort indices by coordinates, compare neighbours
-  // (non-finite points are left out: NaN would break the sort).
+  // Duplicated vertices: sort indices by coordinates (ties by index, so the
+  // order is unique and the parallel sort gives the serial one), compare
+  // neighbours (non-finite points are left out: NaN would break the sort).
   {
+    struct Finite_chunk {
+      std::vector<Index> finite;
+      std::vector<std::string> messages;
+    };
+    std::vector<Finite_chunk> parts(number_of_chunks(nv, check_grain));
+    parallel_chunks(nv, check_grain, [&](std::size_t b, std::size_t e) {
+      Finite_chunk& c = parts[b / check_grain];
+      Message_log clog(c.messages, max_messages);
+      c.finite.reserve(e - b);
+      for (std::size_t i = b; i < e; ++i) {
+        if (std::isfinite(P[i][0]) && std::isfinite(P[i][1]) && std::isfinite(P[i][2]))
+          c.finite.push_back(static_cast<Index>(i));
+        else
+          clog("vertex ", i + 1, " has a non-finite coordinate");
+      }
+    });
     std::vector<Index> order;
     order.reserve(nv);
-    for (std::size_t i = 0; i < nv; ++i) {
-      if (std::isfinite(P[i][0]) && std::isfinite(P[i][1]) && std::isfinite(P[i][2])) {
-        order.push_back(static_cast<Index>(i));
-      } else {
-        ++r.non_finite_vertices;
-        log("vertex ", i + 1, " has a non-finite coordinate");
-      }
+    for (auto& c : parts) {
+      order.insert(order.end(), c.finite.begin(), c.finite.end());
+      std::vector<Index>().swap(c.finite);
     }
-    std::sort(order.begin(), order.end(), [&](Index a, Index b) { return P[a] < P[b]; });
-    for (std::size_t i = 1; i < order.size(); ++i) {
-      if (P[order[i]] == P[order[i - 1]]) {
-        ++r.duplicated_vertices;
-        log("vertices ", std::min(order[i], order[i - 1]) + 1, " and ", std::max(order[i], order[i - 1]) + 1,
-            " have identical coordinates");
+    r.non_finite_vertices = nv - order.size();
+    for (auto& c : parts) append_messages(r.messages, c.messages, max_messages);
+    tbb::parallel_sort(order.begin(), order.end(),
+                       [&](Index a, Index b) { return P[a] < P[b] || (!(P[b] < P[a]) && a < b); });
+    std::vector<std::pair<std::size_t, std::vector<std::string>>> dup(
+        number_of_chunks(order.size(), check_grain));
+    parallel_chunks(order.size(), check_grain, [&](std::size_t b, std::size_t e) {
+      auto& c = dup[b / check_grain];
+      Message_log clog(c.second, max_messages);
+      for (std::size_t i = std::max<std::size_t>(b, 1); i < e; ++i) {
+        if (P[order[i]] == P[order[i - 1]]) {
+          ++c.first;
+          clog("vertices ", std::min(order[i], order[i - 1]) + 1, " and ",
+               std::max(order[i], order[i - 1]) + 1, " have identical coordinates");
+        }
       }
+    });
+    for (auto& c : dup) {
+      r.duplicated_vertices += c.first;
+      append_messages(r.messages, c.second, max_messages);
     }
   }
 
@@ -345,18 +581,27 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
       r.triangle_material_count_mismatch = true;
       log(ntri, " triangles but ", mesh.triangle_materials.size(), " triangle material pairs");
     }
-    for (std::size_t i = 0; i < ntri; ++i) {
-      const auto& f = mesh.triangles[i];
-      if (f[0] >= nv || f[1] >= nv || f[2] >= nv || f[0] == f[1] || f[0] == f[2] || f[1] == f[2]) {
-        ++r.triangle_index_errors;
-        log("triangle ", i + 1, " has an out-of-range or repeated vertex index");
-      } else {
-        triangle_usable[i] = 1;
+    std::vector<std::pair<std::size_t, std::vector<std::string>>> parts(number_of_chunks(ntri, check_grain));
+    parallel_chunks(ntri, check_grain, [&](std::size_t b, std::size_t e) {
+      auto& c = parts[b / check_grain];
+      Message_log clog(c.second, max_messages);
+      for (std::size_t i = b; i < e; ++i) {
+        const auto& f = mesh.triangles[i];
+        if (f[0] >= nv || f[1] >= nv || f[2] >= nv || f[0] == f[1] || f[0] == f[2] || f[1] == f[2]) {
+          ++c.first;
+          clog("triangle ", i + 1, " has an out-of-range or repeated vertex index");
+        } else {
+          triangle_usable[i] = 1;
+        }
       }
+    });
+    for (auto& c : parts) {
+      r.triangle_index_errors += c.first;
+      append_messages(r.messages, c.second, max_messages);
     }
   }
 
-  // Faces.
+  // Faces, grouped per chunk of vertices (their smallest vertex).
   const CGAL::Bbox_3& box = r.box;
   const double tol = options.box_tolerance;
   auto on_plane = [tol](double x, double plane) { return std::abs(x - plane) <= tol; };
@@ -371,10 +616,14 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
   };
   static const std::vector<std::array<Index, 3>> no_triangles;
   const auto& triangles = check_triangles ? mesh.triangles : no_triangles;
-  for_each_face_group(
+  const bool pair_count_mismatch = r.triangle_material_count_mismatch;
+  std::vector<Face_chunk> face_chunks(number_of_chunks(nv, check_vertex_grain));
+  parallel_face_groups(
       nv, mesh.tetrahedra, triangles, [&](std::size_t t) { return !usable[t]; },
-      [&](std::size_t i) { return !triangle_usable[i]; },
-      [&](const Face_entry* g, std::size_t n) {
+      [&](std::size_t i) { return !triangle_usable[i]; }, check_vertex_grain,
+      [&](std::size_t chunk, const Face_entry* g, std::size_t n) {
+        Face_chunk& c = face_chunks[chunk];
+        Message_log clog(c.messages, max_messages);
         std::size_t tets = 0;
         while (tets < n && !g[tets].is_triangle()) ++tets;
         const std::size_t tris = n - tets;
@@ -383,9 +632,9 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
 
         bool is_interface = false, is_boundary = false;
         if (tets > 2) {
-          ++r.nonmanifold_faces;
-          log("face (", face[0] + 1, ", ", face[1] + 1, ", ", face[2] + 1, ") is shared by ", tets,
-              " tetrahedra");
+          ++c.nonmanifold;
+          clog("face (", face[0] + 1, ", ", face[1] + 1, ", ", face[2] + 1, ") is shared by ", tets,
+               " tetrahedra");
         } else if (tets == 1) {
           bool closed_by_triangle = false;
           if (options.boundary_triangles_close_faces && check_triangles &&
@@ -395,48 +644,48 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
               if (ab[0] == outside || ab[1] == outside) closed_by_triangle = true;
             }
           if (closed_by_triangle || face_on_box(face)) {
-            ++r.boundary_faces;
+            ++c.boundary;
             is_boundary = true;
           } else {
-            ++r.open_faces;
-            log("face (", face[0] + 1, ", ", face[1] + 1, ", ", face[2] + 1, ") of tetrahedron ",
-                g[0].index + 1, " has no neighbour and is not on the box (crack or hole)");
+            ++c.open;
+            clog("face (", face[0] + 1, ", ", face[1] + 1, ", ", face[2] + 1, ") of tetrahedron ",
+                 g[0].index + 1, " has no neighbour and is not on the box (crack or hole)");
           }
         } else if (tets == 2 && material_of(g[0].index) != material_of(g[1].index)) {
-          ++r.interface_faces;
+          ++c.interface;
           is_interface = true;
         }
         if (!check_triangles) return;
 
         if (tris == 0) {
           if (is_interface) {
-            ++r.missing_interface_triangles;
-            log("interface face (", face[0] + 1, ", ", face[1] + 1, ", ", face[2] + 1,
-                ") between tetrahedra ", g[0].index + 1, " and ", g[1].index + 1,
-                " is not in the triangle list");
+            ++c.missing_interface;
+            clog("interface face (", face[0] + 1, ", ", face[1] + 1, ", ", face[2] + 1,
+                 ") between tetrahedra ", g[0].index + 1, " and ", g[1].index + 1,
+                 " is not in the triangle list");
           } else if (is_boundary) {
-            ++r.missing_boundary_triangles;
-            log("boundary face (", face[0] + 1, ", ", face[1] + 1, ", ", face[2] + 1, ") of tetrahedron ",
-                g[0].index + 1, " is not in the triangle list");
+            ++c.missing_boundary;
+            clog("boundary face (", face[0] + 1, ", ", face[1] + 1, ", ", face[2] + 1, ") of tetrahedron ",
+                 g[0].index + 1, " is not in the triangle list");
           }
           return;
         }
         if (tris > 1) {
-          r.duplicated_triangles += tris - 1;
-          log("triangle ", g[tets + 1].index + 1, " repeats triangle ", g[tets].index + 1);
+          c.duplicated += tris - 1;
+          clog("triangle ", g[tets + 1].index + 1, " repeats triangle ", g[tets].index + 1);
         }
         if (tets == 0) {
-          r.triangles_not_faces += tris;
-          log("triangle ", g[0].index + 1, " is not a face of any tetrahedron");
+          c.not_faces += tris;
+          clog("triangle ", g[0].index + 1, " is not a face of any tetrahedron");
           return;
         }
         if (tets == 2 && !is_interface) {
-          r.extra_triangles += tris;
-          log("triangle ", g[tets].index + 1, " lies between two tetrahedra of material ",
-              material_of(g[0].index));
+          c.extra += tris;
+          clog("triangle ", g[tets].index + 1, " lies between two tetrahedra of material ",
+               material_of(g[0].index));
           return;
         }
-        if (tets > 2 || r.triangle_material_count_mismatch) return;
+        if (tets > 2 || pair_count_mismatch) return;
         // Expected {a, b}: the normal points from material a into material b.
         for (std::size_t k = tets; k < n; ++k) {
           const std::size_t i = g[k].index;
@@ -451,13 +700,54 @@ Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_opt
           }
           const auto& ab = mesh.triangle_materials[i];
           if (ab[0] != from || ab[1] != into) {
-            ++r.inconsistent_triangle_materials;
-            log("triangle ", i + 1, " has materials {", ab[0], ", ", ab[1], "} but its tetrahedra give {",
-                from, ", ", into, "}");
+            ++c.inconsistent;
+            clog("triangle ", i + 1, " has materials {", ab[0], ", ", ab[1], "} but its tetrahedra give {",
+                 from, ", ", into, "}");
           }
         }
       });
+  for (auto& c : face_chunks) {
+    r.nonmanifold_faces += c.nonmanifold;
+    r.boundary_faces += c.boundary;
+    r.open_faces += c.open;
+    r.interface_faces += c.interface;
+    r.missing_interface_triangles += c.missing_interface;
+    r.missing_boundary_triangles += c.missing_boundary;
+    r.duplicated_triangles += c.duplicated;
+    r.triangles_not_faces += c.not_faces;
+    r.extra_triangles += c.extra;
+    r.inconsistent_triangle_materials += c.inconsistent;
+    append_messages(r.messages, c.messages, max_messages);
+  }
   return r;
+}
+
+}  // namespace internal
+
+/// Checks a tetrahedral mesh: exact orientation of every tetrahedron,
+/// index sanity, duplicated and unreferenced vertices, face conformity
+/// (non-manifold faces, cracks and holes), volumes, dihedral angles, and the
+/// consistency of the interface triangles. Runs in O(n log n) time with a few
+/// bytes per face of extra memory (no map of faces); see doc/mesh_checker.md.
+///
+/// Named parameter `CGAL::parameters::threads = n` (0, the default: all
+/// hardware threads): the checks run on `n` threads, in fixed chunks whose
+/// results are combined in chunk order, and the volumes are exact sums
+/// rounded once, so the report (every count, number and message) is the same
+/// for any `n` (doc/mesh_checker.md, section "Threads").
+template <class K, class... NamedParameters,
+          std::enable_if_t<internal::are_threads_parameters<NamedParameters...>, int> = 0>
+Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const Mesh_check_options& options,
+                             const NamedParameters&... np) {
+  return internal::run_with_threads(internal::threads_parameter(np...),
+                                    [&] { return internal::check_mesh_in_arena(mesh, options); });
+}
+
+/// check_mesh(mesh, Mesh_check_options(), np...).
+template <class K, class... NamedParameters,
+          std::enable_if_t<internal::are_threads_parameters<NamedParameters...>, int> = 0>
+Mesh_check_report check_mesh(const Cleaved_mesh_3<K>& mesh, const NamedParameters&... np) {
+  return check_mesh(mesh, Mesh_check_options(), np...);
 }
 
 }  // namespace Lattice_cleaving_3
