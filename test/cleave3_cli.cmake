@@ -34,6 +34,19 @@ expect(2 "cannot read '.*garbage.mesh': medit, line 6: expected a vertex coordin
 expect(2 "option --check needs a value" --check)
 expect(2 "unknown option '--frobnicate'" --check ${good} --frobnicate)
 expect(2 "--check takes one mesh file" --check ${good} -o x.mesh)
+# Check mode takes --threads (issue #14); the report does not depend on it.
+expect(1 "Validity: INVALID" --check ${WORK_DIR}/inverted.mesh --threads 3)
+foreach(n 1 2 8)
+  execute_process(COMMAND ${CLEAVE3} --check ${WORK_DIR}/inverted.mesh --json --threads ${n}
+    OUTPUT_VARIABLE report_${n} RESULT_VARIABLE rc_${n})
+endforeach()
+if(NOT rc_1 STREQUAL "1" OR NOT report_1 MATCHES "is inverted" OR NOT report_1 STREQUAL report_2
+   OR NOT report_1 STREQUAL report_8)
+  message(SEND_ERROR "cleave3 --check --json --threads 1/2/8: reports differ or are wrong (${rc_1}):\n${report_1}")
+else()
+  message(STATUS "ok: cleave3 --check --json: same report for --threads 1, 2 and 8")
+endif()
+expect(2 "--info takes input files only" --info ${good} --threads 2)
 expect(2 "no output file" ${good})
 expect(2 "option -o needs a value" ${good} -o)
 expect(2 "option --cell-size: 'abc' is not a number" ${good} -o ${WORK_DIR}/x.mesh --cell-size abc)

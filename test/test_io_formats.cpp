@@ -1070,14 +1070,13 @@ TEST(BinaryWriters, VtuAppendedRawAndZlibHoldTheMeshArrays) {
     EXPECT_EQ(vtu_appended_array(f, "material", &type), bytes_of(mesh.materials));
     EXPECT_EQ(type, "Int32");
     if (encoding == CGAL::IO::VTU_encoding::zlib_fast) {
-      // With threads the largest compressed array (Points) is compressed
-      // while the others are written and comes last: other offsets, same
-      // arrays, as many appended bytes.
+      // The largest compressed array (Points) comes last, for any number of
+      // threads (with threads it is compressed while the others are
+      // written): the same bytes on 1 and 3 threads (issue #14).
       std::ostringstream threaded;
       ASSERT_TRUE(CGAL::IO::write_VTU(threaded, mesh, encoding, 1, 3));
       const std::string g = threaded.str();
-      EXPECT_EQ(g.size() - g.find("<AppendedData"), f.size() - f.find("<AppendedData"));
-      EXPECT_NE(g, f);
+      EXPECT_EQ(g, f);
       for (const char* name : {"Points", "connectivity", "offsets", "types", "material"})
         EXPECT_EQ(vtu_appended_array(g, name, &type), vtu_appended_array(f, name, &type)) << name;
       const std::size_t points_offset = g.find("offset=\"", g.find("Name=\"Points\""));

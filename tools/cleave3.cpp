@@ -44,7 +44,7 @@ const char* const usage_text =
     "  cleave3 INPUT -o OUTPUT [-o OUTPUT2 ...] [options]\n"
     "  cleave3 -I F1 F2 [F3 ...] -o OUTPUT [options]\n"
     "  cleave3 --info INPUT [INPUT2 ...]      cleave3 --info -I F1 F2 ...\n"
-    "  cleave3 --check MESH.mesh [--json] [--open-boundary]\n"
+    "  cleave3 --check MESH.mesh [--json] [--open-boundary] [--threads N]\n"
     "  cleave3 --help | --version\n"
     "\n"
     "Meshing mode: INPUT is a label volume (NRRD .nrrd/.nhdr, NIfTI-1 .nii/.nii.gz, INRIMAGE\n"
@@ -93,8 +93,9 @@ const char* const usage_text =
     "  --improve           quality pass after cleaving: raises the worst dihedral angles by\n"
     "                      vertex smoothing that keeps labels and interface triangles\n"
     "                      (interface vertices slide on their interface, volumes kept to 0.3%)\n"
-    "  --threads N         number of threads for every stage (default: all hardware threads);\n"
-    "                      the mesh does not depend on it\n"
+    "  --threads N         number of threads for every stage, the checker and the writers\n"
+    "                      included (default: all hardware threads); the mesh, the report\n"
+    "                      and the files do not depend on it (also with --check)\n"
     "  --report FILE       write a JSON report (sizes, dihedral angles, time, memory, materials)\n"
     "  --histogram FILE    write the dihedral-angle histogram (180 one-degree bins) as CSV\n"
     "  --plot FILE         plot that histogram as PNG (needs python3 with matplotlib)\n"
@@ -182,7 +183,8 @@ int main(int argc, char** argv) {
   std::optional<std::string> check_path;
   bool json = false, info = false, have_indicators = false, open_boundary = false;
   std::vector<std::string> positional;
-  bool meshing_flags = false;
+  bool meshing_flags = false;  // flags of a meshing run (--threads aside: check mode takes it too)
+  bool threads_given = false;
 
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -290,7 +292,7 @@ int main(int argc, char** argv) {
       if (res.ec != std::errc() || res.ptr != text.data() + text.size() || n < 1 || n > 1024)
         return usage_error("option --threads: '" + text + "' is not a number of threads in [1, 1024]");
       options.threads = n;
-      meshing_flags = true;
+      threads_given = true;
     } else if (a == "-q" || a == "--quiet") {
       options.quiet = true;
     } else if (a == "--strict") {
@@ -343,13 +345,14 @@ int main(int argc, char** argv) {
 
   if (check_path) {
     if (meshing_flags || info || have_indicators || !positional.empty())
-      return usage_error("--check takes one mesh file and only --json and --open-boundary");
-    return run_check(*check_path, json, open_boundary);
+      return usage_error("--check takes one mesh file and only --json, --open-boundary and --threads");
+    return run_check(*check_path, json, open_boundary, options.threads);
   }
   if (json) return usage_error("--json only goes with --check");
   if (open_boundary) return usage_error("--open-boundary only goes with --check");
   if (info) {
-    if (meshing_flags) return usage_error("--info takes input files only (INPUT... or -I F1 F2 ...)");
+    if (meshing_flags || threads_given)
+      return usage_error("--info takes input files only (INPUT... or -I F1 F2 ...)");
     if (have_indicators && !positional.empty())
       return usage_error("--info: give either INPUT files or -I, not both");
     if (!have_indicators && positional.empty()) return usage_error("--info needs an input file");

@@ -15,7 +15,7 @@
 #include <iostream>
 #include <locale>
 
-int run_check(const std::string& path, bool json, bool open_boundary) {
+int run_check(const std::string& path, bool json, bool open_boundary, unsigned threads) {
   using namespace cleave3;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -30,7 +30,8 @@ int run_check(const std::string& path, bool json, bool open_boundary) {
   }
   CGAL::Lattice_cleaving_3::Mesh_check_options check_options;
   check_options.boundary_triangles_close_faces = open_boundary;
-  const auto report = CGAL::Lattice_cleaving_3::check_mesh(mesh, check_options);
+  const auto report =
+      CGAL::Lattice_cleaving_3::check_mesh(mesh, check_options, CGAL::parameters::threads = threads);
   std::cout.imbue(std::locale::classic());
   if (json) {
     CGAL::Lattice_cleaving_3::write_report_json(std::cout, report);

@@ -17,7 +17,7 @@ Checked_mesh check_and_strip(const Cleave3_options& o, Progress_printer& progres
   namespace LC = CGAL::Lattice_cleaving_3;
   Checked_mesh result;
   progress("checking the mesh", 0);
-  result.report = LC::check_mesh(*mesh);
+  result.report = LC::check_mesh(*mesh, CGAL::parameters::threads = o.threads);
   result.valid = result.report.valid();
   if (o.strip.empty()) return result;
   const std::set<std::int32_t> present(mesh->materials.begin(), mesh->materials.end());
@@ -30,7 +30,7 @@ Checked_mesh check_and_strip(const Cleave3_options& o, Progress_printer& progres
   LC::Mesh_check_options check_options;
   check_options.boundary_triangles_close_faces = true;
   progress("checking the stripped mesh", 0);
-  result.report = LC::check_mesh(*mesh, check_options);
+  result.report = LC::check_mesh(*mesh, check_options, CGAL::parameters::threads = o.threads);
   // Valid only if the mesh was valid before stripping and still is.
   result.valid = result.valid && result.report.valid() && result.report.triangles_valid();
   return result;

@@ -115,12 +115,13 @@ bool write_vtu_piece(std::ostream& os, const std::string& comment, std::uint64_t
   const char* sections[n] = {arrays.section...};
   const bool stored[n] = {(encoding == VTU_encoding::zlib_fast && arrays.indices)...};
   const std::uint64_t bytes[n] = {arrays.values * vtk_type_size(arrays.type)...};
-  // zlib_fast with threads: the largest compressed array is compressed by a
-  // second thread while the others are written, and is appended last (its
-  // offset is the sum of the others' sizes; VTK and meshio find every array
-  // by its offset). The bytes do not depend on the thread count.
+  // zlib_fast: the largest compressed array is appended last (its offset is
+  // the sum of the others' sizes; VTK and meshio find every array by its
+  // offset); with threads, a second thread compresses it while the others
+  // are written. The layout, hence the bytes, do not depend on the number
+  // of threads (one thread compresses it after the others).
   std::size_t deferred = n;  // none
-  if (encoding == VTU_encoding::zlib_fast && threads > 1) {
+  if (encoding == VTU_encoding::zlib_fast) {
     std::uint64_t largest = 0;
     for (std::size_t i = 0; i < n; ++i)
       if (!stored[i] && bytes[i] > largest) {
@@ -142,7 +143,7 @@ bool write_vtu_piece(std::ostream& os, const std::string& comment, std::uint64_t
     }
   } worker;
   std::exception_ptr worker_error;
-  if (format == 2 && deferred < n) {
+  if (format == 2 && deferred < n && threads > 1) {
     std::size_t index = 0;
     auto launch = [&](auto& a) {
       if (index++ != deferred) return;
@@ -259,7 +260,18 @@ bool write_vtu_piece(std::ostream& os, const std::string& comment, std::uint64_t
       z.finish();
     };
     (append(arrays), ...);
-    if (worker.thread.joinable()) worker.thread.join();
+    if (worker.thread.joinable()) {
+      worker.thread.join();
+    } else if (deferred < n) {
+      std::size_t index = 0;
+      auto compress_deferred = [&](auto& a) {
+        if (index++ != deferred) return;
+        Zlib_block_compressor z(level, std::size_t(1) << 20, 1);
+        a.emit(z);
+        blobs[deferred] = z.finish();
+      };
+      (compress_deferred(arrays), ...);
+    }
     if (worker_error) std::rethrow_exception(worker_error);
     if (deferred < n) b.bytes(blobs[deferred].data(), blobs[deferred].size());
   } else if (format == 1) {
@@ -287,61 +299,79 @@ namespace IO {
 /// `material` (Int32, the material label of each tetrahedron). Interface
 /// triangles are not written (see write_interface_surfaces()).
 /// Locale-independent. Returns false, writing nothing, if the mesh arrays
-/// have inconsistent sizes, and false if the stream fails.
-template <class K>
-bool write_VTU(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
+/// have inconsistent sizes, and false if the stream fails. Named parameter
+/// `CGAL::parameters::threads = n` (0, the default: all hardware threads)
+/// formats the numbers on `n` threads; the bytes do not depend on `n`.
+template <class K, class... NamedParameters,
+          std::enable_if_t<Lattice_cleaving_3::internal::are_threads_parameters<NamedParameters...>, int> = 0>
+bool write_VTU(std::ostream& os, const Cleaved_mesh_3<K>& mesh, const NamedParameters&... np) {
   if (mesh.materials.size() != mesh.tetrahedra.size()) return false;
-  {
-    Lattice_cleaving_3::internal::Medit_writer w(os);
-    w.text("<?xml version=\"1.0\"?>\n");
-    w.text("<!-- Written by Lattice Cleaving 3. CellData \"material\" = material label. -->\n");
-    w.text(
-        "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-        "header_type=\"UInt64\">\n");
-    w.text("  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"");
-    w.integer(mesh.points.size());
-    w.text("\" NumberOfCells=\"");
-    w.integer(mesh.tetrahedra.size());
-    w.text("\">\n      <Points>\n");
-    w.text(
-        "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"ascii\">\n");
-    for (const auto& p : mesh.points) {
-      w.point(p);
-      w.put('\n');
+  namespace LI = Lattice_cleaving_3::internal;
+  return LI::run_with_threads(LI::threads_parameter(np...), [&] {
+    {
+      LI::Medit_writer w(os);
+      const std::size_t nt = mesh.tetrahedra.size();
+      w.text("<?xml version=\"1.0\"?>\n");
+      w.text("<!-- Written by Lattice Cleaving 3. CellData \"material\" = material label. -->\n");
+      w.text(
+          "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+          "header_type=\"UInt64\">\n");
+      w.text("  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"");
+      w.integer(mesh.points.size());
+      w.text("\" NumberOfCells=\"");
+      w.integer(nt);
+      w.text("\">\n      <Points>\n");
+      w.text(
+          "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" "
+          "format=\"ascii\">\n");
+      w.chunks(mesh.points.size(), [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
+        for (std::size_t i = b; i < e; ++i) {
+          out.point(mesh.points[i]);
+          out.put('\n');
+        }
+      });
+      w.text("        </DataArray>\n      </Points>\n      <Cells>\n");
+      w.text("        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
+      w.chunks(nt, [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
+        for (std::size_t i = b; i < e; ++i) {
+          const auto& t = mesh.tetrahedra[i];
+          out.integer(t[0]);
+          out.put(' ');
+          out.integer(t[1]);
+          out.put(' ');
+          out.integer(t[2]);
+          out.put(' ');
+          out.integer(t[3]);
+          out.put('\n');
+        }
+      });
+      w.text("        </DataArray>\n");
+      w.text("        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
+      w.chunks(nt, [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
+        for (std::size_t t = b; t < e; ++t) {
+          out.integer(std::uint64_t(4) * (t + 1));
+          out.put((t % 16 == 15 || t + 1 == nt) ? '\n' : ' ');
+        }
+      });
+      w.text("        </DataArray>\n");
+      w.text("        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
+      w.chunks(nt, [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
+        for (std::size_t t = b; t < e; ++t) out.text((t % 32 == 31 || t + 1 == nt) ? "10\n" : "10 ");
+      });
+      w.text("        </DataArray>\n      </Cells>\n");
+      w.text("      <CellData Scalars=\"material\">\n");
+      w.text("        <DataArray type=\"Int32\" Name=\"material\" format=\"ascii\">\n");
+      w.chunks(nt, [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
+        for (std::size_t t = b; t < e; ++t) {
+          out.integer(mesh.materials[t]);
+          out.put((t % 16 == 15 || t + 1 == nt) ? '\n' : ' ');
+        }
+      });
+      w.text("        </DataArray>\n      </CellData>\n");
+      w.text("    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
     }
-    w.text("        </DataArray>\n      </Points>\n      <Cells>\n");
-    w.text("        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
-    for (const auto& t : mesh.tetrahedra) {
-      w.integer(t[0]);
-      w.put(' ');
-      w.integer(t[1]);
-      w.put(' ');
-      w.integer(t[2]);
-      w.put(' ');
-      w.integer(t[3]);
-      w.put('\n');
-    }
-    w.text("        </DataArray>\n");
-    w.text("        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
-    for (std::size_t t = 0; t < mesh.tetrahedra.size(); ++t) {
-      w.integer(std::uint64_t(4) * (t + 1));
-      w.put((t % 16 == 15 || t + 1 == mesh.tetrahedra.size()) ? '\n' : ' ');
-    }
-    w.text("        </DataArray>\n");
-    w.text("        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
-    for (std::size_t t = 0; t < mesh.tetrahedra.size(); ++t)
-      w.text((t % 32 == 31 || t + 1 == mesh.tetrahedra.size()) ? "10\n" : "10 ");
-    w.text("        </DataArray>\n      </Cells>\n");
-    w.text("      <CellData Scalars=\"material\">\n");
-    w.text("        <DataArray type=\"Int32\" Name=\"material\" format=\"ascii\">\n");
-    for (std::size_t t = 0; t < mesh.materials.size(); ++t) {
-      w.integer(mesh.materials[t]);
-      w.put((t % 16 == 15 || t + 1 == mesh.materials.size()) ? '\n' : ' ');
-    }
-    w.text("        </DataArray>\n      </CellData>\n");
-    w.text("    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
-  }
-  return static_cast<bool>(os);
+    return static_cast<bool>(os);
+  });
 }
 
 // VTU_encoding (ascii, raw, zlib, zlib_fast): <CGAL/Lattice_cleaving_3/IO/mesh_file_formats.h>.
@@ -354,15 +384,15 @@ bool write_VTU(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
 /// `zlib_level` (1 fastest .. 9 smallest) applies to `VTU_encoding::zlib`,
 /// whose 1 MiB blocks are compressed by `threads` threads (the bytes do not
 /// depend on it), and to the arrays `VTU_encoding::zlib_fast` compresses
-/// (Points, types, material; connectivity and offsets are stored; with
-/// `threads > 1` the Points are compressed by a worker thread while the
-/// rest is written, and appended last).
+/// (Points, types, material; connectivity and offsets are stored; the
+/// Points are appended last, and with `threads > 1` compressed by a worker
+/// thread while the rest is written).
 /// Returns false, writing nothing, if the mesh arrays have inconsistent
 /// sizes, and false if the stream fails.
 template <class K>
 bool write_VTU(std::ostream& os, const Cleaved_mesh_3<K>& mesh, VTU_encoding encoding, int zlib_level = 1,
                unsigned threads = 1) {
-  if (encoding == VTU_encoding::ascii) return write_VTU(os, mesh);
+  if (encoding == VTU_encoding::ascii) return write_VTU(os, mesh, CGAL::parameters::threads = threads);
   if (mesh.materials.size() != mesh.tetrahedra.size()) return false;
   namespace LI = Lattice_cleaving_3::internal;
   const std::uint64_t nv = mesh.points.size(), nt = mesh.tetrahedra.size();

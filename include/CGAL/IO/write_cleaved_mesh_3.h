@@ -11,6 +11,7 @@
 #define CGAL_IO_WRITE_CLEAVED_MESH_3_H
 
 #include <CGAL/Cleaved_mesh_3.h>
+#include <CGAL/Lattice_cleaving_3/IO/parallel_output.h>
 #include <CGAL/Lattice_cleaving_3/mesh_faces.h>
 #include <CGAL/number_utils.h>
 
@@ -21,6 +22,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <istream>
 #include <iterator>
 #include <limits>
@@ -42,8 +44,16 @@ namespace internal {
 /// std::to_chars, which ignores the global and the stream locale.
 class Medit_writer {
  public:
-  explicit Medit_writer(std::ostream& os) : os_(os) { buffer_.reserve(capacity + 64); }
-  ~Medit_writer() { flush(); }
+  explicit Medit_writer(std::ostream& os) : os_(os), exceptions_(std::uncaught_exceptions()) {
+    buffer_.reserve(capacity + 64);
+  }
+  Medit_writer(const Medit_writer&) = delete;
+  Medit_writer& operator=(const Medit_writer&) = delete;
+  // Flushes, unless an exception (say, from a stream that throws) is being
+  // propagated: then the stream is left as it is and nothing else is thrown.
+  ~Medit_writer() noexcept(false) {
+    if (std::uncaught_exceptions() == exceptions_) flush();
+  }
 
   void text(const char* s) {
     buffer_ += s;
@@ -81,6 +91,23 @@ class Medit_writer {
     if (!buffer_.empty()) os_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
     buffer_.clear();
   }
+  /// Text formatted elsewhere (a chunk of write_chunks_in_order()), after
+  /// what is buffered.
+  void write(const std::string& s) {
+    if (buffer_.size() + s.size() < capacity) {
+      buffer_ += s;
+      return;
+    }
+    flush();
+    os_.write(s.data(), static_cast<std::streamsize>(s.size()));
+  }
+  /// Elements [0, n) formatted by `format(begin, end, Text_buffer&)` in
+  /// parallel chunks and written in order (write_chunks_in_order()).
+  template <class Format>
+  void chunks(std::size_t n, Format&& format) {
+    write_chunks_in_order(n, output_grain, std::forward<Format>(format),
+                          [this](const std::string& s) { write(s); });
+  }
 
  private:
   static constexpr std::size_t capacity = 1 << 20;
@@ -89,6 +116,7 @@ class Medit_writer {
   }
   std::ostream& os_;
   std::string buffer_;
+  int exceptions_;
 };
 
 /// Sorted list of the unordered material pairs of the triangles; patch id of
@@ -118,60 +146,74 @@ namespace IO {
 /// `max_digits10` significant digits and do not depend on any locale.
 /// Returns false, writing nothing, if the mesh arrays have inconsistent
 /// sizes, and false if the stream fails.
-template <class K>
-bool write_MEDIT(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
+///
+/// Named parameter: `CGAL::parameters::threads = n` (0, the default: all
+/// hardware threads) formats the numbers on `n` threads; the bytes written
+/// do not depend on `n` (doc/io_formats.md, section "Threads").
+template <class K, class... NamedParameters,
+          std::enable_if_t<Lattice_cleaving_3::internal::are_threads_parameters<NamedParameters...>, int> = 0>
+bool write_MEDIT(std::ostream& os, const Cleaved_mesh_3<K>& mesh, const NamedParameters&... np) {
   if (mesh.materials.size() != mesh.tetrahedra.size() ||
       mesh.triangle_materials.size() != mesh.triangles.size())
     return false;
-  const auto patches = Lattice_cleaving_3::internal::medit_patches(mesh.triangle_materials);
-  {
-    Lattice_cleaving_3::internal::Medit_writer w(os);
-    w.text("MeshVersionFormatted 1\nDimension 3\n");
-    w.text("# Written by Lattice Cleaving 3. Tetrahedra ref = material label.\n");
-    w.text("# Triangles ref = patch id of the unordered material pair (-1 = outside):\n");
-    for (std::size_t i = 0; i < patches.size(); ++i) {
-      w.text("# patch ");
-      w.integer(i + 1);
-      w.text(" = materials ");
-      w.integer(patches[i][0]);
-      w.put(' ');
-      w.integer(patches[i][1]);
-      w.put('\n');
-    }
-    w.text("Vertices\n");
-    w.integer(mesh.points.size());
-    w.put('\n');
-    for (const auto& p : mesh.points) {
-      w.point(p);
-      w.text(" 0\n");
-    }
-    w.text("Tetrahedra\n");
-    w.integer(mesh.tetrahedra.size());
-    w.put('\n');
-    for (std::size_t t = 0; t < mesh.tetrahedra.size(); ++t) {
-      for (auto v : mesh.tetrahedra[t]) {
-        w.integer(std::uint64_t(v) + 1);
+  namespace LI = Lattice_cleaving_3::internal;
+  return LI::run_with_threads(LI::threads_parameter(np...), [&] {
+    const auto patches = LI::medit_patches(mesh.triangle_materials);
+    {
+      LI::Medit_writer w(os);
+      w.text("MeshVersionFormatted 1\nDimension 3\n");
+      w.text("# Written by Lattice Cleaving 3. Tetrahedra ref = material label.\n");
+      w.text("# Triangles ref = patch id of the unordered material pair (-1 = outside):\n");
+      for (std::size_t i = 0; i < patches.size(); ++i) {
+        w.text("# patch ");
+        w.integer(i + 1);
+        w.text(" = materials ");
+        w.integer(patches[i][0]);
         w.put(' ');
+        w.integer(patches[i][1]);
+        w.put('\n');
       }
-      w.integer(mesh.materials[t]);
+      w.text("Vertices\n");
+      w.integer(mesh.points.size());
       w.put('\n');
-    }
-    w.text("Triangles\n");
-    w.integer(mesh.triangles.size());
-    w.put('\n');
-    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-      for (auto v : mesh.triangles[i]) {
-        w.integer(std::uint64_t(v) + 1);
-        w.put(' ');
-      }
-      const auto& ab = mesh.triangle_materials[i];
-      const std::array<std::int32_t, 2> key = {std::min(ab[0], ab[1]), std::max(ab[0], ab[1])};
-      w.integer(std::lower_bound(patches.begin(), patches.end(), key) - patches.begin() + 1);
+      w.chunks(mesh.points.size(), [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
+        for (std::size_t i = b; i < e; ++i) {
+          out.point(mesh.points[i]);
+          out.text(" 0\n");
+        }
+      });
+      w.text("Tetrahedra\n");
+      w.integer(mesh.tetrahedra.size());
       w.put('\n');
+      w.chunks(mesh.tetrahedra.size(), [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
+        for (std::size_t t = b; t < e; ++t) {
+          for (auto v : mesh.tetrahedra[t]) {
+            out.integer(std::uint64_t(v) + 1);
+            out.put(' ');
+          }
+          out.integer(mesh.materials[t]);
+          out.put('\n');
+        }
+      });
+      w.text("Triangles\n");
+      w.integer(mesh.triangles.size());
+      w.put('\n');
+      w.chunks(mesh.triangles.size(), [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
+        for (std::size_t i = b; i < e; ++i) {
+          for (auto v : mesh.triangles[i]) {
+            out.integer(std::uint64_t(v) + 1);
+            out.put(' ');
+          }
+          const auto& ab = mesh.triangle_materials[i];
+          const std::array<std::int32_t, 2> key = {std::min(ab[0], ab[1]), std::max(ab[0], ab[1])};
+          out.integer(std::lower_bound(patches.begin(), patches.end(), key) - patches.begin() + 1);
+          out.put('\n');
+        }
+      });
+      w.text("End\n");
     }
-    w.text("End\n");
-  }
-  return static_cast<bool>(os);
+    return static_cast<bool>(os);
+  });
 }
 
 }  // namespace IO

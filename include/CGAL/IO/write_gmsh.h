@@ -11,6 +11,7 @@
 #include <CGAL/Cleaved_mesh_3.h>
 #include <CGAL/IO/write_cleaved_mesh_3.h>
 #include <CGAL/Lattice_cleaving_3/IO/binary_output.h>
+#include <CGAL/Lattice_cleaving_3/IO/parallel_output.h>
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
@@ -19,6 +20,7 @@
 #include <limits>
 #include <ostream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -67,8 +69,9 @@ struct Gmsh_layout {
     tri_of.resize(mesh.triangles.size());
     // Entity of each tetrahedron, looked up once.
     std::vector<std::uint32_t> tet_entity(mesh.tetrahedra.size());
-    for (std::size_t t = 0; t < tet_entity.size(); ++t)
-      tet_entity[t] = std::uint32_t(material_index(mesh.materials[t]));
+    parallel_chunks(tet_entity.size(), output_grain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t t = b; t < e; ++t) tet_entity[t] = std::uint32_t(material_index(mesh.materials[t]));
+    });
     for (auto e : tet_entity) ++tet_start[e + 1];
     for (const auto& ab : mesh.triangle_materials) ++tri_start[patch_index(ab) + 1];
     for (std::size_t i = 0; i < nm; ++i) tet_start[i + 1] += tet_start[i];
@@ -87,18 +90,34 @@ struct Gmsh_layout {
     vbox.assign(nm, empty);
     sbox.assign(np, empty);
     P.resize(mesh.points.size());
-    for (std::size_t i = 0; i < P.size(); ++i)
-      P[i] = {CGAL::to_double(mesh.points[i].x()), CGAL::to_double(mesh.points[i].y()),
-              CGAL::to_double(mesh.points[i].z())};
+    parallel_chunks(P.size(), output_grain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i)
+        P[i] = {CGAL::to_double(mesh.points[i].x()), CGAL::to_double(mesh.points[i].y()),
+                CGAL::to_double(mesh.points[i].z())};
+    });
     auto grow = [&](Box& b, std::uint32_t v) {
       for (int c = 0; c < 3; ++c) {
         b[std::size_t(c)] = std::min(b[std::size_t(c)], P[v][std::size_t(c)]);
         b[std::size_t(c) + 3] = std::max(b[std::size_t(c) + 3], P[v][std::size_t(c)]);
       }
     };
-    for (std::size_t t = 0; t < mesh.tetrahedra.size(); ++t) {
-      Box& b = vbox[tet_entity[t]];
-      for (auto v : mesh.tetrahedra[t]) grow(b, v);
+    // Boxes of the volume entities: per chunk of tetrahedra, then combined
+    // in chunk order (the serial loop's result: the first extreme wins).
+    {
+      const std::size_t grain = 4 * output_grain;
+      std::vector<std::vector<Box>> parts(number_of_chunks(mesh.tetrahedra.size(), grain));
+      parallel_chunks(mesh.tetrahedra.size(), grain, [&](std::size_t b, std::size_t e) {
+        std::vector<Box>& part = parts[b / grain];
+        part.assign(nm, empty);
+        for (std::size_t t = b; t < e; ++t)
+          for (auto v : mesh.tetrahedra[t]) grow(part[tet_entity[t]], v);
+      });
+      for (const auto& part : parts)
+        for (std::size_t i = 0; i < nm; ++i)
+          for (int c = 0; c < 3; ++c) {
+            vbox[i][std::size_t(c)] = std::min(vbox[i][std::size_t(c)], part[i][std::size_t(c)]);
+            vbox[i][std::size_t(c) + 3] = std::max(vbox[i][std::size_t(c) + 3], part[i][std::size_t(c) + 3]);
+          }
     }
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
       Box& b = sbox[patch_index(mesh.triangle_materials[i])];
@@ -143,34 +162,11 @@ std::string gmsh_names_sections(const Gmsh_layout<K>& L) {
   return s;
 }
 
-}  // namespace internal
-}  // namespace Lattice_cleaving_3
-
-namespace IO {
-
-/// Writes `mesh` as a Gmsh MSH 4.1 ASCII file:
-///
-/// - `$PhysicalNames`: for material label `L` (ascending order, position
-///   `i` from 0) the 3D group of tag `i + 1` named `material_L`; for the
-///   unordered material pairs of the triangles (ascending order, position
-///   `j`), the 2D group of tag `M + j + 1` (M = number of materials) named
-///   `interface_A_B` (`A < B`) or `boundary_A` when one side is the
-///   outside. Tags are unique across dimensions.
-/// - `$Entities`: one volume entity (tag `i + 1`, physical tag `i + 1`) per
-///   material and one surface entity (tag `j + 1`, physical tag `M + j + 1`)
-///   per pair, with their bounding boxes; no points or curves.
-/// - `$Nodes`: one block holding every vertex (tags 1..n), classified on
-///   volume entity 1.
-/// - `$Elements`: per volume entity its tetrahedra (type 4, tags from 1, in
-///   mesh order within a material), then per surface entity its triangles
-///   (type 2, in the mesh's vertex order: normal from `a` to `b` of the
-///   triangle's stored pair).
-///
-/// Locale-independent. Returns false, writing nothing, if the mesh arrays
-/// have inconsistent sizes, and false if the stream fails.
+/// write_GMSH() in the calling thread's arena.
 template <class K>
-bool write_GMSH(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
-  Lattice_cleaving_3::internal::Gmsh_layout<K> L;
+bool write_gmsh_ascii(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
+  namespace LI = Lattice_cleaving_3::internal;
+  Gmsh_layout<K> L;
   if (!L.build(mesh)) return false;
   const std::size_t nm = L.nm, np = L.np;
   const auto &tet_start = L.tet_start, &tri_start = L.tri_start;
@@ -222,18 +218,22 @@ bool write_GMSH(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
       w.text("3 1 0 ");
       w.integer(nv);
       w.put('\n');
-      for (std::size_t i = 0; i < nv; ++i) {
-        w.integer(i + 1);
-        w.put('\n');
-      }
-      for (const auto& p : P) {
-        w.real(p[0]);
-        w.put(' ');
-        w.real(p[1]);
-        w.put(' ');
-        w.real(p[2]);
-        w.put('\n');
-      }
+      w.chunks(nv, [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
+        for (std::size_t i = b; i < e; ++i) {
+          out.integer(i + 1);
+          out.put('\n');
+        }
+      });
+      w.chunks(nv, [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
+        for (std::size_t i = b; i < e; ++i) {
+          out.real(P[i][0]);
+          out.put(' ');
+          out.real(P[i][1]);
+          out.put(' ');
+          out.real(P[i][2]);
+          out.put('\n');
+        }
+      });
     }
     w.text("$EndNodes\n");
     const std::size_t ne = mesh.tetrahedra.size() + mesh.triangles.size();
@@ -246,21 +246,26 @@ bool write_GMSH(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
     w.put(' ');
     w.integer(ne);
     w.put('\n');
-    std::uint64_t tag = 1;
+    // Element tags run from 1 over the tetrahedra grouped by entity, then
+    // the triangles: the tag of the k-th is k + 1.
+    const std::uint64_t nt = mesh.tetrahedra.size();
     for (std::size_t i = 0; i < nm; ++i) {
       w.text("3 ");
       w.integer(i + 1);
       w.text(" 4 ");
       w.integer(tet_start[i + 1] - tet_start[i]);
       w.put('\n');
-      for (std::size_t k = tet_start[i]; k < tet_start[i + 1]; ++k) {
-        w.integer(tag++);
-        for (auto v : mesh.tetrahedra[tet_of[k]]) {
-          w.put(' ');
-          w.integer(std::uint64_t(v) + 1);
+      const std::size_t first = tet_start[i];
+      w.chunks(tet_start[i + 1] - first, [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
+        for (std::size_t k = first + b; k < first + e; ++k) {
+          out.integer(std::uint64_t(k) + 1);
+          for (auto v : mesh.tetrahedra[tet_of[k]]) {
+            out.put(' ');
+            out.integer(std::uint64_t(v) + 1);
+          }
+          out.put('\n');
         }
-        w.put('\n');
-      }
+      });
     }
     for (std::size_t j = 0; j < np; ++j) {
       w.text("2 ");
@@ -268,30 +273,67 @@ bool write_GMSH(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
       w.text(" 2 ");
       w.integer(tri_start[j + 1] - tri_start[j]);
       w.put('\n');
-      for (std::size_t k = tri_start[j]; k < tri_start[j + 1]; ++k) {
-        w.integer(tag++);
-        for (auto v : mesh.triangles[tri_of[k]]) {
-          w.put(' ');
-          w.integer(std::uint64_t(v) + 1);
+      const std::size_t first = tri_start[j];
+      w.chunks(tri_start[j + 1] - first, [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
+        for (std::size_t k = first + b; k < first + e; ++k) {
+          out.integer(nt + std::uint64_t(k) + 1);
+          for (auto v : mesh.triangles[tri_of[k]]) {
+            out.put(' ');
+            out.integer(std::uint64_t(v) + 1);
+          }
+          out.put('\n');
         }
-        w.put('\n');
-      }
+      });
     }
     w.text("$EndElements\n");
   }
   return static_cast<bool>(os);
 }
 
-/// Writes `mesh` as a Gmsh MSH 4.1 binary file (`$MeshFormat` `4.1 1 8`,
-/// then the int 1 that tells the byte order: the host's): the same sections,
-/// groups, entities, tags and element order as the ASCII write_GMSH() above,
-/// with the binary layout of the format: `$PhysicalNames` stays text;
-/// `$Entities`, `$Nodes` and `$Elements` hold `size_t` (8-byte) counts and
-/// tags, `int` (4-byte) entity tags, dimensions and types, and `double`
-/// coordinates and boxes. Returns false, writing nothing, if the mesh arrays
+}  // namespace internal
+}  // namespace Lattice_cleaving_3
+
+namespace IO {
+
+/// Writes `mesh` as a Gmsh MSH 4.1 ASCII file:
+///
+/// - `$PhysicalNames`: for material label `L` (ascending order, position
+///   `i` from 0) the 3D group of tag `i + 1` named `material_L`; for the
+///   unordered material pairs of the triangles (ascending order, position
+///   `j`), the 2D group of tag `M + j + 1` (M = number of materials) named
+///   `interface_A_B` (`A < B`) or `boundary_A` when one side is the
+///   outside. Tags are unique across dimensions.
+/// - `$Entities`: one volume entity (tag `i + 1`, physical tag `i + 1`) per
+///   material and one surface entity (tag `j + 1`, physical tag `M + j + 1`)
+///   per pair, with their bounding boxes; no points or curves.
+/// - `$Nodes`: one block holding every vertex (tags 1..n), classified on
+///   volume entity 1.
+/// - `$Elements`: per volume entity its tetrahedra (type 4, tags from 1, in
+///   mesh order within a material), then per surface entity its triangles
+///   (type 2, in the mesh's vertex order: normal from `a` to `b` of the
+///   triangle's stored pair).
+///
+/// Locale-independent. Returns false, writing nothing, if the mesh arrays
 /// have inconsistent sizes, and false if the stream fails.
+///
+/// Named parameter `CGAL::parameters::threads = n` (0, the default: all
+/// hardware threads) formats the numbers on `n` threads; the bytes do not
+/// depend on `n`.
+template <class K, class... NamedParameters,
+          std::enable_if_t<Lattice_cleaving_3::internal::are_threads_parameters<NamedParameters...>, int> = 0>
+bool write_GMSH(std::ostream& os, const Cleaved_mesh_3<K>& mesh, const NamedParameters&... np) {
+  namespace LI = Lattice_cleaving_3::internal;
+  return LI::run_with_threads(LI::threads_parameter(np...), [&] { return LI::write_gmsh_ascii(os, mesh); });
+}
+
+}  // namespace IO
+
+namespace Lattice_cleaving_3 {
+namespace internal {
+
+/// write_GMSH_binary() in the calling thread's arena.
 template <class K>
-bool write_GMSH_binary(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
+bool write_gmsh_binary(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
   Lattice_cleaving_3::internal::Gmsh_layout<K> L;
   if (!L.build(mesh)) return false;
   const std::size_t nm = L.nm, np = L.np;
@@ -372,6 +414,30 @@ bool write_GMSH_binary(std::ostream& os, const Cleaved_mesh_3<K>& mesh) {
     w.text("\n$EndElements\n");
   }
   return static_cast<bool>(os);
+}
+
+}  // namespace internal
+}  // namespace Lattice_cleaving_3
+
+namespace IO {
+
+/// Writes `mesh` as a Gmsh MSH 4.1 binary file (`$MeshFormat` `4.1 1 8`,
+/// then the int 1 that tells the byte order: the host's): the same sections,
+/// groups, entities, tags and element order as the ASCII write_GMSH() above,
+/// with the binary layout of the format: `$PhysicalNames` stays text;
+/// `$Entities`, `$Nodes` and `$Elements` hold `size_t` (8-byte) counts and
+/// tags, `int` (4-byte) entity tags, dimensions and types, and `double`
+/// coordinates and boxes. Returns false, writing nothing, if the mesh arrays
+/// have inconsistent sizes, and false if the stream fails.
+///
+/// Named parameter `CGAL::parameters::threads = n` (0, the default: all
+/// hardware threads): the threads that group the elements and compute the
+/// boxes; the bytes do not depend on `n`.
+template <class K, class... NamedParameters,
+          std::enable_if_t<Lattice_cleaving_3::internal::are_threads_parameters<NamedParameters...>, int> = 0>
+bool write_GMSH_binary(std::ostream& os, const Cleaved_mesh_3<K>& mesh, const NamedParameters&... np) {
+  namespace LI = Lattice_cleaving_3::internal;
+  return LI::run_with_threads(LI::threads_parameter(np...), [&] { return LI::write_gmsh_binary(os, mesh); });
 }
 
 }  // namespace IO

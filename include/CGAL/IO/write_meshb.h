@@ -11,13 +11,17 @@
 #include <CGAL/Cleaved_mesh_3.h>
 #include <CGAL/IO/write_cleaved_mesh_3.h>
 #include <CGAL/Lattice_cleaving_3/IO/binary_output.h>
+#include <CGAL/Lattice_cleaving_3/IO/parallel_output.h>
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <ostream>
+#include <string>
+#include <type_traits>
 
 namespace CGAL {
 namespace IO {
@@ -47,8 +51,13 @@ namespace IO {
 /// Returns false, writing nothing, if the mesh arrays have inconsistent
 /// sizes, `version` is not 2 or 3, or a count does not fit in int32; false
 /// if the stream fails.
-template <class K>
-bool write_MESHB(std::ostream& os, const Cleaved_mesh_3<K>& mesh, int version = 3) {
+///
+/// Named parameter `CGAL::parameters::threads = n` (0, the default: all
+/// hardware threads) converts the numbers on `n` threads; the bytes do not
+/// depend on `n`.
+template <class K, class... NamedParameters,
+          std::enable_if_t<Lattice_cleaving_3::internal::are_threads_parameters<NamedParameters...>, int> = 0>
+bool write_MESHB(std::ostream& os, const Cleaved_mesh_3<K>& mesh, int version, const NamedParameters&... np) {
   if (mesh.materials.size() != mesh.tetrahedra.size() ||
       mesh.triangle_materials.size() != mesh.triangles.size())
     return false;
@@ -68,46 +77,70 @@ bool write_MESHB(std::ostream& os, const Cleaved_mesh_3<K>& mesh, int version = 
   const std::uint64_t file_size = end_at + keyword;
   if (version == 2 && file_size > int32_max) return false;
 
-  const auto patches = Lattice_cleaving_3::internal::medit_patches(mesh.triangle_materials);
-  {
-    Lattice_cleaving_3::IO::internal::Binary_writer w(os);
-    auto header = [&](std::int32_t code, std::uint64_t next) {
-      w.put(code);
-      if (version >= 3)
-        w.put(std::int64_t(next));
-      else
-        w.put(std::int32_t(next));
-    };
-    w.put(std::int32_t(1));
-    w.put(std::int32_t(version));
-    header(3, vertices_at);  // Dimension
-    w.put(std::int32_t(3));
-    header(4, tetrahedra_at);  // Vertices
-    w.put(std::int32_t(nv));
-    for (const auto& p : mesh.points) {
-      w.put(double(CGAL::to_double(p.x())));
-      w.put(double(CGAL::to_double(p.y())));
-      w.put(double(CGAL::to_double(p.z())));
-      w.put(std::int32_t(0));
+  namespace LI = Lattice_cleaving_3::internal;
+  return LI::run_with_threads(LI::threads_parameter(np...), [&] {
+    const auto patches = LI::medit_patches(mesh.triangle_materials);
+    {
+      Lattice_cleaving_3::IO::internal::Binary_writer w(os);
+      auto chunks = [&](std::size_t n, auto&& format) {
+        LI::write_chunks_in_order(n, 4 * LI::output_grain, format,
+                                  [&](const std::string& bytes) { w.bytes(bytes.data(), bytes.size()); });
+      };
+      auto header = [&](std::int32_t code, std::uint64_t next) {
+        w.put(code);
+        if (version >= 3)
+          w.put(std::int64_t(next));
+        else
+          w.put(std::int32_t(next));
+      };
+      w.put(std::int32_t(1));
+      w.put(std::int32_t(version));
+      header(3, vertices_at);  // Dimension
+      w.put(std::int32_t(3));
+      header(4, tetrahedra_at);  // Vertices
+      w.put(std::int32_t(nv));
+      chunks(nv, [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
+        out.reserve((e - b) * (3 * 8 + 4));
+        for (std::size_t i = b; i < e; ++i) {
+          const auto& p = mesh.points[i];
+          out.raw(double(CGAL::to_double(p.x())));
+          out.raw(double(CGAL::to_double(p.y())));
+          out.raw(double(CGAL::to_double(p.z())));
+          out.raw(std::int32_t(0));
+        }
+      });
+      header(8, triangles_at);  // Tetrahedra
+      w.put(std::int32_t(nt));
+      chunks(nt, [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
+        out.reserve((e - b) * 5 * 4);
+        for (std::size_t t = b; t < e; ++t) {
+          for (auto v : mesh.tetrahedra[t]) out.raw(std::int32_t(v + 1));
+          out.raw(std::int32_t(mesh.materials[t]));
+        }
+      });
+      header(6, end_at);  // Triangles
+      w.put(std::int32_t(nf));
+      chunks(nf, [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
+        out.reserve((e - b) * 4 * 4);
+        for (std::size_t i = b; i < e; ++i) {
+          for (auto v : mesh.triangles[i]) out.raw(std::int32_t(v + 1));
+          const auto& ab = mesh.triangle_materials[i];
+          const std::array<std::int32_t, 2> key = {std::min(ab[0], ab[1]), std::max(ab[0], ab[1])};
+          out.raw(std::int32_t(std::lower_bound(patches.begin(), patches.end(), key) - patches.begin() + 1));
+        }
+      });
+      header(54, 0);  // End
+      CGAL_assertion(w.position() == file_size);
     }
-    header(8, triangles_at);  // Tetrahedra
-    w.put(std::int32_t(nt));
-    for (std::size_t t = 0; t < nt; ++t) {
-      for (auto v : mesh.tetrahedra[t]) w.put(std::int32_t(v + 1));
-      w.put(std::int32_t(mesh.materials[t]));
-    }
-    header(6, end_at);  // Triangles
-    w.put(std::int32_t(nf));
-    for (std::size_t i = 0; i < nf; ++i) {
-      for (auto v : mesh.triangles[i]) w.put(std::int32_t(v + 1));
-      const auto& ab = mesh.triangle_materials[i];
-      const std::array<std::int32_t, 2> key = {std::min(ab[0], ab[1]), std::max(ab[0], ab[1])};
-      w.put(std::int32_t(std::lower_bound(patches.begin(), patches.end(), key) - patches.begin() + 1));
-    }
-    header(54, 0);  // End
-    CGAL_assertion(w.position() == file_size);
-  }
-  return static_cast<bool>(os);
+    return static_cast<bool>(os);
+  });
+}
+
+/// write_MESHB(os, mesh, 3, np...): version 3.
+template <class K, class... NamedParameters,
+          std::enable_if_t<Lattice_cleaving_3::internal::are_threads_parameters<NamedParameters...>, int> = 0>
+bool write_MESHB(std::ostream& os, const Cleaved_mesh_3<K>& mesh, const NamedParameters&... np) {
+  return write_MESHB(os, mesh, 3, np...);
 }
 
 }  // namespace IO

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -42,10 +43,14 @@ inline bool host_is_little_endian() {
 /// offsets they announced.
 class Binary_writer {
  public:
-  explicit Binary_writer(std::ostream& os) : os_(os), buffer_(capacity) {}
+  explicit Binary_writer(std::ostream& os)
+      : os_(os), buffer_(capacity), exceptions_(std::uncaught_exceptions()) {}
   Binary_writer(const Binary_writer&) = delete;
   Binary_writer& operator=(const Binary_writer&) = delete;
-  ~Binary_writer() { flush(); }
+  // Flushes, unless an exception is being propagated (see Medit_writer).
+  ~Binary_writer() noexcept(false) {
+    if (std::uncaught_exceptions() == exceptions_) flush();
+  }
 
   template <class T>
   void put(T v) {
@@ -80,6 +85,7 @@ class Binary_writer {
   std::vector<char> buffer_;
   std::size_t fill_ = 0;
   std::uint64_t written_ = 0;
+  int exceptions_;
 };
 
 /// Collects the bytes of one data array and compresses them the way VTK's

@@ -82,8 +82,8 @@ struct Mesh_output_options {
   /// times smaller, slower to write) or zlib_fast (index arrays stored).
   CGAL::IO::VTU_encoding vtu_binary = CGAL::IO::VTU_encoding::raw;
   int zlib_level = 1;  ///< 1 (fastest) .. 9 (smallest)
-  /// Threads compressing VTU blocks (0: all hardware threads, at most 8);
-  /// the bytes written do not depend on it.
+  /// Threads of the writers (0: all hardware threads; the VTU block
+  /// compressor then takes at most 8); the bytes written do not depend on it.
   unsigned threads = 0;
 };
 

@@ -46,14 +46,17 @@ std::vector<std::string> write_mesh_files(const std::string& path, const Cleaved
     write_file(file, writer);
   };
   const VTU_encoding vtu = options.ascii ? VTU_encoding::ascii : options.vtu_binary;
+  // The threads of every writer (0: all hardware threads); the VTU block
+  // compressor's own threads, at most 8 by default.
+  const auto all = CGAL::parameters::threads = options.threads;
   const unsigned threads =
       options.threads > 0 ? options.threads : std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
   switch (mesh_file_format(path)) {
     case Mesh_file_format::medit:
-      write(path, [&](std::ostream& os) { return CGAL::IO::write_MEDIT(os, mesh); });
+      write(path, [&](std::ostream& os) { return CGAL::IO::write_MEDIT(os, mesh, all); });
       break;
     case Mesh_file_format::medit_binary:
-      write(path, [&](std::ostream& os) { return CGAL::IO::write_MESHB(os, mesh); });
+      write(path, [&](std::ostream& os) { return CGAL::IO::write_MESHB(os, mesh, all); });
       break;
     case Mesh_file_format::vtu:
       write(path, [&](std::ostream& os) {
@@ -76,12 +79,13 @@ std::vector<std::string> write_mesh_files(const std::string& path, const Cleaved
     }
     case Mesh_file_format::gmsh:
       write(path, [&](std::ostream& os) {
-        return options.ascii ? CGAL::IO::write_GMSH(os, mesh) : CGAL::IO::write_GMSH_binary(os, mesh);
+        return options.ascii ? CGAL::IO::write_GMSH(os, mesh, all)
+                             : CGAL::IO::write_GMSH_binary(os, mesh, all);
       });
       break;
     case Mesh_file_format::tetgen:
-      write(files[0], [&](std::ostream& os) { return CGAL::IO::write_TETGEN_node(os, mesh); });
-      write(files[1], [&](std::ostream& os) { return CGAL::IO::write_TETGEN_ele(os, mesh); });
+      write(files[0], [&](std::ostream& os) { return CGAL::IO::write_TETGEN_node(os, mesh, all); });
+      write(files[1], [&](std::ostream& os) { return CGAL::IO::write_TETGEN_ele(os, mesh, all); });
       break;
     default:
       throw std::invalid_argument("unknown output format '" + path +
