@@ -262,6 +262,25 @@ def quality_report(a):
             change(c, "fem_condition", lambda x: f(x, 0)), i.get("pass_vertices_moved", "-"),
             i.get("pass_flips", "-"), f(100 * float(i.get("pass_max_relative_volume_change", "nan")), 3)))
     md.append("")
+
+    def ratio(c, key, k0="cleaving", k1="cleaving_improved"):
+        try:
+            return float(by[(c, k1)][key]) / float(by[(c, k0)][key])
+        except (KeyError, ValueError, ZeroDivisionError):
+            return float("nan")
+
+    inside = [c for c in cases if by.get((c, "cleaving_improved"), {}).get("dihedral_min") and
+              float(by[(c, "cleaving_improved")]["dihedral_min"]) >= TARGET_MIN and
+              float(by[(c, "cleaving_improved")]["dihedral_max"]) <= TARGET_MAX]
+    md.append("Summary of this run: after the pass every angle is within [%g, %g] on %d of %d cases (%s); "
+              "the pass changes the CG iteration count by %s and the condition estimate by %s (after / before - 1, "
+              "per case); Mesh_3 default needs %s and Mesh_3 + ODT %s of our iterations before the pass." % (
+                  TARGET_MIN, TARGET_MAX, len(inside), len(cases), ", ".join(inside) if inside else "none",
+                  ", ".join("%s %+.1f%%" % (c, 100 * (ratio(c, "fem_iterations") - 1)) for c in cases),
+                  ", ".join("%s %+.1f%%" % (c, 100 * (ratio(c, "fem_condition") - 1)) for c in cases),
+                  ", ".join("%s %.2fx" % (c, ratio(c, "fem_iterations", k1="mesh3_default")) for c in cases),
+                  ", ".join("%s %.2fx" % (c, ratio(c, "fem_iterations", k1="mesh3_odt")) for c in cases)))
+    md.append("")
     md.append("#### Settings actually used")
     md.append("")
     md.append("| case | mesh | settings |")

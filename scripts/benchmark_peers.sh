@@ -164,8 +164,13 @@ if [ "$kind" = parallel ]; then
     rm -f "$work/${name}"_cleaving_t*.mesh
     cal="$work/${name}_mesh3_calibration.txt"
     : > "$cal"
+    # A first guess from the size the --quality run calibrated, when there is one (saves
+    # the calibration runs far from the target: a 4M-tet Mesh_3 run takes minutes).
+    hint=()
+    prev="$build_dir/quality/${name}_mesh3_calibration.txt"
+    if [ -s "$prev" ]; then hint=(--size "$(awk '$1=="size"{print $2}' "$prev")"); fi
     "$bin/peers" --mesher mesh3 --input "$image" --mode calibrate --target-tets "$target" --tolerance 1.05 \
-      --result "$cal" || { status=1; continue; }
+      "${hint[@]}" --result "$cal" || { status=1; continue; }
     size="$(awk '$1=="size"{print $2}' "$cal")"
     for r in $(seq 1 "$repeat"); do
       for t in 1 2; do
