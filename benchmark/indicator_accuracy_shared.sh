@@ -7,15 +7,18 @@
 # doc/label_images.md and doc/benchmarks.md from the CSV files (benchmark/indicator_accuracy_table.py).
 #
 #   benchmark/indicator_accuracy_shared.sh [run [VOLUME ...]]   runs what the CSV lacks, then report
+#   benchmark/indicator_accuracy_shared.sh lattice [VOLUME ...] cell = voxel, uniform lattice against
+#                                                               graded-fs1e6 (default: the small volumes)
 #   benchmark/indicator_accuracy_shared.sh report               the tables from the CSV files only
 #
 # The lattice: the uniform BCC lattice at cell = voxel does not fit in memory on the 256^3-class
 # volumes (doc/benchmarks.md, cleaving table: 100-520M tetrahedra estimated at 110-150 bytes each),
 # so the runs are graded with --feature-scale 1e6: the data's sizing field divided by 1e6 puts every
-# interface in cells of the finest size (the cell given), as in the uniform lattice, while the
-# homogeneous regions grow (the mode column reads graded-fs1e6). The runs of earlier revisions in
-# the CSV (mode "graded") are of the post-hoc graded mesher, whose interfaces were also all at the
-# finest cell. Where a run at cell = voxel fails (memory caps, LC3_INDICATOR_RSS_KB and _MEMORY_KB), the next
+# interface in octree leaves of the finest size (the cell given), while the homogeneous regions grow
+# (the mode column reads graded-fs1e6). Its tetrahedra at the interfaces are not those of the uniform
+# lattice, and neither is its accuracy: the lattice mode measures both at cell = voxel on the volumes
+# small enough for the uniform lattice (lattice_check.csv). The runs of earlier revisions in the CSV
+# (mode "graded") are of the post-hoc graded mesher, whose interfaces were all at the finest cell. Where a run at cell = voxel fails (memory caps, LC3_INDICATOR_RSS_KB and _MEMORY_KB), the next
 # cell of LC3_INDICATOR_FALLBACK_CELLS is tried and its row is labelled with its cell.
 #
 # Do not check out other versions of the results files while a run appends to them (git rebase,
@@ -36,18 +39,23 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 mode="${1:-run}"
 [ $# -gt 0 ] && shift
-case "$mode" in run|report) ;; *) echo "usage: $0 [run [VOLUME ...]|report]" >&2; exit 2;; esac
+case "$mode" in run|lattice|report) ;; *) echo "usage: $0 [run [VOLUME ...]|lattice [VOLUME ...]|report]" >&2; exit 2;; esac
 csv=benchmark/results/indicators/shared_partial.csv
 txt=benchmark/results/indicators/shared_partial.txt
+if [ "$mode" = lattice ]; then
+  csv=benchmark/results/indicators/lattice_check.csv
+  txt=benchmark/results/indicators/lattice_check.txt
+fi
 err="${TMPDIR:-/tmp}/indicator_accuracy_shared.$$.err"  # each run's stderr (its last line goes to $txt on failure)
 
-if [ "$mode" = run ]; then
+if [ "$mode" != report ]; then
   data_dir="${LC3_DATA_DIR:-$(cd .. && pwd)/shared/data}"
   fs="${LC3_INDICATOR_FEATURE_SCALE:-1e6}"
   mem_kb="${LC3_INDICATOR_MEMORY_KB:-16000000}"
   rss_kb="${LC3_INDICATOR_RSS_KB:-8000000}"
   fallback="${LC3_INDICATOR_FALLBACK_CELLS:-1.25,1.5}"
   volumes=("$@")
+  [ ${#volumes[@]} -gt 0 ] || [ "$mode" != lattice ] || volumes=(cleaver_mickey itksnap_mricrop_seg)
   [ ${#volumes[@]} -gt 0 ] || volumes=(mcx_colin27 mcx_usc195_head mcx_digimouse iso2mesh_head3
                                         iso2mesh_brain_aseg vtk_frog_tissue)
   bin="${LC3_INDICATOR_ACCURACY:-}"
@@ -68,17 +76,19 @@ if [ "$mode" = run ]; then
     nice -n 10 cmake --build "$build_dir/build" --target indicator_accuracy -j 1 >/dev/null
     bin="$build_dir/build/bin/indicator_accuracy"
   fi
+  lattice=(--feature-scale "$fs")  # the lattice flags of indicator_accuracy, and its mode column
+  grading="graded-fs$fs"
   have() {  # volume indicators cell: the CSV holds that run in this mode
-    [ -f "$csv" ] && grep -q "^$1,$2,$3,graded-fs$fs," "$csv"
+    [ -f "$csv" ] && grep -q "^$1,$2,$3,$grading," "$csv"
   }
   one() {  # volume indicators cell -> exit status of the run
     local st=0
     echo "# $(date -u '+%F %T') UTC, $built: $bin --indicators $2 --cells $3" \
-      "--feature-scale $fs --threads 1 $1.nrrd (ulimit -v $mem_kb, RSS watchdog $rss_kb KB, nice 10;" \
+      "${lattice[*]} --threads 1 $1.nrrd (ulimit -v $mem_kb, RSS watchdog $rss_kb KB, nice 10;" \
       "load $(cut -d' ' -f1-3 /proc/loadavg))" >> "$txt"
     ( ulimit -v "$mem_kb"
       exec nice -n 10 /usr/bin/time -f "# peak RSS %M KB, wall %e s, CPU %U+%S s" -a -o "$txt" \
-        "$bin" --indicators "$2" --cells "$3" --feature-scale "$fs" --threads 1 --csv "$csv" \
+        "$bin" --indicators "$2" --cells "$3" "${lattice[@]}" --threads 1 --csv "$csv" \
         "$data_dir/$1.nrrd" ) >> "$txt" 2>> "$err" &
     local pid=$! over=0 rss
     # the watchdog: /usr/bin/time is $pid, the measured binary its child; stop it when its RSS passes the cap
@@ -99,7 +109,17 @@ if [ "$mode" = run ]; then
     fi
     return $st
   }
-  for v in "${volumes[@]}"; do
+  [ "$mode" = run ] || for v in "${volumes[@]}"; do  # lattice: faithful (LC3_INDICATORS), cell = voxel
+    IFS=, read -r -a inds <<< "${LC3_INDICATORS:-faithful}"
+    for g in uniform "graded-fs$fs"; do
+      if [ "$g" = uniform ]; then lattice=(--uniform); else lattice=(--feature-scale "$fs"); fi
+      grading="$g"
+      for ind in "${inds[@]}"; do
+        have "$v" "$ind" 1 || { echo "[indicators] $v $ind $g cell 1x voxel" >&2; one "$v" "$ind" 1 || true; }
+      done
+    done
+  done
+  [ "$mode" = lattice ] || for v in "${volumes[@]}"; do
     IFS=, read -r -a inds <<< "${LC3_INDICATORS:-faithful,bspline2}"
     for ind in "${inds[@]}"; do
       # cell = voxel, or the smallest fallback cell that fits
@@ -147,7 +167,10 @@ def put(path, name, text):
 note = ("Generated by `benchmark/indicator_accuracy_shared.sh report` from `%s` (do not edit between the "
         "markers).\n\n")
 for name, csv in (("indicator_phantoms", "benchmark/results/indicators/phantoms.csv"),
-                  ("indicator_shared", "benchmark/results/indicators/shared_partial.csv")):
+                  ("indicator_shared", "benchmark/results/indicators/shared_partial.csv"),
+                  ("indicator_lattice", "benchmark/results/indicators/lattice_check.csv")):
+    if not os.path.exists(csv):
+        continue
     put("doc/label_images.md", name, note % csv + table(csv))
 with open("doc/benchmarks.md") as f:
     doc = accuracy_report.indicator_section(f.read())

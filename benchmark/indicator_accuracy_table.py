@@ -15,7 +15,8 @@ Phantom inputs (phantom:NAME) are reported for label 1 and 2 regardless of size.
 --expect: the inputs every choice should have at cell = voxel (the missing ones are listed).
 --compact: one column per choice, "volume error / min Dice" (lost labels in brackets).
 When the file holds runs of several lattice modes (the CSV's grading column: graded, uniform,
-graded-fsF for indicator_accuracy --feature-scale F), a "lattice" column tells them apart.
+graded-fsF for indicator_accuracy --feature-scale F), a "lattice" column tells them apart; where an
+input is meshed with several lattices at one cell, only the table is printed (no targets).
 --runs: the run log of benchmark/indicator_accuracy_shared.sh (indicator_accuracy's summary lines,
 each after a "# DATE UTC, ...: indicator_accuracy --indicators X --cells C ... V.nrrd" line and followed
 by "# peak RSS" or "# exit"): a table of labelling time (Cleaving_statistics::seconds_labels, one run
@@ -118,6 +119,8 @@ def main():
                     verdicts.append((name, c, cell, ok, "largest loss %.2f%% (label %d)" % (-100 * min(loss[0], 0),
                                                                                           loss[1])))
         print("| %s | %s%g | %s |" % (inp, mode + " | " if modes else "", cell, " | ".join(cells)))
+    if len({(k[0], k[1]) for k in runs}) < len(runs):
+        return 0  # an input meshed with several lattices: a comparison of lattices, no targets per volume
     if measured:
         print_targets(measured, choices, expect, min_voxels)
     if verdicts:
@@ -194,7 +197,7 @@ def print_verdicts(verdicts, choices, runs, expect, min_voxels):
             print("- %s: " % c + "; ".join("%s %s" % (v[0], v[4].replace("largest loss ", "")) for v in mine))
 
 
-HEADER = re.compile(r"^# .*indicator_accuracy --indicators (\S+) --cells (\S+) (?:--feature-scale (\S+) )?.*?"
+HEADER = re.compile(r"^# .*indicator_accuracy --indicators (\S+) --cells (\S+) (?:--feature-scale (\S+) |(--uniform) )?.*?"
                     r"(\S+?)(?:\.nii\.gz|\.nrrd|\.nii) \((ulimit -v \d+)")
 PEAK = re.compile(r"^# peak RSS (\d+) KB, wall (\S+) s")
 EXIT = re.compile(r"^# exit (\d+) \((.*)\)$")
@@ -210,8 +213,9 @@ def read_runs(path):
             m = HEADER.match(line)
             if m:
                 fs = m.group(3)
-                pending = {"input": m.group(4), "indicators": m.group(1), "cell": float(m.group(2)),
-                           "mode": "graded-fs" + fs if fs else "graded", "cap": m.group(5), "peak_kb": None}
+                pending = {"input": m.group(5), "indicators": m.group(1), "cell": float(m.group(2)),
+                           "mode": "graded-fs" + fs if fs else "uniform" if m.group(4) else "graded",
+                           "cap": m.group(6), "peak_kb": None}
                 last = None
                 continue
             m = PEAK.match(line)
