@@ -15,6 +15,7 @@
 #include <CGAL/IO/write_cleaved_mesh_3.h>
 #include <CGAL/IO/write_gmsh.h>
 #include <CGAL/IO/write_meshb.h>
+#include <CGAL/IO/write_surfaces.h>
 #include <CGAL/IO/write_tetgen.h>
 #include <CGAL/Implicit_functions_cleaving_domain_3.h>
 #include <CGAL/Labeled_image_cleaving_domain_3.h>
@@ -221,6 +222,9 @@ std::map<std::string, std::string> all_writers(const Mesh& m, unsigned threads) 
   add("gmsh binary", [&](std::ostream& os) { return CGAL::IO::write_GMSH_binary(os, m, t); });
   add("tetgen node", [&](std::ostream& os) { return CGAL::IO::write_TETGEN_node(os, m, t); });
   add("tetgen ele", [&](std::ostream& os) { return CGAL::IO::write_TETGEN_ele(os, m, t); });
+  for (const auto& ab : CGAL::IO::interface_material_pairs(m))
+    add("surface " + CGAL::IO::interface_surface_file_name(ab[0], ab[1]),
+        [&](std::ostream& os) { return CGAL::IO::write_interface_surface_OFF(os, m, ab[0], ab[1], t); });
   return out;
 }
 

@@ -153,7 +153,7 @@ std::vector<std::string> write_mesh_outputs(const Cleave3_options& o, const Mesh
     LC::IO::write_mesh_files(out, mesh, options);
   }
   if (o.surfaces.empty()) return {};
-  return CGAL::IO::write_interface_surfaces(o.surfaces, mesh);
+  return CGAL::IO::write_interface_surfaces(o.surfaces, mesh, CGAL::parameters::threads = o.threads);
 }
 
 void write_run_files(const Cleave3_options& o, const Run_summary& run,

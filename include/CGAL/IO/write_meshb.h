@@ -100,33 +100,34 @@ bool write_MESHB(std::ostream& os, const Cleaved_mesh_3<K>& mesh, int version, c
       header(4, tetrahedra_at);  // Vertices
       w.put(std::int32_t(nv));
       chunks(nv, [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
-        out.reserve((e - b) * (3 * 8 + 4));
+        char* p = out.extend((e - b) * (3 * 8 + 4));
         for (std::size_t i = b; i < e; ++i) {
-          const auto& p = mesh.points[i];
-          out.raw(double(CGAL::to_double(p.x())));
-          out.raw(double(CGAL::to_double(p.y())));
-          out.raw(double(CGAL::to_double(p.z())));
-          out.raw(std::int32_t(0));
+          const auto& q = mesh.points[i];
+          p = LI::put_raw(p, double(CGAL::to_double(q.x())));
+          p = LI::put_raw(p, double(CGAL::to_double(q.y())));
+          p = LI::put_raw(p, double(CGAL::to_double(q.z())));
+          p = LI::put_raw(p, std::int32_t(0));
         }
       });
       header(8, triangles_at);  // Tetrahedra
       w.put(std::int32_t(nt));
       chunks(nt, [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
-        out.reserve((e - b) * 5 * 4);
+        char* p = out.extend((e - b) * 5 * 4);
         for (std::size_t t = b; t < e; ++t) {
-          for (auto v : mesh.tetrahedra[t]) out.raw(std::int32_t(v + 1));
-          out.raw(std::int32_t(mesh.materials[t]));
+          for (auto v : mesh.tetrahedra[t]) p = LI::put_raw(p, std::int32_t(v + 1));
+          p = LI::put_raw(p, std::int32_t(mesh.materials[t]));
         }
       });
       header(6, end_at);  // Triangles
       w.put(std::int32_t(nf));
       chunks(nf, [&](std::size_t b, std::size_t e, LI::Text_buffer& out) {
-        out.reserve((e - b) * 4 * 4);
+        char* p = out.extend((e - b) * 4 * 4);
         for (std::size_t i = b; i < e; ++i) {
-          for (auto v : mesh.triangles[i]) out.raw(std::int32_t(v + 1));
+          for (auto v : mesh.triangles[i]) p = LI::put_raw(p, std::int32_t(v + 1));
           const auto& ab = mesh.triangle_materials[i];
           const std::array<std::int32_t, 2> key = {std::min(ab[0], ab[1]), std::max(ab[0], ab[1])};
-          out.raw(std::int32_t(std::lower_bound(patches.begin(), patches.end(), key) - patches.begin() + 1));
+          p = LI::put_raw(
+              p, std::int32_t(std::lower_bound(patches.begin(), patches.end(), key) - patches.begin() + 1));
         }
       });
       header(54, 0);  // End

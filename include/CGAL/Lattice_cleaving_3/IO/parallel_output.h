@@ -116,18 +116,26 @@ class Text_buffer {
     put(' ');
     real(CGAL::to_double(p.z()));
   }
-  /// A number in the host's byte order (binary formats).
-  template <class T>
-  void raw(T v) {
-    static_assert(std::is_arithmetic<T>::value, "numbers only");
-    char b[sizeof(T)];
-    std::memcpy(b, &v, sizeof(T));
-    s_.append(b, sizeof(T));
+  /// Appends `n` bytes (to be filled by the caller, e.g. with put_raw())
+  /// and returns where they start.
+  char* extend(std::size_t n) {
+    const std::size_t at = s_.size();
+    s_.resize(at + n);
+    return &s_[at];
   }
 
  private:
   std::string s_;
 };
+
+/// Writes `v` in the host's byte order at `p` (binary formats); returns the
+/// position after it.
+template <class T>
+char* put_raw(char* p, T v) {
+  static_assert(std::is_arithmetic<T>::value, "numbers only");
+  std::memcpy(p, &v, sizeof(T));
+  return p + sizeof(T);
+}
 
 /// Elements per chunk of the writers: a few hundred kB of text.
 constexpr std::size_t output_grain = 8192;
@@ -155,23 +163,25 @@ void write_chunks_in_order(std::size_t n, std::size_t grain, Format&& format, Em
   const std::size_t tokens = std::size_t(std::max(1, tbb::this_task_arena::max_concurrency())) * 4;
   std::size_t next = 0;
   tbb::parallel_pipeline(
-      tokens, tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
-                                                  [&](tbb::flow_control& fc) -> std::size_t {
-                                                    if (next == chunks) {
-                                                      fc.stop();
-                                                      return 0;
-                                                    }
-                                                    return next++;
-                                                  }) &
-                  tbb::make_filter<std::size_t, Text_buffer>(tbb::filter_mode::parallel,
-                                                             [&](std::size_t c) {
-                                                               Text_buffer out;
-                                                               const std::size_t b = c * grain;
-                                                               format(b, std::min(n, b + grain), out);
-                                                               return out;
-                                                             }) &
-                  tbb::make_filter<Text_buffer, void>(tbb::filter_mode::serial_in_order,
-                                                      [&](const Text_buffer& out) { emit(out.str()); }));
+      tokens,
+      tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
+                                          [&](tbb::flow_control& fc) -> std::size_t {
+                                            if (next == chunks) {
+                                              fc.stop();
+                                              return 0;
+                                            }
+                                            return next++;
+                                          }) &
+          tbb::make_filter<std::size_t, Text_buffer>(tbb::filter_mode::parallel,
+                                                     [&](std::size_t c) {
+                                                       Text_buffer out;
+                                                       out.reserve(64 * grain);  // about a line per element
+                                                       const std::size_t b = c * grain;
+                                                       format(b, std::min(n, b + grain), out);
+                                                       return out;
+                                                     }) &
+          tbb::make_filter<Text_buffer, void>(tbb::filter_mode::serial_in_order,
+                                              [&](const Text_buffer& out) { emit(out.str()); }));
 }
 
 }  // namespace internal
