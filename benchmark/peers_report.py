@@ -338,6 +338,15 @@ def parallel_report(a):
                   "above 2 (it includes this benchmark's own previous run: up to 1 after a sequential run, up to 2 "
                   "after a 2-thread one)" % (min(loads), float(np.median(loads)), max(loads),
                                              sum(1 for x in loads if x > 2), len(loads)))
+    starved = [r for r in runs if r.get("cpu_seconds") and
+               float(r["cpu_seconds"]) < 0.8 * float(r["threads"]) * float(r["seconds"])]
+    md.append("- runs that did not get their cores (CPU / wall below 0.8 x threads): %d of %d%s" % (
+        len(starved), len(runs), "; **with that many, these are timings of a loaded machine, not a measurement of "
+        "parallel speed-up: rerun on a quiet machine**" if 2 * len(starved) > len(runs) else ""))
+    md.append("- Mesh_3's perturb and exude run with time limits equal to its refinement time (CGAL's default in "
+              "`make_mesh_3`): a faster parallel refinement also shortens them, so the Parallel_tag run can do less "
+              "optimisation work (compare the CPU seconds below) and its speed-up over Sequential_tag can exceed "
+              "the thread count")
     md.append("")
     md.append("| case | ours tets | Mesh_3 tets seq / par (vs ours) | ours 1 thread s (CPU / wall) | ours 2 threads s "
               "(CPU / wall) | ours speed-up | Mesh_3 seq s (CPU / wall) | Mesh_3 Parallel_tag 2 threads s (CPU / wall) "
@@ -375,19 +384,20 @@ def parallel_report(a):
                                 "met on %d of %d cases" % (len(met), len(verdicts)),
                                 "; ".join("%s %.1fx" % (c, ratio) for c, ratio, _, _ in verdicts)))
     md.append("")
-    md.append("Every run (seconds, tets, load before):")
+    md.append("Every run, in order (wall seconds, CPU seconds, tets, 1-minute load average before the run):")
     md.append("")
-    md.append("| case | mesher | threads | runs: seconds | tets | load before |")
-    md.append("|---|---|---|---|---|---|")
+    md.append("| case | mesher | threads | runs: seconds | CPU seconds | tets | load before |")
+    md.append("|---|---|---|---|---|---|---|")
     for c in cases:
         for kind in ("cleaving", "mesh3_default"):
             for t in ("1", "2"):
                 rs = sorted(group.get((c, kind, t), []), key=lambda r: int(r.get("repeat", 0)))
                 if not rs:
                     continue
-                md.append("| %s | %s | %s | %s | %s | %s |" % (
+                md.append("| %s | %s | %s | %s | %s | %s | %s |" % (
                     c, "ours" if kind == "cleaving" else "Mesh_3 default" + (" Parallel_tag" if t != "1" else ""), t,
-                    ", ".join(f(r["seconds"], 3) for r in rs), ", ".join(r.get("tets", "-") for r in rs),
+                    ", ".join(f(r["seconds"], 3) for r in rs), ", ".join(f(r.get("cpu_seconds"), 3) for r in rs),
+                    ", ".join(r.get("tets", "-") for r in rs),
                     ", ".join(r.get("load_before", "-") for r in rs)))
     md.append("")
     sizes = {}
