@@ -378,6 +378,23 @@ def parallel_report(a):
                       "**met**" if ok else "**not met**",
                       "yes (%d runs)" % len(same) if same and all(x == "1" for x in same) else "**no**"))
     md.append("")
+    # A bound that does not depend on the load: on a quiet machine a 2-thread call keeps at least one core
+    # busy, so its wall time is between CPU / 2 and CPU; the wall ratio Mesh_3 par / ours is therefore at most
+    # 2 x (Mesh_3 par CPU / ours 2-thread CPU), whatever the load was during this run (assuming the CPU seconds
+    # themselves hardly depend on the load).
+    md.append("Load-independent bound: on a quiet machine a 2-thread call keeps at least one core busy (wall between "
+              "CPU / 2 and CPU), so the wall ratio Mesh_3 Parallel_tag / ours at 2 threads is at most 2 x the ratio "
+              "of their CPU seconds (medians), assuming CPU seconds hardly depend on the load: " + "; ".join(
+                  "%s CPU ratio %.1fx, bound %.1fx (%s)" % (
+                      c, med(group.get((c, "mesh3_default", "2"), []), "cpu_seconds") /
+                      med(group.get((c, "cleaving", "2"), []), "cpu_seconds"),
+                      2 * med(group.get((c, "mesh3_default", "2"), []), "cpu_seconds") /
+                      med(group.get((c, "cleaving", "2"), []), "cpu_seconds"),
+                      "below %gx: not met whatever the load" % TARGET
+                      if 2 * med(group.get((c, "mesh3_default", "2"), []), "cpu_seconds") /
+                      med(group.get((c, "cleaving", "2"), []), "cpu_seconds") < TARGET else "the run decides")
+                  for c in cases) + ".")
+    md.append("")
     met = [v for v in verdicts if v[2]]
     md.append("Target of issue #14, \"at least %gx faster than Mesh_3 Parallel_tag at 2 threads, at matched counts\": "
               "**%s** (%s)." % (TARGET, "met on every case" if len(met) == len(verdicts) and verdicts else
