@@ -15,6 +15,8 @@
 #include <CGAL/Lattice_cleaving_3/mesh_faces.h>
 #include <CGAL/number_utils.h>
 
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -94,11 +96,11 @@ class Medit_writer {
   /// Text formatted elsewhere (a chunk of write_chunks_in_order()), after
   /// what is buffered.
   void write(const std::string& s) {
-    if (buffer_.size() + s.size() < capacity) {
+    if (s.size() < capacity / 8 && buffer_.size() + s.size() < capacity) {
       buffer_ += s;
       return;
     }
-    flush();
+    flush();  // a large chunk goes to the stream without a copy
     os_.write(s.data(), static_cast<std::streamsize>(s.size()));
   }
   /// Elements [0, n) formatted by `format(begin, end, Text_buffer&)` in
@@ -127,7 +129,9 @@ std::vector<std::array<std::int32_t, 2>> medit_patches(const Pairs& triangle_mat
   patches.reserve(triangle_materials.size());
   for (const auto& ab : triangle_materials)
     patches.push_back({std::min(ab[0], ab[1]), std::max(ab[0], ab[1])});
-  std::sort(patches.begin(), patches.end());
+  // Equal pairs are indistinguishable: the sorted list is the same for any
+  // sort, the parallel one included.
+  tbb::parallel_sort(patches.begin(), patches.end());
   patches.erase(std::unique(patches.begin(), patches.end()), patches.end());
   return patches;
 }

@@ -67,23 +67,43 @@ struct Gmsh_layout {
     tri_start.assign(np + 1, 0);
     tet_of.resize(mesh.tetrahedra.size());
     tri_of.resize(mesh.triangles.size());
-    // Entity of each tetrahedron, looked up once.
-    std::vector<std::uint32_t> tet_entity(mesh.tetrahedra.size());
+    // Entity of each element, looked up once; then a stable counting sort
+    // in chunks: per-chunk counts (entities are few), their offsets in
+    // chunk order, and each chunk scattering its elements in order, so the
+    // result is the serial sort's.
+    std::vector<std::uint32_t> tet_entity(mesh.tetrahedra.size()), tri_entity(mesh.triangles.size());
     parallel_chunks(tet_entity.size(), output_grain, [&](std::size_t b, std::size_t e) {
       for (std::size_t t = b; t < e; ++t) tet_entity[t] = std::uint32_t(material_index(mesh.materials[t]));
     });
-    for (auto e : tet_entity) ++tet_start[e + 1];
-    for (const auto& ab : mesh.triangle_materials) ++tri_start[patch_index(ab) + 1];
-    for (std::size_t i = 0; i < nm; ++i) tet_start[i + 1] += tet_start[i];
-    for (std::size_t j = 0; j < np; ++j) tri_start[j + 1] += tri_start[j];
-    {
-      std::vector<std::size_t> fill(tet_start.begin(), tet_start.end() - 1);
-      for (std::size_t t = 0; t < mesh.tetrahedra.size(); ++t)
-        tet_of[fill[tet_entity[t]]++] = std::uint32_t(t);
-      std::vector<std::size_t> fill2(tri_start.begin(), tri_start.end() - 1);
-      for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
-        tri_of[fill2[patch_index(mesh.triangle_materials[i])]++] = std::uint32_t(i);
-    }
+    parallel_chunks(tri_entity.size(), output_grain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i)
+        tri_entity[i] = std::uint32_t(patch_index(mesh.triangle_materials[i]));
+    });
+    auto group = [](const std::vector<std::uint32_t>& entity, std::size_t entities,
+                    std::vector<std::size_t>& start, std::vector<std::uint32_t>& of) {
+      const std::size_t grain = 4 * output_grain, chunks = number_of_chunks(entity.size(), grain);
+      std::vector<std::size_t> at(chunks * entities, 0);  // at[c * entities + i]
+      parallel_chunks(entity.size(), grain, [&](std::size_t b, std::size_t e) {
+        std::size_t* count = at.data() + (b / grain) * entities;
+        for (std::size_t k = b; k < e; ++k) ++count[entity[k]];
+      });
+      std::size_t total = 0;
+      for (std::size_t i = 0; i < entities; ++i) {
+        start[i] = total;
+        for (std::size_t c = 0; c < chunks; ++c) {
+          const std::size_t n = at[c * entities + i];
+          at[c * entities + i] = total;
+          total += n;
+        }
+      }
+      start[entities] = total;
+      parallel_chunks(entity.size(), grain, [&](std::size_t b, std::size_t e) {
+        std::size_t* fill = at.data() + (b / grain) * entities;
+        for (std::size_t k = b; k < e; ++k) of[fill[entity[k]]++] = std::uint32_t(k);
+      });
+    };
+    group(tet_entity, nm, tet_start, tet_of);
+    group(tri_entity, np, tri_start, tri_of);
     // Bounding boxes of the entities.
     const double inf = std::numeric_limits<double>::infinity();
     const Box empty = {inf, inf, inf, -inf, -inf, -inf};
@@ -120,7 +140,7 @@ struct Gmsh_layout {
           }
     }
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-      Box& b = sbox[patch_index(mesh.triangle_materials[i])];
+      Box& b = sbox[tri_entity[i]];
       for (auto v : mesh.triangles[i]) grow(b, v);
     }
     for (auto* boxes : {&vbox, &sbox})
