@@ -10,7 +10,9 @@
 // writer, to a stream that discards the bytes: the encoding alone, no disk)
 // and each thread count (default 1,2) runs it REPEATS times (default 5,
 // thread counts interleaved), and prints a Markdown table of the medians
-// with the speed-up against the first thread count. Before timing, each
+// with the speed-up against the first thread count; the first row times a
+// loop of independent arithmetic, the speed-up the machine allows at that
+// moment (other processes take cores). Before timing, each
 // stage's output (the JSON and text report, the file bytes) is hashed once
 // per thread count; the program exits 1 if a hash differs. Used by
 // benchmark/parallel_io.sh, which writes the tables of doc/mesh_checker.md
@@ -27,6 +29,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -109,6 +112,21 @@ int main(int argc, char** argv) {
     }
     using CGAL::IO::VTU_encoding;
     const std::vector<Stage> stages = {
+        // What the machine gives a perfectly parallel loop at these thread
+        // counts now (other processes take cores): the ceiling of the rows
+        // below.
+        {"calibration (independent arithmetic)",
+         [&](std::ostream& os, unsigned t) {
+           std::vector<double> sums(256);
+           LC::internal::run_with_threads(t, [&] {
+             LC::internal::parallel_chunks(sums.size(), 1, [&](std::size_t b, std::size_t) {
+               double x = 0;
+               for (int i = 0; i < 400000; ++i) x += std::sqrt(double(i) + double(b));
+               sums[b] = x;
+             });
+           });
+           for (double x : sums) os << x << '\n';
+         }},
         {"check_mesh",
          [&](std::ostream& os, unsigned t) {
            const auto r = LC::check_mesh(mesh, np::threads = t);

@@ -46,8 +46,9 @@ head = (f"Run of {started}, library commit `{commit}`, `benchmark/parallel_io.sh
         f"work on this shared machine does not guarantee).\n\n{summary}\n\n")
 def block(name, selected):
     return head + "\n".join([header, rule] + selected) + "\n"
-checker = [r for r in body if r.startswith('| check_mesh ')]
-writers = [r for r in body if not r.startswith('| check_mesh ')]
+calibration = [r for r in body if r.startswith('| calibration ')]
+checker = calibration + [r for r in body if r.startswith('| check_mesh ')]
+writers = calibration + [r for r in body if not r.startswith('| check_mesh ') and r not in calibration]
 for doc, name, selected in (("doc/mesh_checker.md", "parallel_io_checker", checker),
                             ("doc/io_formats.md", "parallel_io_writers", writers)):
     path = f"{root}/{doc}"
