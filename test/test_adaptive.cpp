@@ -16,6 +16,8 @@
 #include <CGAL/make_cleaved_mesh_3.h>
 #include <gtest/gtest.h>
 
+#include "label_phantoms.h"
+
 #include <cmath>
 #include <functional>
 #include <map>
@@ -275,6 +277,76 @@ TEST(Adaptive, BudgetSearchFindsTheFloor) {
   const auto fits = LC::internal::cell_size_for_budget(1.0, 1e9, [](double h) { return 4e7 / h; });
   EXPECT_EQ(fits.cell_size, 1.0);
   EXPECT_EQ(fits.predictions, 1);
+}
+
+// Mean thickness T = 2 V / A: a sheet 3 voxels thick across a box of
+// voxels 0.5 wide has T = 1.5 (its faces with the rest of the image; the
+// box faces do not count), and the rest T = 2 * 37 * 0.5 / 2 = 18.5.
+TEST(Adaptive, LabelThicknessOfASheet) {
+  LC::internal::Voxel_labels labels({40, 40, 40}, {0.5, 0.5, 0.5}, {0, 0, 0});
+  for (std::size_t k = 10; k < 13; ++k)
+    for (std::size_t j = 0; j < 40; ++j)
+      for (std::size_t i = 0; i < 40; ++i) labels.set(i, j, k, 1);
+  const LC::internal::Label_thickness t = LC::internal::label_thickness(labels);
+  EXPECT_DOUBLE_EQ(t.per_voxel[5 + 40 * (5 + 40 * 11)], 1.5);
+  EXPECT_DOUBLE_EQ(t.per_voxel[0], 18.5);
+  // Equal interface areas: the weighted median is the smaller value.
+  EXPECT_DOUBLE_EQ(t.reference, 1.5);
+  // One label, no interface: infinite thickness, no reference.
+  const LC::internal::Label_thickness none =
+      LC::internal::label_thickness(LC::internal::Voxel_labels({4, 4, 4}, {1, 1, 1}, {0, 0, 0}));
+  EXPECT_TRUE(std::isinf(none.per_voxel[0]));
+  EXPECT_EQ(none.reference, 0.0);
+}
+
+// The budget's per-label floors (Sizing_grid_options): a label of
+// thickness ratio r below 1/sqrt(2) gets the floor times the power of two
+// nearest to r, never below fine_cell_size; a small label is halved until
+// it holds two cells of its floor.
+TEST(Adaptive, ThinAndSmallLabelsGetFinerFloors) {
+  const std::array<std::size_t, 3> dims = {6, 1, 1};
+  const std::vector<float> lfs(6, 0.0f);  // every target is the floor
+  const std::vector<float> thickness = {10.0f, 7.5f, 6.0f, 2.6f, 1.2f, 0.1f};
+  LC::internal::Sizing_grid_options o;
+  o.min_cell_size = 16;
+  o.fine_cell_size = 1;
+  o.label_thickness = &thickness;
+  o.thickness_reference = 10;
+  const LC::internal::Sizing_grid g(lfs, dims, {1, 1, 1}, {0, 0, 0}, o);
+  const double expected[6] = {16, 16, 8, 4, 2, 1};  // ratios 1, 0.75, 0.6, 0.26, 0.12, 0.01
+  for (std::size_t i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ(g.voxel_size(i, 0, 0), expected[i]) << i;
+  // Small labels: 2 * 16^3 > 5000 >= 2 * 8^3, and 1 voxel only fits 1^3.
+  const std::vector<std::uint32_t> sizes = {100000, 5000, 1, 100000, 100000, 100000};
+  o.label_sizes = &sizes;
+  o.voxel_volume = 1;
+  const LC::internal::Sizing_grid s(lfs, dims, {1, 1, 1}, {0, 0, 0}, o);
+  EXPECT_DOUBLE_EQ(s.voxel_size(0, 0, 0), 16);
+  EXPECT_DOUBLE_EQ(s.voxel_size(1, 0, 0), 8);
+  EXPECT_DOUBLE_EQ(s.voxel_size(2, 0, 0), 1);
+}
+
+// A two-voxel sheet beside a ball, at a budget that puts the floor at
+// three times the sheet's thickness or more: with thin_label_floors the
+// sheet's floor follows its thickness, so it keeps its volume, while the
+// ball and the background take the coarse cells.
+TEST(Adaptive, BudgetKeepsAThinSheet) {
+  const long n = 96;
+  const LC::Label_image image = lc3_phantoms::generate(std::size_t(n), [](long i, long j, long k) {
+    const long di = i - 48, dj = j - 48, dk = k - 36;
+    if (di * di + dj * dj + dk * dk <= 24 * 24) return 1;
+    if (k >= 70 && k < 72 && i >= 8 && i < 88 && j >= 8 && j < 88) return 2;
+    return 0;
+  });
+  CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
+  const Result full = run(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::max_tetrahedra = 0));
+  const std::size_t budget = full.mesh.tetrahedra.size() / 5;
+  const Result r = run(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::max_tetrahedra = budget,
+                                                            CGAL::parameters::thin_label_floors = true));
+  expect_valid(r);
+  EXPECT_GE(r.stats.interface_floor, 6.0) << describe(r);
+  EXPECT_LE(double(r.mesh.tetrahedra.size()), 1.25 * double(budget));
+  EXPECT_NEAR(material_volume(r, 2), 2.0 * 80 * 80, 0.1 * 2 * 80 * 80) << describe(r);
+  EXPECT_NEAR(material_volume(r, 1), material_volume(full, 1), 0.1 * material_volume(full, 1));
 }
 
 // The budget on a real volume: the abdomen at a quarter of its unbudgeted

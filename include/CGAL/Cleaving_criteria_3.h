@@ -66,6 +66,11 @@ struct Cleaving_parameters {
   double grading_rate_ = 1.0;
   double feature_scale_ = 1.0;
   Sizing_function sizing_field_;
+  // Under a tetrahedron budget, thin labels get interface floors below the
+  // budget's in proportion to their mean thickness (doc/grading.md, rule
+  // 5): higher min Dice at the same size, lower min dihedral angles (more
+  // level transitions meet interfaces); off by default.
+  bool thin_label_floors_ = false;
   // Tetrahedron budget of adaptive meshes (doc/grading.md): the finest cell
   // grows until the predicted mesh has at most this many tetrahedra. Given
   // or not: not given, the default applies only when the finest cell is the
@@ -131,7 +136,7 @@ constexpr bool is_criteria_keyword() {
          std::is_same<Key, tag::grading_>::value || std::is_same<Key, tag::alpha_short_>::value ||
          std::is_same<Key, tag::alpha_long_>::value || std::is_same<Key, tag::warp_guard_angle_>::value ||
          std::is_same<Key, tag::max_lattice_vertices_>::value ||
-         std::is_same<Key, tag::max_tetrahedra_>::value;
+         std::is_same<Key, tag::max_tetrahedra_>::value || std::is_same<Key, tag::thin_label_floors_>::value;
 }
 
 /// Reads a Boost.Parameter argument pack (the pattern of Mesh_criteria_3's
@@ -147,6 +152,7 @@ class Cleaving_criteria_3_impl {
     p_.grading_rate_ = criteria_number(args[np::grading_rate | p_.grading_rate_]);
     p_.sizing_field_ = sizing_function(args[np::sizing_field | Not_given()]);
     p_.grading_ = read_bool(args[np::grading | p_.grading_]);
+    p_.thin_label_floors_ = read_bool(args[np::thin_label_floors | p_.thin_label_floors_]);
     p_.alpha_short_ = criteria_number(args[np::alpha_short | p_.alpha_short_]);
     p_.alpha_long_ = criteria_number(args[np::alpha_long | p_.alpha_long_]);
     read_warp_guard_angle(args[np::warp_guard_angle | Not_given()]);
@@ -255,7 +261,9 @@ class Cleaving_criteria_3_impl {
 ///   paper), `warp_guard_angle` (degrees), `max_lattice_vertices`;
 /// - `max_tetrahedra`: the budget of an adaptive mesh; the finest cell grows
 ///   until the predicted mesh fits (0: none; default: default_max_tetrahedra
-///   when cell_size is not given either).
+///   when cell_size is not given either); `thin_label_floors` (bool,
+///   default false): under the budget, thin labels keep finer interface
+///   cells (doc/grading.md).
 ///
 /// Throws std::invalid_argument with a one-line message naming the first
 /// unusable value. A keyword of the wrong type does not compile.
@@ -282,7 +290,8 @@ class Cleaving_criteria_3 : public Lattice_cleaving_3::internal::Cleaving_criter
         (Lattice_cleaving_3::internal::is_criteria_keyword<NamedParameters>() && ...),
         "Cleaving_criteria_3: unknown keyword; the criteria are cell_size (min_cell_size), "
         "max_cell_size, feature_scale, grading_rate, sizing_field, grading, alpha_short, alpha_long, "
-        "warp_guard_angle, max_lattice_vertices, max_tetrahedra (threads, progress, statistics and "
+        "warp_guard_angle, max_lattice_vertices, max_tetrahedra, thin_label_floors (threads, progress, "
+        "statistics and "
         "memory_limit "
         "go to make_cleaved_mesh_3)");
   }
@@ -300,6 +309,7 @@ class Cleaving_criteria_3 : public Lattice_cleaving_3::internal::Cleaving_criter
   double max_cell_size() const { return p_.max_cell_size_; }
   double feature_scale() const { return p_.feature_scale_; }
   double grading_rate() const { return p_.grading_rate_; }
+  bool thin_label_floors() const { return p_.thin_label_floors_; }
   /// The user's sizing field (empty if none was given).
   const Lattice_cleaving_3::Sizing_function& sizing_field() const { return p_.sizing_field_; }
   bool grading() const { return p_.grading_; }

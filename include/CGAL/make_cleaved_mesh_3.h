@@ -23,6 +23,7 @@
 #include <CGAL/Lattice_cleaving_3/internal/Octree_lattice_3.h>
 #include <CGAL/Lattice_cleaving_3/internal/cleaving_pipeline.h>
 #include <CGAL/Lattice_cleaving_3/internal/label_sizes.h>
+#include <CGAL/Lattice_cleaving_3/internal/label_thickness.h>
 #include <CGAL/Lattice_cleaving_3/internal/octree_refinement.h>
 #include <CGAL/Lattice_cleaving_3/internal/parallel.h>
 #include <CGAL/Lattice_cleaving_3/internal/tetrahedron_budget.h>
@@ -86,11 +87,13 @@ struct Has_voxel_grid<
 /// What the sizing grids of a voxel-grid domain are made from, computed
 /// once (every sizing grid of a budget search reuses them): the local
 /// feature size (doc/sizing_field.md) and, when a budget may raise the
-/// interface floor, the voxel count of each voxel's label. Empty for
+/// interface floor, the voxel count and mean thickness of each voxel's
+/// label. Empty for
 /// implicit domains (they have no data to measure).
 struct Data_sizing_inputs {
   std::shared_ptr<const std::vector<float>> lfs;
   std::shared_ptr<const std::vector<std::uint32_t>> label_sizes;
+  std::shared_ptr<const Label_thickness> thickness;
 };
 
 template <class Domain>
@@ -99,11 +102,14 @@ Data_sizing_inputs data_sizing_inputs(const Domain& domain, bool with_label_size
   if constexpr (Has_voxel_grid<Domain>::value) {
     in.lfs = std::make_shared<const std::vector<float>>(CGAL::Lattice_cleaving_3::local_feature_size(domain));
     if (with_label_sizes) {
-      if constexpr (Has_voxel_labels<Domain>::value)
+      if constexpr (Has_voxel_labels<Domain>::value) {
         in.label_sizes = std::make_shared<const std::vector<std::uint32_t>>(label_sizes(domain));
-      else
-        in.label_sizes =
-            std::make_shared<const std::vector<std::uint32_t>>(label_sizes(argmax_labels(domain)));
+        in.thickness = std::make_shared<const Label_thickness>(label_thickness(domain));
+      } else {
+        const Voxel_labels labels = argmax_labels(domain);
+        in.label_sizes = std::make_shared<const std::vector<std::uint32_t>>(label_sizes(labels));
+        in.thickness = std::make_shared<const Label_thickness>(label_thickness(labels));
+      }
     }
   } else {
     (void)domain, (void)with_label_sizes;
@@ -112,8 +118,10 @@ Data_sizing_inputs data_sizing_inputs(const Domain& domain, bool with_label_size
 }
 
 /// The sizing field from the data with interface floor `floor` (>= h0, the
-/// domain's own cell); null without data. Labels smaller than two floor
-/// cells keep h0 (label_sizes.h).
+/// domain's own cell); null without data. Above h0, thin labels get a
+/// floor below `floor` in proportion to their mean thickness
+/// (label_thickness.h), and small labels one at which they hold two cells
+/// (label_sizes.h), never below h0 (doc/grading.md, rule 5).
 template <class Domain>
 std::shared_ptr<const Sizing_grid> data_sizing(const Domain& domain, const Data_sizing_inputs& in,
                                                double floor, double h0, const Cleaving_parameters& params) {
@@ -125,11 +133,15 @@ std::shared_ptr<const Sizing_grid> data_sizing(const Domain& domain, const Data_
     if (params.max_cell_size_ > 0) o.max_cell_size = std::max(floor, params.max_cell_size_);
     o.grading_rate = params.grading_rate_;
     o.sizing_field = params.sizing_field_;
-    if (in.label_sizes && floor > h0 * (1 + 1e-9)) {
+    if (floor > h0 * (1 + 1e-9)) {
       const auto& sp = domain.spacing();
-      o.label_sizes = in.label_sizes.get();
-      o.fine_label_voxels = std::uint32_t(std::min(4e9, 2 * floor * floor * floor / (sp[0] * sp[1] * sp[2])));
       o.fine_cell_size = h0;
+      o.voxel_volume = sp[0] * sp[1] * sp[2];
+      if (in.label_sizes) o.label_sizes = in.label_sizes.get();
+      if (in.thickness && params.thin_label_floors_) {
+        o.label_thickness = &in.thickness->per_voxel;
+        o.thickness_reference = in.thickness->reference;
+      }
     }
     return std::make_shared<const Sizing_grid>(*in.lfs, domain.dims(), domain.spacing(), domain.origin(), o);
   } else {

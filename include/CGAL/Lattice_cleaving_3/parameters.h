@@ -40,6 +40,7 @@ BOOST_PARAMETER_NAME((alpha_long, tag) alpha_long_)
 BOOST_PARAMETER_NAME((warp_guard_angle, tag) warp_guard_angle_)
 BOOST_PARAMETER_NAME((max_lattice_vertices, tag) max_lattice_vertices_)
 BOOST_PARAMETER_NAME((max_tetrahedra, tag) max_tetrahedra_)
+BOOST_PARAMETER_NAME((thin_label_floors, tag) thin_label_floors_)
 
 // Execution options of make_cleaved_mesh_3 (never part of the criteria: they
 // change how the mesh is computed, not which mesh).

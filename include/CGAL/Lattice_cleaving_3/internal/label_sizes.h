@@ -6,7 +6,8 @@
 // Used by the tetrahedron budget (tetrahedron_budget.h): when the budget
 // raises the floor of the interface cells, a label smaller than a few floor
 // cells could fall between lattice vertices and vanish from the mesh; its
-// voxels keep the domain's own cell (Sizing_grid_options::label_sizes).
+// voxels get a floor at which the label holds two cells, down to the
+// domain's own cell (Sizing_grid_options::label_sizes).
 // Whole labels, not connected components: a label image's voxel noise and
 // staircase fragments form thousands of small components, and refining all
 // of them to the voxel would cost more than the budget; a small label is

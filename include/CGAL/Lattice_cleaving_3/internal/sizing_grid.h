@@ -50,11 +50,20 @@ struct Sizing_grid_options {
   double max_cell_size = std::numeric_limits<double>::infinity();
   double grading_rate = std::numeric_limits<double>::infinity();  // inf: no limit
   std::function<double(double, double, double)> sizing_field;     // optional cap, physical units
-  // Small labels (tetrahedron budget): voxels whose entry (label_sizes(),
-  // the voxel count of their label) is at most fine_label_voxels may go
-  // below min_cell_size, down to fine_cell_size. Optional (null: none).
+  // The tetrahedron budget's per-label floors (doc/grading.md, rules 5-6),
+  // between fine_cell_size and min_cell_size, both optional:
+  // - thin labels: at a voxel whose label has mean thickness T
+  //   (label_thickness.h), the floor is min_cell_size times the power of
+  //   two nearest to T / thickness_reference (when below 1);
+  // - small labels: the floor is halved until the voxel's label
+  //   (label_sizes(): its voxel count, times voxel_volume) holds two cells
+  //   of it in volume: at a coarser floor it could vanish between vertices.
+  //   Halving, not a jump to fine_cell_size, keeps the floors growing with
+  //   min_cell_size, so the budget's predictions fall as it grows.
+  const std::vector<float>* label_thickness = nullptr;
+  double thickness_reference = 0;
   const std::vector<std::uint32_t>* label_sizes = nullptr;
-  std::uint32_t fine_label_voxels = 0;
+  double voxel_volume = 0;
   double fine_cell_size = 0;
 };
 
@@ -194,14 +203,37 @@ class Sizing_grid {
   }
 
   static double smallest_cell(const Sizing_grid_options& o) {
-    return o.label_sizes && o.fine_cell_size > 0 ? std::min(o.min_cell_size, o.fine_cell_size)
-                                                 : o.min_cell_size;
+    return (o.label_sizes || o.label_thickness) && o.fine_cell_size > 0
+               ? std::min(o.min_cell_size, o.fine_cell_size)
+               : o.min_cell_size;
+  }
+
+  // The floor at voxel v, in quanta: min_cell_size, lowered for thin and
+  // small labels (Sizing_grid_options) down to fine_cell_size.
+  std::uint32_t floor_at(std::size_t v, std::uint32_t lo, std::uint32_t lo_fine,
+                         const Sizing_grid_options& o) const {
+    std::uint32_t f = lo;
+    if (o.label_thickness && o.thickness_reference > 0) {
+      const double t = double((*o.label_thickness)[v]) / o.thickness_reference;  // +inf: no interface
+      // The floor is an octree level (the fine lattice is floor / 2^k), so
+      // are its halvings; a floor between two levels would round down to
+      // the finer one, up to 8 times the tetrahedra.
+      if (t < std::sqrt(0.5)) f = std::max(lo_fine, lo >> std::min(31, int(std::lround(-std::log2(t)))));
+    }
+    if (o.label_sizes) {
+      // Halve (octree levels again) until the label holds two cells.
+      const double volume = double((*o.label_sizes)[v]) * o.voxel_volume;
+      while (f > lo_fine && 2 * std::pow(double(f) * quantum_, 3) > volume) f = std::max(lo_fine, f >> 1);
+    }
+    return f;
   }
 
   void fill_targets(const std::vector<float>& lfs, const Sizing_grid_options& o) {
     const std::uint32_t lo = std::uint32_t(std::ceil(o.min_cell_size / quantum_));
     const std::uint32_t lo_fine = std::uint32_t(std::ceil(smallest_cell(o) / quantum_));
-    const bool fine = o.label_sizes && o.label_sizes->size() == lfs.size();
+    if ((o.label_sizes && o.label_sizes->size() != lfs.size()) ||
+        (o.label_thickness && o.label_thickness->size() != lfs.size()))
+      throw std::invalid_argument("Sizing_grid: the label sizes do not have one value per voxel");
     const std::uint32_t hi = std::max(lo, std::uint32_t(std::floor(max_ / quantum_)));
     size_.resize(lfs.size());
     // Planes in parallel: the sizing field must answer concurrent calls.
@@ -222,7 +254,7 @@ class Sizing_grid {
             t = std::min(t, u);
           }
           const double q = std::floor(t / quantum_);  // NaN lfs counts as +inf
-          const std::uint32_t floor = fine && (*o.label_sizes)[v] <= o.fine_label_voxels ? lo_fine : lo;
+          const std::uint32_t floor = floor_at(v, lo, lo_fine, o);
           size_[v] = !(q < double(hi)) ? hi : (q > double(floor) ? std::uint32_t(q) : floor);
         }
     });

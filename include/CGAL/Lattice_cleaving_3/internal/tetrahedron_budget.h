@@ -7,10 +7,11 @@
 // raised until the prediction fits.
 //
 // Why the finest cell: it is the floor of the sizing field, so raising it
-// coarsens exactly the places the budget cannot afford (thin layers and
-// close interfaces, sized below it) and leaves thick regions, already sized
-// by their local feature size, alone. Small labels keep
-// the domain's own cell (label_sizes.h).
+// coarsens exactly the places the budget cannot afford (close interfaces,
+// sized below it) and leaves thick regions, already sized by their local
+// feature size, alone. Thin labels get floors below it in proportion to
+// their mean thickness (label_thickness.h), small labels one at which they
+// hold two cells (label_sizes.h); both grow with it.
 //
 // The search: the mesh size N(h) falls roughly as h^-2 (interfaces) to h^-3
 // (volume); secant steps on log N against log h, starting from slope -2,
