@@ -17,9 +17,10 @@
 # interface in octree leaves of the finest size (the cell given), while the homogeneous regions grow
 # (the mode column reads graded-fs1e6). Its tetrahedra at the interfaces are not those of the uniform
 # lattice, and neither is its accuracy: the lattice mode measures both at cell = voxel on the volumes
-# small enough for the uniform lattice (lattice_check.csv). The runs of earlier revisions in the CSV
-# (mode "graded") are of the post-hoc graded mesher, whose interfaces were all at the finest cell. Where a run at cell = voxel fails (memory caps, LC3_INDICATOR_RSS_KB and _MEMORY_KB), the next
-# cell of LC3_INDICATOR_FALLBACK_CELLS is tried and its row is labelled with its cell.
+# small enough for the uniform lattice (lattice_check.csv). The runs of earlier revisions of the
+# post-hoc graded mesher (mode "graded"; that mesher no longer exists) are in posthoc_graded.csv.
+# Where a run at cell = voxel fails (memory caps, LC3_INDICATOR_RSS_KB and _MEMORY_KB), the next cell
+# of LC3_INDICATOR_FALLBACK_CELLS is tried and its row is labelled with its cell.
 #
 # Do not check out other versions of the results files while a run appends to them (git rebase,
 # checkout): the run keeps writing to the replaced file, and its rows are lost.

@@ -81,6 +81,7 @@ def main():
                 worst_loss = (err, label)
         return worst_v, worst_d, worst_loss, lost
 
+    choices.sort(key=lambda c: c != "faithful")  # the default first, the others in the file's order
     modes = len({k[2] for k in runs}) > 1
     lattice = "lattice | " if modes else ""
     if compact:
