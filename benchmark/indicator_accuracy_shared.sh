@@ -9,6 +9,9 @@
 #   benchmark/indicator_accuracy_shared.sh [run [VOLUME ...]]   runs what the CSV lacks, then report
 #   benchmark/indicator_accuracy_shared.sh lattice [VOLUME ...] cell = voxel, uniform lattice against
 #                                                               graded-fs1e6 (default: the small volumes)
+#   benchmark/indicator_accuracy_shared.sh times VOLUME CELL N  N more runs of each indicator choice,
+#                                                               logged only (no CSV rows): the labelling
+#                                                               time table takes the median of the runs
 #   benchmark/indicator_accuracy_shared.sh report               the tables from the CSV files only
 #
 # The lattice: the uniform BCC lattice at cell = voxel does not fit in memory on the 256^3-class
@@ -40,7 +43,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 mode="${1:-run}"
 [ $# -gt 0 ] && shift
-case "$mode" in run|lattice|report) ;; *) echo "usage: $0 [run [VOLUME ...]|lattice [VOLUME ...]|report]" >&2; exit 2;; esac
+case "$mode" in run|lattice|times|report) ;;
+  *) echo "usage: $0 [run [VOLUME ...]|lattice [VOLUME ...]|times VOLUME CELL N|report]" >&2; exit 2;; esac
+[ "$mode" != times ] || [ $# = 3 ] || { echo "usage: $0 times VOLUME CELL N" >&2; exit 2; }
 csv=benchmark/results/indicators/shared_partial.csv
 txt=benchmark/results/indicators/shared_partial.txt
 if [ "$mode" = lattice ]; then
@@ -77,6 +82,8 @@ if [ "$mode" != report ]; then
     nice -n 10 cmake --build "$build_dir/build" --target indicator_accuracy -j 1 >/dev/null
     bin="$build_dir/build/bin/indicator_accuracy"
   fi
+  csv_args=(--csv "$csv")
+  [ "$mode" != times ] || csv_args=()
   lattice=(--feature-scale "$fs")  # the lattice flags of indicator_accuracy, and its mode column
   grading="graded-fs$fs"
   have() {  # volume indicators cell: the CSV holds that run in this mode
@@ -89,7 +96,7 @@ if [ "$mode" != report ]; then
       "load $(cut -d' ' -f1-3 /proc/loadavg))" >> "$txt"
     ( ulimit -v "$mem_kb"
       exec nice -n 10 /usr/bin/time -f "# peak RSS %M KB, wall %e s, CPU %U+%S s" -a -o "$txt" \
-        "$bin" --indicators "$2" --cells "$3" "${lattice[@]}" --threads 1 --csv "$csv" \
+        "$bin" --indicators "$2" --cells "$3" "${lattice[@]}" --threads 1 "${csv_args[@]}" \
         "$data_dir/$1.nrrd" ) >> "$txt" 2>> "$err" &
     local pid=$! over=0 rss
     # the watchdog: /usr/bin/time is $pid, the measured binary its child; stop it when its RSS passes the cap
@@ -110,7 +117,19 @@ if [ "$mode" != report ]; then
     fi
     return $st
   }
-  [ "$mode" = run ] || for v in "${volumes[@]}"; do  # lattice: faithful (LC3_INDICATORS), cell = voxel
+  if [ "$mode" = times ]; then
+    IFS=, read -r -a inds <<< "${LC3_INDICATORS:-faithful,bspline2}"
+    for ((r = 0; r < $3; ++r)); do
+      for ind in "${inds[@]}"; do
+        echo "[indicators] $1 $ind cell ${2}x voxel, timing run $((r + 1)) of $3" >&2
+        one "$1" "$ind" "$2" || true
+      done
+    done
+  fi
+  lattice_volumes=() run_volumes=()
+  [ "$mode" != lattice ] || lattice_volumes=("${volumes[@]}")
+  [ "$mode" != run ] || run_volumes=("${volumes[@]}")
+  for v in "${lattice_volumes[@]}"; do  # lattice: faithful (LC3_INDICATORS), cell = voxel
     IFS=, read -r -a inds <<< "${LC3_INDICATORS:-faithful}"
     for g in uniform "graded-fs$fs"; do
       if [ "$g" = uniform ]; then lattice=(--uniform); else lattice=(--feature-scale "$fs"); fi
@@ -120,7 +139,7 @@ if [ "$mode" != report ]; then
       done
     done
   done
-  [ "$mode" = lattice ] || for v in "${volumes[@]}"; do
+  for v in "${run_volumes[@]}"; do
     IFS=, read -r -a inds <<< "${LC3_INDICATORS:-faithful,bspline2}"
     for ind in "${inds[@]}"; do
       # cell = voxel, or the smallest fallback cell that fits

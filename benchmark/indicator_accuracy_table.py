@@ -288,7 +288,7 @@ def print_runs(path, runs, choices):
         over = [r for r in ratios if r[0] > 1.5]
         worst = max(ratios)
         print()
-        print("Cost target (labelling with %s within 1.5x of %s, per run): %s; %d of %d within, largest ratio "
+        print("Cost target (labelling with %s within 1.5x of %s, per case): %s; %d of %d within, largest ratio "
               "%.2fx (%s at %gx)%s." % (new, old, "met" if not over else "**not met**", len(ratios) - len(over),
                                         len(ratios), worst[0], worst[1], worst[2],
                                         "".join("; over: %s at %gx %.2fx" % (r[1], r[2], r[0]) for r in over)))
