@@ -97,22 +97,22 @@ struct Data_sizing_inputs {
 };
 
 template <class Domain>
-Data_sizing_inputs data_sizing_inputs(const Domain& domain, bool with_label_sizes) {
+Data_sizing_inputs data_sizing_inputs(const Domain& domain, bool with_label_sizes, bool with_thickness) {
   Data_sizing_inputs in;
   if constexpr (Has_voxel_grid<Domain>::value) {
     in.lfs = std::make_shared<const std::vector<float>>(CGAL::Lattice_cleaving_3::local_feature_size(domain));
     if (with_label_sizes) {
       if constexpr (Has_voxel_labels<Domain>::value) {
         in.label_sizes = std::make_shared<const std::vector<std::uint32_t>>(label_sizes(domain));
-        in.thickness = std::make_shared<const Label_thickness>(label_thickness(domain));
+        if (with_thickness) in.thickness = std::make_shared<const Label_thickness>(label_thickness(domain));
       } else {
         const Voxel_labels labels = argmax_labels(domain);
         in.label_sizes = std::make_shared<const std::vector<std::uint32_t>>(label_sizes(labels));
-        in.thickness = std::make_shared<const Label_thickness>(label_thickness(labels));
+        if (with_thickness) in.thickness = std::make_shared<const Label_thickness>(label_thickness(labels));
       }
     }
   } else {
-    (void)domain, (void)with_label_sizes;
+    (void)domain, (void)with_label_sizes, (void)with_thickness;
   }
   return in;
 }
@@ -138,7 +138,7 @@ std::shared_ptr<const Sizing_grid> data_sizing(const Domain& domain, const Data_
       o.fine_cell_size = h0;
       o.voxel_volume = sp[0] * sp[1] * sp[2];
       if (in.label_sizes) o.label_sizes = in.label_sizes.get();
-      if (in.thickness && params.thin_label_floors_) {
+      if (in.thickness) {
         o.label_thickness = &in.thickness->per_voxel;
         o.thickness_reference = in.thickness->reference;
       }
@@ -285,7 +285,8 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
     if (criteria.grading()) {
       auto t0 = std::chrono::steady_clock::now();
       if (progress) progress("computing the sizing field", 0);
-      const Data_sizing_inputs inputs = data_sizing_inputs(domain, criteria.max_tetrahedra() > 0);
+      const Data_sizing_inputs inputs =
+          data_sizing_inputs(domain, criteria.max_tetrahedra() > 0, criteria.thin_label_floors());
       stats.seconds_sizing = seconds_since(t0);
       t0 = std::chrono::steady_clock::now();
       if (progress) progress("building the adaptive octree", 0);
