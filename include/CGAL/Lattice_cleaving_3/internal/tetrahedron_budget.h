@@ -55,8 +55,8 @@ struct Budget_choice {
 /// `h_max` caps the cell: a floor beyond the box coarsens nothing more, and
 /// far beyond it the sizing grid's quantum would grow past the small labels'
 /// cell (they would be lost). The prediction need not fall with the cell
-/// (labels smaller than two floor cells keep the fine cell, and more labels
-/// are that small at a coarser floor): when no prediction fits, the cell of
+/// (a small label's floor is halved until it holds two cells, so it goes up
+/// and down as the cell grows): when no prediction fits, the cell of
 /// the smallest prediction is taken and the mesh is larger than the budget.
 template <class Predict>
 Budget_choice cell_size_for_budget(double h0, double budget, Predict&& predict,
