@@ -67,36 +67,46 @@ inline std::size_t vtk_type_size(const char* type) {
   return t == "Float64" || t == "Int64" ? 8 : t == "Int32" ? 4 : 1;
 }
 
-/// ASCII sink: numbers separated by spaces, `per_line` per line.
-class Vtu_ascii_sink {
+/// The values of one data array, for its inline ASCII text: doubles, or
+/// integers (UInt8 as a number).
+class Vtu_value_collector {
  public:
-  Vtu_ascii_sink(Medit_writer& w, std::uint64_t per_line) : w_(w), per_line_(per_line) {}
-  void put(double v) {
-    w_.real(v);
-    next();
-  }
-  void put(std::uint8_t v) {
-    w_.integer(unsigned(v));
-    next();
-  }
+  struct Value {
+    bool is_real;
+    double real;
+    long long integer;
+  };
+  void reserve(std::uint64_t n) { values_.reserve(std::size_t(n)); }
+  void put(double v) { values_.push_back({true, v, 0}); }
+  void put(std::uint8_t v) { values_.push_back({false, 0.0, static_cast<long long>(unsigned(v))}); }
   template <class Int>
   void put(Int v) {
-    w_.integer(v);
-    next();
+    static_assert(std::is_integral<Int>::value, "numbers only");
+    values_.push_back({false, 0.0, static_cast<long long>(v)});
   }
-  void end() {
-    if (count_ % per_line_ != 0) w_.put('\n');
-  }
+  const std::vector<Value>& values() const { return values_; }
 
  private:
-  void next() {
-    ++count_;
-    w_.put(count_ % per_line_ == 0 ? '\n' : ' ');
-  }
-  Medit_writer& w_;
-  std::uint64_t per_line_;
-  std::uint64_t count_ = 0;
+  std::vector<Value> values_;
 };
+
+/// The ASCII text of `values`: numbers separated by spaces, `per_line` per
+/// line, a newline after the last; in parallel chunks written in order.
+inline void write_vtu_ascii_values(Medit_writer& w, const Vtu_value_collector& collected,
+                                   std::uint64_t per_line) {
+  const auto& v = collected.values();
+  const std::size_t n = v.size();
+  w.chunks(n, [&](std::size_t b, std::size_t e, Text_buffer& out) {
+    for (std::size_t k = b; k < e; ++k) {
+      if (v[k].is_real)
+        out.real(v[k].real);
+      else
+        out.integer(v[k].integer);
+      out.put((k + 1) % per_line == 0 ? '\n' : ' ');
+    }
+  });
+  if (n % per_line != 0) w.put('\n');
+}
 
 /// Writes one VTK XML UnstructuredGrid piece made of `arrays` (grouped by
 /// section in the order given): inline ASCII, or appended raw or
@@ -224,9 +234,12 @@ bool write_vtu_piece(std::ostream& os, const std::string& comment, std::uint64_t
       }
       if (format == 0) {
         w.text(" format=\"ascii\">\n");
-        Vtu_ascii_sink sink(w, a.components == 1 ? 16 : std::uint64_t(a.components));
-        a.emit(sink);
-        sink.end();
+        // The values are collected, then formatted in parallel chunks written
+        // in order: the same text for any number of threads.
+        Vtu_value_collector values;
+        values.reserve(a.values);
+        a.emit(values);
+        write_vtu_ascii_values(w, values, a.components == 1 ? 16 : std::uint64_t(a.components));
         w.text("        </DataArray>\n");
       } else {
         w.text(" format=\"appended\" offset=\"");
@@ -449,74 +462,76 @@ bool write_VTU_interfaces(std::ostream& os, const Cleaved_mesh_3<K>& mesh,
                           unsigned threads = 1) {
   if (mesh.triangle_materials.size() != mesh.triangles.size()) return false;
   namespace LI = Lattice_cleaving_3::internal;
-  const auto patches = LI::medit_patches(mesh.triangle_materials);
-  const std::uint64_t nf = mesh.triangles.size();
-  std::vector<std::uint32_t> used;
-  used.reserve(3 * mesh.triangles.size());
-  for (const auto& f : mesh.triangles) used.insert(used.end(), f.begin(), f.end());
-  std::sort(used.begin(), used.end());
-  used.erase(std::unique(used.begin(), used.end()), used.end());
-  for (auto v : used)
-    if (v >= mesh.points.size()) return false;
-  std::vector<std::uint32_t> local(used.empty() ? 0 : std::size_t(used.back()) + 1, 0);
-  for (std::size_t i = 0; i < used.size(); ++i) local[used[i]] = std::uint32_t(i);
-  const std::uint64_t nv = used.size();
-  const std::uint64_t int32_max = std::uint64_t(std::numeric_limits<std::int32_t>::max());
-  const bool wide = mesh.points.size() > int32_max || 3 * nf > int32_max;
-  auto go = [&](auto index_type) {
-    using I = decltype(index_type);
-    auto points = LI::vtu_array<double>("Points", "Points", 3, 3 * nv, [&](auto& s) {
-      for (auto v : used) {
-        const auto& p = mesh.points[v];
-        s.put(double(CGAL::to_double(p.x())));
-        s.put(double(CGAL::to_double(p.y())));
-        s.put(double(CGAL::to_double(p.z())));
-      }
-    });
-    auto vertex = LI::vtu_array<I>(
-        "PointData", "vertex", 1, nv,
-        [&](auto& s) {
-          for (auto v : used) s.put(I(v));
-        },
-        true);
-    auto connectivity = LI::vtu_array<I>(
-        "Cells", "connectivity", 1, 3 * nf,
-        [&](auto& s) {
-          for (const auto& f : mesh.triangles)
-            for (auto v : f) s.put(I(local[v]));
-        },
-        true);
-    auto offsets = LI::vtu_array<I>(
-        "Cells", "offsets", 1, nf,
-        [&](auto& s) {
-          for (std::uint64_t i = 0; i < nf; ++i) s.put(I(3 * (i + 1)));
-        },
-        true);
-    auto types = LI::vtu_array<std::uint8_t>("Cells", "types", 1, nf, [&](auto& s) {
-      for (std::uint64_t i = 0; i < nf; ++i) s.put(std::uint8_t(5));
-    });
-    auto materials = LI::vtu_array<std::int32_t>("CellData", "materials", 2, 2 * nf, [&](auto& s) {
-      for (const auto& ab : mesh.triangle_materials) {
-        s.put(std::int32_t(ab[0]));
-        s.put(std::int32_t(ab[1]));
-      }
-    });
-    auto interface_id = LI::vtu_array<std::int32_t>("CellData", "interface", 1, nf, [&](auto& s) {
-      for (const auto& ab : mesh.triangle_materials) {
-        const std::array<std::int32_t, 2> key = {std::min(ab[0], ab[1]), std::max(ab[0], ab[1])};
-        s.put(std::int32_t(std::lower_bound(patches.begin(), patches.end(), key) - patches.begin() + 1));
-      }
-    });
-    return LI::write_vtu_piece(
-        os,
-        "Written by Lattice Cleaving 3. Interface triangles: CellData \"materials\" = "
-        "the materials a b on both sides (normal from a into b, -1 = outside), "
-        "\"interface\" = patch id of the pair as in the medit file, PointData \"vertex\" = "
-        "0-based vertex index in the tetrahedral mesh.",
-        nv, nf, "interface", encoding, zlib_level, threads, points, vertex, connectivity, offsets, types,
-        materials, interface_id);
-  };
-  return wide ? go(std::int64_t()) : go(std::int32_t());
+  return LI::run_with_threads(threads, [&] {
+    const auto patches = LI::medit_patches(mesh.triangle_materials);
+    const std::uint64_t nf = mesh.triangles.size();
+    std::vector<std::uint32_t> used;
+    used.reserve(3 * mesh.triangles.size());
+    for (const auto& f : mesh.triangles) used.insert(used.end(), f.begin(), f.end());
+    std::sort(used.begin(), used.end());
+    used.erase(std::unique(used.begin(), used.end()), used.end());
+    for (auto v : used)
+      if (v >= mesh.points.size()) return false;
+    std::vector<std::uint32_t> local(used.empty() ? 0 : std::size_t(used.back()) + 1, 0);
+    for (std::size_t i = 0; i < used.size(); ++i) local[used[i]] = std::uint32_t(i);
+    const std::uint64_t nv = used.size();
+    const std::uint64_t int32_max = std::uint64_t(std::numeric_limits<std::int32_t>::max());
+    const bool wide = mesh.points.size() > int32_max || 3 * nf > int32_max;
+    auto go = [&](auto index_type) {
+      using I = decltype(index_type);
+      auto points = LI::vtu_array<double>("Points", "Points", 3, 3 * nv, [&](auto& s) {
+        for (auto v : used) {
+          const auto& p = mesh.points[v];
+          s.put(double(CGAL::to_double(p.x())));
+          s.put(double(CGAL::to_double(p.y())));
+          s.put(double(CGAL::to_double(p.z())));
+        }
+      });
+      auto vertex = LI::vtu_array<I>(
+          "PointData", "vertex", 1, nv,
+          [&](auto& s) {
+            for (auto v : used) s.put(I(v));
+          },
+          true);
+      auto connectivity = LI::vtu_array<I>(
+          "Cells", "connectivity", 1, 3 * nf,
+          [&](auto& s) {
+            for (const auto& f : mesh.triangles)
+              for (auto v : f) s.put(I(local[v]));
+          },
+          true);
+      auto offsets = LI::vtu_array<I>(
+          "Cells", "offsets", 1, nf,
+          [&](auto& s) {
+            for (std::uint64_t i = 0; i < nf; ++i) s.put(I(3 * (i + 1)));
+          },
+          true);
+      auto types = LI::vtu_array<std::uint8_t>("Cells", "types", 1, nf, [&](auto& s) {
+        for (std::uint64_t i = 0; i < nf; ++i) s.put(std::uint8_t(5));
+      });
+      auto materials = LI::vtu_array<std::int32_t>("CellData", "materials", 2, 2 * nf, [&](auto& s) {
+        for (const auto& ab : mesh.triangle_materials) {
+          s.put(std::int32_t(ab[0]));
+          s.put(std::int32_t(ab[1]));
+        }
+      });
+      auto interface_id = LI::vtu_array<std::int32_t>("CellData", "interface", 1, nf, [&](auto& s) {
+        for (const auto& ab : mesh.triangle_materials) {
+          const std::array<std::int32_t, 2> key = {std::min(ab[0], ab[1]), std::max(ab[0], ab[1])};
+          s.put(std::int32_t(std::lower_bound(patches.begin(), patches.end(), key) - patches.begin() + 1));
+        }
+      });
+      return LI::write_vtu_piece(
+          os,
+          "Written by Lattice Cleaving 3. Interface triangles: CellData \"materials\" = "
+          "the materials a b on both sides (normal from a into b, -1 = outside), "
+          "\"interface\" = patch id of the pair as in the medit file, PointData \"vertex\" = "
+          "0-based vertex index in the tetrahedral mesh.",
+          nv, nf, "interface", encoding, zlib_level, threads, points, vertex, connectivity, offsets, types,
+          materials, interface_id);
+    };
+    return wide ? go(std::int64_t()) : go(std::int32_t());
+  });
 }
 
 /// Writes a VTK XML multiblock file (`.vtm`) whose blocks are the given
