@@ -50,6 +50,47 @@ struct Face_entry {
   bool is_triangle() const { return local < 0; }
 };
 
+struct Face_bucket_key {
+  std::uint64_t key;  // (middle vertex << 32) | largest vertex
+  std::uint32_t id;
+};
+
+// The groups of one bucket (the face ids ids[begin, end), whose smallest
+// vertex is the same), visited as visit(first, count). The bucket is sorted
+// on (key, id), unique: the entries of a group come ordered by id,
+// tetrahedron faces first, whatever order the bucket was filled in.
+// (std::sort: stable_sort would allocate for every bucket.)
+template <class Face_of, class Visit>
+void visit_bucket_groups(std::uint32_t begin, std::uint32_t end, const std::vector<std::uint32_t>& ids,
+                         const Face_of& face_of, std::uint32_t triangle_base,
+                         std::vector<Face_bucket_key>& bucket, std::vector<Face_entry>& group,
+                         Visit&& visit) {
+  if (begin == end) return;
+  bucket.clear();
+  for (std::uint32_t k = begin; k < end; ++k) {
+    auto f = face_of(ids[k]);
+    std::sort(f.begin(), f.end());
+    bucket.push_back({(std::uint64_t(f[1]) << 32) | f[2], ids[k]});
+  }
+  std::sort(bucket.begin(), bucket.end(), [](const Face_bucket_key& a, const Face_bucket_key& b) {
+    return a.key < b.key || (a.key == b.key && a.id < b.id);
+  });
+  for (std::size_t i = 0; i < bucket.size();) {
+    std::size_t j = i + 1;
+    while (j < bucket.size() && bucket[j].key == bucket[i].key) ++j;
+    group.clear();
+    for (std::size_t k = i; k < j; ++k) {
+      const std::uint32_t id = bucket[k].id;
+      if (id < triangle_base)
+        group.push_back({id / 4, static_cast<int>(id % 4)});
+      else
+        group.push_back({id - triangle_base, -1});
+    }
+    visit(static_cast<const Face_entry*>(group.data()), group.size());
+    i = j;
+  }
+}
+
 /// Groups all faces of `tetrahedra` (skipping the ones for which
 /// `skip_tetrahedron(t)` is true) and all `triangles` (skipping
 /// `skip_triangle(i)`) by their unordered vertex triple and calls
@@ -113,41 +154,11 @@ void for_each_face_group(std::size_t number_of_points, const Tetrahedra& tetrahe
     }
   }
 
-  struct Keyed {
-    std::uint64_t key;  // (middle vertex << 32) | largest vertex
-    std::uint32_t id;
-  };
-  std::vector<Keyed> bucket;
+  std::vector<Face_bucket_key> bucket;
   std::vector<Face_entry> group;
-  for (std::size_t v = 0; v < number_of_points; ++v) {
-    const std::uint32_t begin = offsets[v], end = offsets[v + 1];
-    if (begin == end) continue;
-    bucket.clear();
-    for (std::uint32_t k = begin; k < end; ++k) {
-      auto f = face_of(ids[k]);
-      std::sort(f.begin(), f.end());
-      bucket.push_back({(std::uint64_t(f[1]) << 32) | f[2], ids[k]});
-    }
-    // Ties broken by id: entries of a group come ordered by id, tetrahedron
-    // faces first. (std::sort: stable_sort would allocate for every bucket.)
-    std::sort(bucket.begin(), bucket.end(), [](const Keyed& a, const Keyed& b) {
-      return a.key < b.key || (a.key == b.key && a.id < b.id);
-    });
-    for (std::size_t i = 0; i < bucket.size();) {
-      std::size_t j = i + 1;
-      while (j < bucket.size() && bucket[j].key == bucket[i].key) ++j;
-      group.clear();
-      for (std::size_t k = i; k < j; ++k) {
-        const std::uint32_t id = bucket[k].id;
-        if (id < triangle_base)
-          group.push_back({id / 4, static_cast<int>(id % 4)});
-        else
-          group.push_back({id - triangle_base, -1});
-      }
-      visit(group.data(), group.size());
-      i = j;
-    }
-  }
+  for (std::size_t v = 0; v < number_of_points; ++v)
+    visit_bucket_groups(offsets[v], offsets[v + 1], ids, face_of, triangle_base, bucket, group,
+                        [&](const Face_entry* first, std::size_t count) { visit(first, count); });
 }
 
 /// The parallel form of for_each_face_group(), on the threads of the
@@ -233,43 +244,13 @@ std::size_t parallel_face_groups(std::size_t number_of_points, const Tetrahedra&
   });
   counter.reset();
 
-  struct Keyed {
-    std::uint64_t key;  // (middle vertex << 32) | largest vertex
-    std::uint32_t id;
-  };
   parallel_chunks(number_of_points, grain, [&](std::size_t first, std::size_t last) {
     const std::size_t chunk = first / grain;
-    std::vector<Keyed> bucket;
+    std::vector<Face_bucket_key> bucket;
     std::vector<Face_entry> group;
-    for (std::size_t v = first; v < last; ++v) {
-      const std::uint32_t begin = offsets[v], end = offsets[v + 1];
-      if (begin == end) continue;
-      bucket.clear();
-      for (std::uint32_t k = begin; k < end; ++k) {
-        auto f = face_of(ids[k]);
-        std::sort(f.begin(), f.end());
-        bucket.push_back({(std::uint64_t(f[1]) << 32) | f[2], ids[k]});
-      }
-      // (key, id) is unique: the order, hence the groups, are those of
-      // for_each_face_group().
-      std::sort(bucket.begin(), bucket.end(), [](const Keyed& a, const Keyed& b) {
-        return a.key < b.key || (a.key == b.key && a.id < b.id);
-      });
-      for (std::size_t i = 0; i < bucket.size();) {
-        std::size_t j = i + 1;
-        while (j < bucket.size() && bucket[j].key == bucket[i].key) ++j;
-        group.clear();
-        for (std::size_t k = i; k < j; ++k) {
-          const std::uint32_t id = bucket[k].id;
-          if (id < triangle_base)
-            group.push_back({id / 4, static_cast<int>(id % 4)});
-          else
-            group.push_back({id - triangle_base, -1});
-        }
-        visit(chunk, static_cast<const Face_entry*>(group.data()), group.size());
-        i = j;
-      }
-    }
+    for (std::size_t v = first; v < last; ++v)
+      visit_bucket_groups(offsets[v], offsets[v + 1], ids, face_of, triangle_base, bucket, group,
+                          [&](const Face_entry* f, std::size_t count) { visit(chunk, f, count); });
   });
   return number_of_chunks(number_of_points, grain);
 }
