@@ -58,46 +58,36 @@ class Medit_writer {
   }
 
   void text(const char* s) {
-    buffer_ += s;
+    buffer_.text(s);
     maybe_flush();
   }
+  // The numbers are formatted by Text_buffer, as in the parallel chunks.
   template <class Int>
   void integer(Int v) {
-    char buf[24];
-    const auto res = std::to_chars(buf, buf + sizeof(buf), v);
-    buffer_.append(buf, res.ptr);
+    buffer_.integer(v);
   }
-  // max_digits10 (17) significant digits in the shortest of %e / %f style:
-  // every double reads back to itself.
-  void real(double v) {
-    char buf[40];
-    const auto res = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::general,
-                                   std::numeric_limits<double>::max_digits10);
-    buffer_.append(buf, res.ptr);
-  }
+  void real(double v) { buffer_.real(v); }
   /// The three coordinates of a point, separated by spaces (no newline).
   template <class Point>
   void point(const Point& p) {
-    real(CGAL::to_double(p.x()));
-    put(' ');
-    real(CGAL::to_double(p.y()));
-    put(' ');
-    real(CGAL::to_double(p.z()));
+    buffer_.point(p);
+    maybe_flush();
   }
 
   void put(char c) {
-    buffer_ += c;
+    buffer_.put(c);
     maybe_flush();
   }
   void flush() {
-    if (!buffer_.empty()) os_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+    const std::string& s = buffer_.str();
+    if (!s.empty()) os_.write(s.data(), static_cast<std::streamsize>(s.size()));
     buffer_.clear();
   }
   /// Text formatted elsewhere (a chunk of write_chunks_in_order()), after
   /// what is buffered.
   void write(const std::string& s) {
     if (s.size() < capacity / 8 && buffer_.size() + s.size() < capacity) {
-      buffer_ += s;
+      buffer_.text(s);
       return;
     }
     flush();  // a large chunk goes to the stream without a copy
@@ -117,7 +107,7 @@ class Medit_writer {
     if (buffer_.size() >= capacity) flush();
   }
   std::ostream& os_;
-  std::string buffer_;
+  Text_buffer buffer_;
   int exceptions_;
 };
 
