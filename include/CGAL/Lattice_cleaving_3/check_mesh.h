@@ -323,6 +323,25 @@ inline void append_messages(std::vector<std::string>& out, std::vector<std::stri
   std::vector<std::string>().swap(part);
 }
 
+/// What one chunk of a loop that counts and reports one kind of error gives.
+struct Counted_chunk {
+  std::size_t count = 0;
+  std::vector<std::string> messages;
+};
+
+/// Combines per-chunk results in chunk order: `add(chunk)` for each chunk,
+/// then its messages appended to `messages` up to `max` (so they are the first
+/// messages of the serial loop); the chunks are freed.
+template <class Chunk, class Add>
+void combine_chunks(std::vector<Chunk>& chunks, std::vector<std::string>& messages, std::size_t max,
+                    Add&& add) {
+  for (auto& c : chunks) {
+    add(c);
+    append_messages(messages, c.messages, max);
+  }
+  std::vector<Chunk>().swap(chunks);
+}
+
 /// Tetrahedra per chunk of the checker's loops, and vertices per chunk of
 /// its face matching. Fixed: the chunks, hence the results, never depend on
 /// the number of threads.
@@ -487,7 +506,7 @@ Mesh_check_report check_mesh_in_arena(const Cleaved_mesh_3<K>& mesh, const Mesh_
   r.dihedral_max = -std::numeric_limits<double>::infinity();
   Exact_sum total_volume;
   std::map<int, Exact_sum> material_volume;
-  for (auto& c : tet_chunks) {
+  combine_chunks(tet_chunks, r.messages, max_messages, [&](const Tetrahedron_chunk& c) {
     r.index_errors += c.index_errors;
     r.repeated_index_tetrahedra += c.repeated;
     r.inverted_tetrahedra += c.inverted;
@@ -502,9 +521,7 @@ Mesh_check_report check_mesh_in_arena(const Cleaved_mesh_3<K>& mesh, const Mesh_
       r.materials[m.label].tetrahedra += m.tetrahedra;
       material_volume[m.label].add(m.volume);
     }
-    append_messages(r.messages, c.messages, max_messages);
-  }
-  std::vector<Tetrahedron_chunk>().swap(tet_chunks);
+  });
   if (r.dihedral_min > r.dihedral_max) r.dihedral_min = r.dihedral_max = 0.0;  // no usable tetrahedron
   r.volume = total_volume.value();
   for (auto& mv : material_volume) r.materials[mv.first].volume = mv.second.value();
@@ -546,31 +563,27 @@ Mesh_check_report check_mesh_in_arena(const Cleaved_mesh_3<K>& mesh, const Mesh_
     });
     std::vector<Index> order;
     order.reserve(nv);
-    for (auto& c : parts) {
+    combine_chunks(parts, r.messages, max_messages, [&](Finite_chunk& c) {
       order.insert(order.end(), c.finite.begin(), c.finite.end());
       std::vector<Index>().swap(c.finite);
-    }
+    });
     r.non_finite_vertices = nv - order.size();
-    for (auto& c : parts) append_messages(r.messages, c.messages, max_messages);
     tbb::parallel_sort(order.begin(), order.end(),
                        [&](Index a, Index b) { return P[a] < P[b] || (!(P[b] < P[a]) && a < b); });
-    std::vector<std::pair<std::size_t, std::vector<std::string>>> dup(
-        number_of_chunks(order.size(), check_grain));
+    std::vector<Counted_chunk> dup(number_of_chunks(order.size(), check_grain));
     parallel_chunks(order.size(), check_grain, [&](std::size_t b, std::size_t e) {
       auto& c = dup[b / check_grain];
-      Message_log clog(c.second, max_messages);
+      Message_log clog(c.messages, max_messages);
       for (std::size_t i = std::max<std::size_t>(b, 1); i < e; ++i) {
         if (P[order[i]] == P[order[i - 1]]) {
-          ++c.first;
+          ++c.count;
           clog("vertices ", std::min(order[i], order[i - 1]) + 1, " and ",
                std::max(order[i], order[i - 1]) + 1, " have identical coordinates");
         }
       }
     });
-    for (auto& c : dup) {
-      r.duplicated_vertices += c.first;
-      append_messages(r.messages, c.second, max_messages);
-    }
+    combine_chunks(dup, r.messages, max_messages,
+                   [&](const Counted_chunk& c) { r.duplicated_vertices += c.count; });
   }
 
   // Triangles: index sanity.
@@ -581,24 +594,22 @@ Mesh_check_report check_mesh_in_arena(const Cleaved_mesh_3<K>& mesh, const Mesh_
       r.triangle_material_count_mismatch = true;
       log(ntri, " triangles but ", mesh.triangle_materials.size(), " triangle material pairs");
     }
-    std::vector<std::pair<std::size_t, std::vector<std::string>>> parts(number_of_chunks(ntri, check_grain));
+    std::vector<Counted_chunk> parts(number_of_chunks(ntri, check_grain));
     parallel_chunks(ntri, check_grain, [&](std::size_t b, std::size_t e) {
       auto& c = parts[b / check_grain];
-      Message_log clog(c.second, max_messages);
+      Message_log clog(c.messages, max_messages);
       for (std::size_t i = b; i < e; ++i) {
         const auto& f = mesh.triangles[i];
         if (f[0] >= nv || f[1] >= nv || f[2] >= nv || f[0] == f[1] || f[0] == f[2] || f[1] == f[2]) {
-          ++c.first;
+          ++c.count;
           clog("triangle ", i + 1, " has an out-of-range or repeated vertex index");
         } else {
           triangle_usable[i] = 1;
         }
       }
     });
-    for (auto& c : parts) {
-      r.triangle_index_errors += c.first;
-      append_messages(r.messages, c.second, max_messages);
-    }
+    combine_chunks(parts, r.messages, max_messages,
+                   [&](const Counted_chunk& c) { r.triangle_index_errors += c.count; });
   }
 
   // Faces, grouped per chunk of vertices (their smallest vertex).
@@ -706,7 +717,7 @@ Mesh_check_report check_mesh_in_arena(const Cleaved_mesh_3<K>& mesh, const Mesh_
           }
         }
       });
-  for (auto& c : face_chunks) {
+  combine_chunks(face_chunks, r.messages, max_messages, [&](const Face_chunk& c) {
     r.nonmanifold_faces += c.nonmanifold;
     r.boundary_faces += c.boundary;
     r.open_faces += c.open;
@@ -717,8 +728,7 @@ Mesh_check_report check_mesh_in_arena(const Cleaved_mesh_3<K>& mesh, const Mesh_
     r.triangles_not_faces += c.not_faces;
     r.extra_triangles += c.extra;
     r.inconsistent_triangle_materials += c.inconsistent;
-    append_messages(r.messages, c.messages, max_messages);
-  }
+  });
   return r;
 }
 
