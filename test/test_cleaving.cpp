@@ -16,6 +16,8 @@
 #include <CGAL/make_cleaved_mesh_3.h>
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -33,54 +35,21 @@ using Mesh = CGAL::Cleaved_mesh_3<K>;
 using Function = std::function<double(const P&)>;
 namespace LC = CGAL::Lattice_cleaving_3;
 
-// The worst case the paper reports for the default alphas (section 5.1).
-constexpr double kMinAngleBound = 2.76;
-constexpr double kMaxAngleBound = 175.426;
-
 const K::Iso_cuboid_3 kBox(-1, -1, -1, 1, 1, 1);
 
-struct Result {
-  Mesh mesh;
-  LC::Cleaving_statistics stats;
-  LC::Mesh_check_report report;
-};
+// The mesh, its statistics and its check report; what every mesh must
+// satisfy (test_support.h).
+using Result = lc3_test::Mesh_result<K>;
+using lc3_test::describe;
+using lc3_test::expect_valid;
+using lc3_test::material_volume;
+using lc3_test::run;
 
 Result mesh_functions(const std::vector<Function>& f, double h, const K::Iso_cuboid_3& box = kBox,
                       bool graded = true) {
   CGAL::Implicit_functions_cleaving_domain_3<K> domain(f, box);
-  CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size = h, CGAL::parameters::grading = graded);
-  Result r;
-  r.mesh = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::statistics = &r.stats);
-  LC::Mesh_check_options options;
-  options.box = CGAL::Bbox_3(box.xmin(), box.ymin(), box.zmin(), box.xmax(), box.ymax(), box.zmax());
-  r.report = LC::check_mesh(r.mesh, options);
-  return r;
-}
-
-std::string describe(const Result& r) {
-  std::ostringstream s;
-  s << r.stats << "\n";
-  LC::write_report_text(s, r.report);
-  return s.str();
-}
-
-// What every mesh must satisfy.
-void expect_valid(const Result& r) {
-  EXPECT_TRUE(r.report.valid()) << describe(r);
-  EXPECT_TRUE(r.report.triangles_valid()) << describe(r);
-  EXPECT_EQ(r.report.inverted_tetrahedra, 0u);
-  EXPECT_EQ(r.report.flat_tetrahedra, 0u);
-  EXPECT_EQ(r.report.open_faces, 0u);
-  EXPECT_EQ(r.report.unreferenced_vertices, 0u);
-  EXPECT_EQ(r.stats.unresolved_tetrahedra, 0u);
-  EXPECT_LT(r.report.volume_relative_error, 1e-12) << "the mesh must fill the box exactly";
-  EXPECT_GE(r.report.dihedral_min, kMinAngleBound) << describe(r);
-  EXPECT_LE(r.report.dihedral_max, kMaxAngleBound) << describe(r);
-}
-
-double material_volume(const Result& r, int m) {
-  auto it = r.report.materials.find(m);
-  return it == r.report.materials.end() ? 0.0 : it->second.volume;
+  return run(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size = h,
+                                                  CGAL::parameters::grading = graded));
 }
 
 // Topology of the interface surface between materials a and b.
