@@ -22,14 +22,18 @@
 #include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
 #include <CGAL/make_cleaved_mesh_3.h>
 
+#include "peer_common.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -76,29 +80,23 @@ struct Options {
   int repeat = 3;
 };
 
+/// The command line (lc3_bench::Args: --key value); an unknown option or
+/// a missing one is an error.
 Options parse(int argc, char** argv) {
+  const lc3_bench::Args args(argc, argv);
+  for (const auto& kv : args.kv)
+    if (kv.first != "data" && kv.first != "volumes" && kv.first != "threads" && kv.first != "repeat" &&
+        kv.first != "out-md" && kv.first != "out-csv")
+      throw std::invalid_argument("unknown option --" + kv.first);
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--data")
-      o.data = value();
-    else if (a == "--volumes")
-      o.volumes = split(value());
-    else if (a == "--repeat")
-      o.repeat = std::max(1, std::atoi(value().c_str()));
-    else if (a == "--out-md")
-      o.out_md = value();
-    else if (a == "--out-csv")
-      o.out_csv = value();
-    else if (a == "--threads") {
-      o.threads.clear();
-      for (const auto& t : split(value())) o.threads.push_back(unsigned(std::stoul(t)));
-    } else
-      throw std::invalid_argument("unknown option " + a);
+  o.data = args.str("data");
+  o.volumes = split(args.str("volumes"));
+  if (args.has("repeat")) o.repeat = std::max(1, std::atoi(args.str("repeat").c_str()));
+  o.out_md = args.str("out-md");
+  o.out_csv = args.str("out-csv");
+  if (args.has("threads")) {
+    o.threads.clear();
+    for (const auto& t : split(args.str("threads"))) o.threads.push_back(unsigned(std::stoul(t)));
   }
   if (o.data.empty() || o.volumes.empty() || o.threads.size() < 2)
     throw std::invalid_argument(
