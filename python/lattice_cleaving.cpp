@@ -29,9 +29,9 @@
 #include <CGAL/Labeled_image_cleaving_domain_3.h>
 #include <CGAL/Lattice_cleaving_3/IO/atomic_file.h>
 #include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
+#include <CGAL/Lattice_cleaving_3/IO/write_check_report.h>
 #include <CGAL/Lattice_cleaving_3/IO/write_mesh_files.h>
 #include <CGAL/Lattice_cleaving_3/check_mesh.h>
-#include <CGAL/Lattice_cleaving_3/IO/write_check_report.h>
 #include <CGAL/Lattice_cleaving_3/internal/BCC_lattice_3.h>
 #include <CGAL/Lattice_cleaving_3/sizing_field.h>
 #include <CGAL/Lattice_cleaving_3/version.h>
@@ -162,6 +162,7 @@ const char* const criteria_keywords[] = {"cell_size",
                                          "warp_guard_angle",
                                          "max_lattice_vertices",
                                          "max_tetrahedra",
+                                         "thin_label_floors",
                                          "threads",
                                          "progress",
                                          "memory_limit"};
@@ -201,9 +202,12 @@ Mesher_arguments criteria_parameters(const py::kwargs& kw) {
     } else if (key == "warp_guard_angle") {
       p.warp_guard_angle_ = as_double(key.c_str(), v);
       p.warp_guard_angle_given_ = true;
-    } else if (key == "grading") {
-      if (!PyBool_Check(v.ptr())) raise(PyExc_TypeError, "grading must be True or False");
-      p.grading_ = v.cast<bool>();
+    } else if (key == "grading" || key == "thin_label_floors") {
+      if (!PyBool_Check(v.ptr())) raise(PyExc_TypeError, key + " must be True or False");
+      if (key == "grading")
+        p.grading_ = v.cast<bool>();
+      else
+        p.thin_label_floors_ = v.cast<bool>();
     } else if (key == "threads" || key == "max_lattice_vertices" || key == "memory_limit" ||
                key == "max_tetrahedra") {
       if (!PyLong_Check(v.ptr()) || PyBool_Check(v.ptr()))
@@ -353,12 +357,16 @@ std::vector<std::string> write_mesh(const Mesh& mesh, const std::string& path, b
         "' (use .mesh, .meshb, .vtu, .vtm, .msh, .node or .ele; write_surfaces(dir) for OFF surfaces)");
   LC::IO::Mesh_output_options options;
   options.ascii = ascii;
+  // The choices of cleave3 --vtu-compression.
   if (vtu_compression == "zlib")
     options.vtu_binary = CGAL::IO::VTU_encoding::zlib;
+  else if (vtu_compression == "zlib-fast")
+    options.vtu_binary = CGAL::IO::VTU_encoding::zlib_fast;
   else if (vtu_compression == "none")
     options.vtu_binary = CGAL::IO::VTU_encoding::raw;
   else
-    throw std::invalid_argument("vtu_compression must be 'zlib' or 'none', not '" + vtu_compression + "'");
+    throw std::invalid_argument("vtu_compression must be 'none', 'zlib' or 'zlib-fast', not '" +
+                                vtu_compression + "'");
   for (const auto& f : LC::IO::mesh_output_files(path)) check_writable(f);
   return LC::IO::write_mesh_files(
       path, mesh, options, [](const std::string& file, const std::function<bool(std::ostream&)>& writer) {
@@ -1246,8 +1254,8 @@ PYBIND11_MODULE(_core, m) {
           "Writes the mesh, format by extension as cleave3 -o (.mesh medit text, .meshb medit binary, .vtu, "
           ".vtm (tetrahedra + interface triangles), .msh Gmsh 4.1, .node/.ele TetGen); atomic. "
           ".vtu/.vtm/.msh "
-          "are binary unless ascii=True (cleave3 --ascii); vtu_compression 'zlib' or 'none' (cleave3 "
-          "--vtu-compression). Returns the files written.")
+          "are binary unless ascii=True (cleave3 --ascii); vtu_compression 'none', 'zlib' or 'zlib-fast' "
+          "(cleave3 --vtu-compression). Returns the files written.")
       .def(
           "write_surfaces",
           [](const Py_mesh& self, py::object directory) {

@@ -16,7 +16,7 @@ is centred at ``origin + (i, j, k) * spacing``.
 The criteria are keyword arguments named as in C++ (``cell_size``,
 ``max_cell_size``, ``grading_rate``, ``sizing_field``, ``grading``,
 ``alpha_short``, ``alpha_long``, ``warp_guard_angle``, ``max_lattice_vertices``,
-``threads``); ``progress=lambda stage, fraction: ...`` reports progress.
+``max_tetrahedra``, ``thin_label_floors``, ``threads``); ``progress=lambda stage, fraction: ...`` reports progress.
 Bad values raise ValueError, memory failures MemoryError, file problems
 OSError, each with the C++ message. The GIL is released while meshing;
 Ctrl-C raises KeyboardInterrupt. Reference: doc/python.md.

@@ -153,7 +153,8 @@ def test_non_numeric_labels_are_rejected():
 
 @pytest.mark.parametrize("extension,flags", [
     (".mesh", []), (".meshb", []), (".vtu", []), (".vtu", ["--ascii"]), (".vtu", ["--vtu-compression", "zlib"]),
-    (".vtm", []), (".vtm", ["--ascii"]), (".msh", []), (".msh", ["--ascii"]), (".node", [])])
+    (".vtu", ["--vtu-compression", "zlib-fast"]), (".vtm", []), (".vtm", ["--ascii"]),
+    (".vtm", ["--vtu-compression", "zlib-fast"]), (".msh", []), (".msh", ["--ascii"]), (".node", [])])
 def test_same_bytes_as_cleave3(tmp_path, cleave3, extension, flags):
     out_c = tmp_path / ("c3" + extension)
     out_p = tmp_path / ("py" + extension)
@@ -162,8 +163,8 @@ def test_same_bytes_as_cleave3(tmp_path, cleave3, extension, flags):
     kwargs = {}
     if "--ascii" in flags:
         kwargs["ascii"] = True
-    if "zlib" in flags:
-        kwargs["vtu_compression"] = "zlib"
+    if "--vtu-compression" in flags:
+        kwargs["vtu_compression"] = flags[flags.index("--vtu-compression") + 1]
     written = m.write(out_p, **kwargs)
     if extension == ".node":
         assert written == [str(tmp_path / "py.node"), str(tmp_path / "py.ele")]
@@ -182,9 +183,51 @@ def test_same_bytes_as_cleave3(tmp_path, cleave3, extension, flags):
 
 def test_write_vtu_compression_is_checked(tmp_path):
     m = lc.mesh_file(MICKEY, cell_size=4.0)
-    with pytest.raises(ValueError, match="vtu_compression"):
+    with pytest.raises(ValueError, match="vtu_compression must be 'none', 'zlib' or 'zlib-fast'"):
         m.write(tmp_path / "x.vtu", vtu_compression="lz4")
     assert not (tmp_path / "x.vtu").exists()
+    # The three choices are three different files.
+    sizes = {c: os.path.getsize(m.write(tmp_path / f"{c}.vtu", vtu_compression=c)[0])
+             for c in ("none", "zlib", "zlib-fast")}
+    assert sizes["zlib"] < sizes["zlib-fast"] < sizes["none"], sizes
+
+
+def _thin_sheet_labels(n=48):
+    """A ball and a two-voxel sheet (test_adaptive.cpp's BudgetKeepsAThinSheet
+    at half its size): under a budget, thin_label_floors changes the mesh."""
+    i, j, k = np.meshgrid(np.arange(n), np.arange(n), np.arange(n), indexing="ij")
+    s = n / 96
+    a = np.zeros((n, n, n), dtype=np.uint8)
+    a[(i - 48 * s) ** 2 + (j - 48 * s) ** 2 + (k - 36 * s) ** 2 <= (24 * s) ** 2] = 1
+    k0, lo, hi = int(70 * s), int(8 * s), int(88 * s)
+    a[(k >= k0) & (k < k0 + 2) & (i >= lo) & (i < hi) & (j >= lo) & (j < hi)] = 2
+    return a
+
+
+def test_thin_label_floors_as_cleave3(tmp_path, cleave3):
+    """thin_label_floors=True is cleave3 --thin-label-floors (the same bytes),
+    and it changes the mesh under a budget (so the keyword is not ignored)."""
+    a = _thin_sheet_labels()
+    n = a.shape[0]
+    volume = tmp_path / "sheet.nrrd"
+    volume.write_bytes((f"NRRD0004\ntype: uint8\ndimension: 3\nsizes: {n} {n} {n}\n"
+                        "space directions: (1,0,0) (0,1,0) (0,0,1)\nspace origin: (0,0,0)\n"
+                        "encoding: raw\n\n").encode() + np.asfortranarray(a).tobytes(order="F"))
+    budget = 50000
+    files = {}
+    for floors in (False, True):
+        out_c, out_p = tmp_path / f"c{floors}.mesh", tmp_path / f"p{floors}.mesh"
+        flags = ["--thin-label-floors"] if floors else []
+        subprocess.run([cleave3, str(volume), "-o", str(out_c), "--quiet", "--max-tetrahedra", str(budget), *flags],
+                       check=True, stderr=subprocess.DEVNULL)
+        lc.mesh_labels(a, (1, 1, 1), (0, 0, 0), max_tetrahedra=budget, thin_label_floors=floors,
+                       threads=2).write(out_p)
+        assert out_c.read_bytes() == out_p.read_bytes(), flags
+        files[floors] = out_p.read_bytes()
+    assert files[False] != files[True]
+    assert "thin_label_floors" in lc.criteria_keywords
+    with pytest.raises(TypeError, match="thin_label_floors must be True or False"):
+        lc.mesh_labels(a, thin_label_floors=1)
 
 
 def test_same_bytes_as_cleave3_from_numpy_and_with_criteria(tmp_path, cleave3):
