@@ -130,10 +130,10 @@ TEST(Adaptive, Deterministic) {
 TEST(Adaptive, RealVolumesMatchUniform) {
   // Mickey at its voxel size, the 42-label abdomen at twice it (time). The
   // adaptive mesh cleaves interfaces at the local feature size (mickey's
-  // 63^3 labels: cells of 1-4 voxels, 62k tetrahedra against 3.07M
+  // 63^3 labels: cells of 1-4 voxels, 0.30M tetrahedra against 3.07M
   // uniform), so it follows the uniform one only as far as faithful
   // indicators keep volumes at coarser cells: within 4% for labels of at
-  // least 1000 voxels (measured -3.0% on label 2) and 5% below. At two voxels per cell neither
+  // least 1000 voxels (measured -1.8% on label 2) and 5% below. At two voxels per cell neither
   // mesh resolves the small organs (~100 voxels: up to 15% apart), so there
   // the labels of at least 2000 voxels are compared, within 5%.
   for (const auto& [name, h] :
@@ -153,6 +153,31 @@ TEST(Adaptive, RealVolumesMatchUniform) {
         const double tolerance = h == 1 && m.volume >= 1000 ? 0.04 : 0.05;
         EXPECT_NEAR(material_volume(a, label), m.volume, tolerance * m.volume) << "label " << label;
       }
+    }
+  }
+}
+
+// At cell = voxel the adaptive lattice keeps the voxel exactly, also on a
+// box of 37 voxels, which is no multiple of the octree's blocks: its
+// vertices lie on the voxel faces, where the faithful indicators put the
+// interfaces, so the thin phantoms keep their voxel volume as on the
+// uniform lattice. With the cell shrunk to fit 38 block-aligned cells
+// (the rounding used for other cells) the 2 x 2 tube lost 1.4% of its
+// volume and the 3 x 3 x 3 cube 2.2%.
+TEST(Adaptive, VoxelCellKeepsTheVoxelLattice) {
+  for (const std::string& name : lc3_phantoms::phantom_names()) {
+    SCOPED_TRACE(name);
+    const LC::Label_image image = lc3_phantoms::phantom(name, 37);
+    CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
+    const Result r = run(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::cell_size = 1,
+                                                              CGAL::parameters::feature_scale = 1e6));
+    expect_valid(r);
+    for (std::size_t a = 0; a < 3; ++a) EXPECT_EQ(r.stats.lattice_spacing[a], 1.0);
+    std::map<int, double> voxels;
+    for (int l : image.labels) voxels[l] += 1;
+    for (const auto& [label, count] : voxels) {
+      const double tolerance = std::max(0.01 * count, 0.5);
+      EXPECT_NEAR(material_volume(r, label), count, tolerance) << "label " << label << "\n" << describe(r);
     }
   }
 }

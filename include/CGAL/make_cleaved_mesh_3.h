@@ -151,8 +151,24 @@ std::shared_ptr<const Sizing_grid> data_sizing(const Domain& domain, const Data_
 }
 
 /// Far box faces are aligned to blocks of up to 2^4 fine cells
-/// (Octree_lattice_3's `align`).
+/// (Octree_lattice_3's `align`), unless the lattice keeps its cell exactly.
 constexpr int octree_alignment = 4;
+
+/// Whether every axis of [lo, hi] is a whole number of cells h. For an image
+/// at h = the voxel (or a power-of-two fraction or multiple of it) the
+/// lattice then lies on the voxel faces, where the faithful indicators put
+/// the interfaces, and cleaving reproduces them exactly; rounding the cell
+/// count to blocks (octree_alignment) shrinks the cell and loses that:
+/// thin labels lose volume and vertices fall next to interfaces (low
+/// angles). The price of the exact count is a layer of fine leaves on the
+/// far box faces (doc/grading.md, "The fine lattice").
+inline bool whole_cells(const Vec3& lo, const Vec3& hi, double h) {
+  for (std::size_t a = 0; a < 3; ++a) {
+    const double cells = (hi[a] - lo[a]) / h;
+    if (!(std::abs(cells - std::round(cells)) <= 1e-9 * cells)) return false;
+  }
+  return true;
+}
 
 /// The fine lattice cell under an interface floor `floor` >= h0: floor / 2^k
 /// with floor / 2^k <= h0 (so that small labels can still be refined
@@ -177,49 +193,71 @@ inline double lattice_cell_for_floor(double floor, double h0, const Vec3& lo, co
 template <class Domain, class... Only>
 Octree_lattice_3 adaptive_background_mesh(const Domain& domain, const Vec3& lo, const Vec3& hi, double h,
                                           double floor, const Cleaving_parameters& params,
-                                          const std::shared_ptr<const Sizing_grid>& sizing, Only... only) {
+                                          const std::shared_ptr<const Sizing_grid>& sizing, int align,
+                                          Only... only) {
   Refinement_options options;
   options.min_cell_size = floor;
   options.max_cell_size = params.max_cell_size_;
   options.sizing = params.sizing_field_;
   if (sizing)
     options.interface_size = [sizing](const Vec3& a, const Vec3& b) { return sizing->min_in_box(a, b); };
-  const Vec3 spacing = Octree_lattice_3::fine_spacing(lo, hi, h, octree_alignment);
+  const Vec3 spacing = Octree_lattice_3::fine_spacing(lo, hi, h, align);
   Octree_refinement<Domain> refinement(domain, lo, hi, spacing, options);
-  return Octree_lattice_3(only..., lo, hi, h, refinement.max_level(), refinement, octree_alignment);
+  return Octree_lattice_3(only..., lo, hi, h, refinement.max_level(), refinement, align);
 }
 
-/// The interface floor of the tetrahedron budget, and the leaves of the
-/// octree predicted at it (null without a budget), which the mesher
-/// completes instead of building them again.
+/// The interface floor of the tetrahedron budget, the octree alignment of
+/// its lattice, and the leaves of the octree predicted at it (null without
+/// a budget), which the mesher completes instead of building them again.
 struct Floor_choice {
   Budget_choice budget;
+  int align = octree_alignment;
   std::unique_ptr<Octree_lattice_3> leaves;
 };
 
 /// The interface floor for the tetrahedron budget (tetrahedron_budget.h):
-/// h0 when the predicted mesh fits, else the smallest floor that fits.
+/// h0 when the predicted mesh fits, else the smallest floor that fits. At
+/// h0 the exact lattice (whole_cells) comes first: it is taken when it
+/// fits; its far-face layers can make it the one that does not.
 template <class Domain>
 Floor_choice floor_for_budget(const Domain& domain, const Vec3& lo, const Vec3& hi, double h0,
                               std::size_t budget, const Cleaving_parameters& params,
                               const Data_sizing_inputs& in, std::size_t max_vertices) {
   Floor_choice choice;
+  const bool exact = whole_cells(lo, hi, h0);
+  if (exact) choice.align = 0;
   if (budget == 0) {
     choice.budget = {h0, 0, 0};
     return choice;
   }
+  auto leaves_at = [&](double floor, int align) {
+    const double h = lattice_cell_for_floor(floor, h0, lo, hi, max_vertices);
+    return std::make_unique<Octree_lattice_3>(
+        adaptive_background_mesh(domain, lo, hi, h, floor, params, data_sizing(domain, in, floor, h0, params),
+                                 align, Octree_lattice_3::Leaves_only()));
+  };
+  unsigned exact_predictions = 0;
+  if (exact) {
+    choice.leaves = leaves_at(h0, 0);
+    const double n = predicted_tetrahedra(choice.leaves->leaves_per_level());
+    if (n <= double(budget)) {
+      choice.budget = {h0, n, 1};
+      return choice;
+    }
+    choice.leaves.reset();
+    choice.align = octree_alignment;
+    exact_predictions = 1;
+  }
   std::vector<std::pair<double, std::unique_ptr<Octree_lattice_3>>> predicted;
   auto predict = [&](double floor) {
-    const double h = lattice_cell_for_floor(floor, h0, lo, hi, max_vertices);
-    auto leaves = std::make_unique<Octree_lattice_3>(
-        adaptive_background_mesh(domain, lo, hi, h, floor, params, data_sizing(domain, in, floor, h0, params),
-                                 Octree_lattice_3::Leaves_only()));
+    auto leaves = leaves_at(floor, octree_alignment);
     const double n = predicted_tetrahedra(leaves->leaves_per_level());
     predicted.emplace_back(floor, std::move(leaves));
     return n;
   };
   choice.budget = cell_size_for_budget(h0, double(budget), predict,
                                        std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}));
+  choice.budget.predictions += exact_predictions;
   for (auto& [floor, leaves] : predicted)
     if (floor == choice.budget.cell_size) choice.leaves = std::move(leaves);
   return choice;
@@ -304,7 +342,7 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
           floor.leaves ? std::move(*floor.leaves)
                        : adaptive_background_mesh(domain, lo, hi, fine, budget.cell_size, params,
                                                   data_sizing(domain, inputs, budget.cell_size, h, params),
-                                                  Octree_lattice_3::Leaves_only());
+                                                  floor.align, Octree_lattice_3::Leaves_only());
       floor.leaves.reset();
       octree.complete();
       stats.seconds_grading = seconds_since(t0);
