@@ -154,20 +154,32 @@ std::shared_ptr<const Sizing_grid> data_sizing(const Domain& domain, const Data_
 /// (Octree_lattice_3's `align`), unless the lattice keeps its cell exactly.
 constexpr int octree_alignment = 4;
 
-/// Whether every axis of [lo, hi] is a whole number of cells h. For an image
-/// at h = the voxel (or a power-of-two fraction or multiple of it) the
-/// lattice then lies on the voxel faces, where the faithful indicators put
-/// the interfaces, and cleaving reproduces them exactly; rounding the cell
-/// count to blocks (octree_alignment) shrinks the cell and loses that:
-/// thin labels lose volume and vertices fall next to interfaces (low
-/// angles). The price of the exact count is a layer of fine leaves on the
-/// far box faces (doc/grading.md, "The fine lattice").
-inline bool whole_cells(const Vec3& lo, const Vec3& hi, double h) {
-  for (std::size_t a = 0; a < 3; ++a) {
-    const double cells = (hi[a] - lo[a]) / h;
-    if (!(std::abs(cells - std::round(cells)) <= 1e-9 * cells)) return false;
+/// Whether x is within 1e-9 of a positive whole number.
+inline bool is_whole(double x) { return x >= 0.5 && std::abs(x - std::round(x)) <= 1e-9 * x; }
+
+/// Whether the fine lattice of cell h can keep h exactly and lie on the
+/// voxel faces of a label image: h a whole multiple or fraction of the
+/// voxel on every axis, and the box a whole number of cells. There the
+/// faithful indicators put the interfaces, and cleaving reproduces them
+/// exactly; rounding the cell count to blocks (octree_alignment) shrinks
+/// the cell and loses that: thin labels lose volume and vertices fall next
+/// to interfaces (low angles). The price of the exact count is a layer of
+/// fine leaves on the far box faces (doc/grading.md, Construction), so
+/// other domains, whose interfaces the lattice cannot follow, round.
+template <class Domain>
+bool keeps_voxel_lattice(const Domain& domain, const Vec3& lo, const Vec3& hi, double h) {
+  if constexpr (Has_voxel_labels<Domain>::value && Has_voxel_grid<Domain>::value) {
+    const auto spacing = domain.spacing();
+    for (std::size_t a = 0; a < 3; ++a) {
+      const double ratio = h / double(spacing[a]);
+      if (!is_whole(ratio) && !is_whole(1 / ratio)) return false;
+      if (!is_whole((hi[a] - lo[a]) / h)) return false;
+    }
+    return true;
+  } else {
+    (void)domain, (void)lo, (void)hi, (void)h;
+    return false;
   }
-  return true;
 }
 
 /// The fine lattice cell under an interface floor `floor` >= h0: floor / 2^k
@@ -217,14 +229,14 @@ struct Floor_choice {
 
 /// The interface floor for the tetrahedron budget (tetrahedron_budget.h):
 /// h0 when the predicted mesh fits, else the smallest floor that fits. At
-/// h0 the exact lattice (whole_cells) comes first: it is taken when it
+/// h0 the exact lattice (keeps_voxel_lattice) comes first: it is taken when it
 /// fits; its far-face layers can make it the one that does not.
 template <class Domain>
 Floor_choice floor_for_budget(const Domain& domain, const Vec3& lo, const Vec3& hi, double h0,
                               std::size_t budget, const Cleaving_parameters& params,
                               const Data_sizing_inputs& in, std::size_t max_vertices) {
   Floor_choice choice;
-  const bool exact = whole_cells(lo, hi, h0);
+  const bool exact = keeps_voxel_lattice(domain, lo, hi, h0);
   if (exact) choice.align = 0;
   if (budget == 0) {
     choice.budget = {h0, 0, 0};
