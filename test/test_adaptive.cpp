@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include "label_phantoms.h"
+#include "test_support.h"
 
 #include <cmath>
 #include <functional>
@@ -34,52 +35,11 @@ using Mesh = CGAL::Cleaved_mesh_3<K>;
 using Function = std::function<double(const P&)>;
 namespace LC = CGAL::Lattice_cleaving_3;
 
-// The bound the paper reports for its experiments (section 5.1).
-constexpr double kMinAngleBound = 2.76;
-constexpr double kMaxAngleBound = 175.426;
-
-struct Result {
-  Mesh mesh;
-  LC::Cleaving_statistics stats;
-  LC::Mesh_check_report report;
-};
-
-template <class Domain>
-Result run(const Domain& domain, const CGAL::Cleaving_criteria_3<K>& criteria) {
-  Result r;
-  r.mesh = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::statistics = &r.stats);
-  LC::Mesh_check_options options;
-  const auto& b = domain.bbox();
-  options.box = CGAL::Bbox_3(CGAL::to_double(b.xmin()), CGAL::to_double(b.ymin()), CGAL::to_double(b.zmin()),
-                             CGAL::to_double(b.xmax()), CGAL::to_double(b.ymax()), CGAL::to_double(b.zmax()));
-  r.report = LC::check_mesh(r.mesh, options);
-  return r;
-}
-
-std::string describe(const Result& r) {
-  std::ostringstream s;
-  s << r.stats << "\n";
-  LC::write_report_text(s, r.report);
-  return s.str();
-}
-
-void expect_valid(const Result& r) {
-  EXPECT_TRUE(r.report.valid()) << describe(r);
-  EXPECT_TRUE(r.report.triangles_valid()) << describe(r);
-  EXPECT_EQ(r.report.inverted_tetrahedra, 0u);
-  EXPECT_EQ(r.report.flat_tetrahedra, 0u);
-  EXPECT_EQ(r.report.open_faces, 0u);
-  EXPECT_EQ(r.report.unreferenced_vertices, 0u);
-  EXPECT_EQ(r.stats.unresolved_tetrahedra, 0u);
-  EXPECT_LT(r.report.volume_relative_error, 1e-12) << "the mesh must fill the box exactly";
-  EXPECT_GE(r.report.dihedral_min, kMinAngleBound) << describe(r);
-  EXPECT_LE(r.report.dihedral_max, kMaxAngleBound) << describe(r);
-}
-
-double material_volume(const Result& r, int m) {
-  auto it = r.report.materials.find(m);
-  return it == r.report.materials.end() ? 0.0 : it->second.volume;
-}
+using Result = lc3_test::Mesh_result<K>;
+using lc3_test::describe;
+using lc3_test::expect_valid;
+using lc3_test::material_volume;
+using lc3_test::run;
 
 double norm(const P& p) { return std::sqrt(CGAL::to_double(p.x() * p.x() + p.y() * p.y() + p.z() * p.z())); }
 
