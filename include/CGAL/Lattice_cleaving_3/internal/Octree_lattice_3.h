@@ -178,6 +178,7 @@ class Octree_lattice_3 {
     while (max_level_ > 0 && (std::uint32_t(1) << max_level_) > std::max({n_[0], n_[1], n_[2]})) --max_level_;
     refine(split);
     balance();
+    split_ = Leaf_hash();  // only refinement and balance need it
     collect_leaves();
   }
 
@@ -322,28 +323,32 @@ class Octree_lattice_3 {
       for (std::uint32_t j = 0; j < n_[1]; j += S)
         for (std::uint32_t i = 0; i < n_[0]; i += S) level.push_back({i, j, k, max_level_});
     while (!level.empty()) {
-      // Children of split blocks (kept: 1) and leaves (0), in block order.
-      const auto next = parallel_gather<std::pair<Octree_block, bool>>(
+      // Leaves, split blocks, and the children of split blocks, in block order.
+      enum Kind : std::uint8_t { LEAF, SPLIT, CHILD };
+      const auto next = parallel_gather<std::pair<Octree_block, Kind>>(
           level.size(), 256,
-          [&](std::size_t b, std::size_t e, std::vector<std::pair<Octree_block, bool>>& out) {
+          [&](std::size_t b, std::size_t e, std::vector<std::pair<Octree_block, Kind>>& out) {
             for (std::size_t x = b; x < e; ++x) {
               const Octree_block& block = level[x];
               if (block.level > 0 && (!inside(block) || split(block))) {
+                out.push_back({block, SPLIT});
                 const std::uint32_t h = std::uint32_t(1) << (block.level - 1);
                 for (int c = 0; c < 8; ++c) {
                   const Octree_block child{block.i + ((c & 1) ? h : 0), block.j + ((c & 2) ? h : 0),
                                            block.k + ((c & 4) ? h : 0), block.level - 1};
-                  if (child.i < n_[0] && child.j < n_[1] && child.k < n_[2]) out.push_back({child, true});
+                  if (child.i < n_[0] && child.j < n_[1] && child.k < n_[2]) out.push_back({child, CHILD});
                 }
               } else {
-                out.push_back({block, false});
+                out.push_back({block, LEAF});
               }
             }
           });
       level.clear();
-      for (const auto& [block, split_further] : next)
-        if (split_further)
+      for (const auto& [block, kind] : next)
+        if (kind == CHILD)
           level.push_back(block);
+        else if (kind == SPLIT)
+          split_.insert(block_key(block.i, block.j, block.k, block.level), 0);
         else
           add_leaf(block);
     }
@@ -365,36 +370,32 @@ class Octree_lattice_3 {
 
   /// 2:1 strong balance by splitting, one level at a time from the finest:
   /// for every leaf B of level l and each of its 26 neighbouring blocks of
-  /// level l, a leaf of level >= l + 2 holding that block is split (such a
-  /// leaf holds the whole block since both are aligned) until none is left;
-  /// its children of level > l are checked with their own level. Later
-  /// levels only split leaves coarser than l + 2, which hold no neighbour
-  /// of a level-l leaf any more. The search runs in parallel on the frozen
-  /// index, the splits serially.
+  /// level l, the leaf of level >= l + 2 holding that block (such a leaf
+  /// holds the whole block since both are aligned) is split, and so is its
+  /// child holding the block, down to level l + 1. Every split is forced, so
+  /// the result is the unique coarsest balanced refinement whatever the
+  /// order. Later levels only split leaves coarser than l + 2, which hold
+  /// no neighbour of a level-l leaf any more. The search runs in parallel
+  /// on the frozen index, the splits serially.
   void balance() {
     std::vector<bool> dead(leaves_.size(), false);
     for (int l = 0; l + 2 <= max_level_; ++l) {
-      for (;;) {
-        std::vector<std::uint32_t> at_level;
-        for (std::uint32_t i = 0; i < leaves_.size(); ++i)
-          if (!dead[i] && leaves_[i].level == l) at_level.push_back(i);
-        std::vector<std::uint32_t> coarse = parallel_gather<std::uint32_t>(
-            at_level.size(), 1024, [&](std::size_t b, std::size_t e, std::vector<std::uint32_t>& out) {
-              for (std::size_t x = b; x < e; ++x) too_coarse_neighbours(leaves_[at_level[x]], out);
-            });
-        if (coarse.empty()) break;
-        std::sort(coarse.begin(), coarse.end());
-        coarse.erase(std::unique(coarse.begin(), coarse.end()), coarse.end());
-        for (std::uint32_t n : coarse) {
-          const Octree_block big = leaves_[n];
-          dead[n] = true;
-          leaf_index_.erase(block_key(big.i, big.j, big.k, big.level));
-          const std::uint32_t h = std::uint32_t(1) << (big.level - 1);
-          for (int c = 0; c < 8; ++c) {
-            dead.push_back(false);
-            add_leaf({big.i + ((c & 1) ? h : 0), big.j + ((c & 2) ? h : 0), big.k + ((c & 4) ? h : 0),
-                      big.level - 1});
-          }
+      std::vector<std::uint32_t> at_level;
+      for (std::uint32_t i = 0; i < leaves_.size(); ++i)
+        if (!dead[i] && leaves_[i].level == l) at_level.push_back(i);
+      std::vector<Key> blocks = parallel_gather<Key>(
+          at_level.size(), 1024, [&](std::size_t b, std::size_t e, std::vector<Key>& out) {
+            for (std::size_t x = b; x < e; ++x) too_coarse_neighbours(leaves_[at_level[x]], out);
+          });
+      std::sort(blocks.begin(), blocks.end());
+      blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
+      for (const Key key : blocks) {
+        const auto c = decode(key);
+        for (;;) {
+          const std::int64_t n =
+              coarse_leaf_at(std::uint32_t(c[0]), std::uint32_t(c[1]), std::uint32_t(c[2]), l + 2);
+          if (n < 0) break;
+          split_leaf(std::uint32_t(n), dead);
         }
       }
     }
@@ -405,13 +406,30 @@ class Octree_lattice_3 {
     leaves_.swap(alive);
   }
 
-  /// The leaves of level >= l + 2 holding a neighbouring block of leaf b of
-  /// level l. Neighbours inside b's grandparent block (level l + 2) are
-  /// skipped: that block is no leaf, so the leaves inside it are finer.
-  void too_coarse_neighbours(const Octree_block& b, std::vector<std::uint32_t>& out) const {
+  /// Replaces leaf n by its eight children.
+  void split_leaf(std::uint32_t n, std::vector<bool>& dead) {
+    const Octree_block big = leaves_[n];
+    dead[n] = true;
+    leaf_index_.erase(block_key(big.i, big.j, big.k, big.level));
+    split_.insert(block_key(big.i, big.j, big.k, big.level), 0);
+    const std::uint32_t h = std::uint32_t(1) << (big.level - 1);
+    for (int c = 0; c < 8; ++c) {
+      dead.push_back(false);
+      add_leaf(
+          {big.i + ((c & 1) ? h : 0), big.j + ((c & 2) ? h : 0), big.k + ((c & 4) ? h : 0), big.level - 1});
+    }
+  }
+
+  /// The fine cells of the neighbouring blocks of leaf b (level l) held by
+  /// a leaf of level >= l + 2, as encode() keys. Neighbours inside b's
+  /// grandparent block (level l + 2) are skipped: that block is no leaf, so
+  /// the leaves inside it are finer. A neighbour whose own level-(l + 2)
+  /// block was split is finer too: one lookup decides the common case.
+  void too_coarse_neighbours(const Octree_block& b, std::vector<Key>& out) const {
     const std::int64_t s = std::int64_t(1) << b.level;
     const std::int64_t c[3] = {std::int64_t(b.i), std::int64_t(b.j), std::int64_t(b.k)};
-    const std::int64_t g = std::int64_t(4) * s;  // the grandparent's extent
+    const int up = b.level + 2;
+    const std::int64_t g = std::int64_t(1) << up;  // the grandparent's extent
     for (int d = 0; d < 27; ++d) {
       if (d == 13) continue;
       const std::int64_t x[3] = {c[0] + (d % 3 - 1) * s, c[1] + (d / 3 % 3 - 1) * s, c[2] + (d / 9 - 1) * s};
@@ -421,9 +439,10 @@ class Octree_lattice_3 {
         if (x[a] / g != c[a] / g || x[a] < 0) outside_grandparent = true;
       }
       if (!in_box || !outside_grandparent) continue;
-      const std::int64_t n =
-          coarse_leaf_at(std::uint32_t(x[0]), std::uint32_t(x[1]), std::uint32_t(x[2]), b.level + 2);
-      if (n >= 0) out.push_back(std::uint32_t(n));
+      const std::uint32_t xi = std::uint32_t(x[0]), xj = std::uint32_t(x[1]), xk = std::uint32_t(x[2]);
+      if (split_.find(block_key(xi >> up << up, xj >> up << up, xk >> up << up, up)) != Leaf_hash::missing)
+        continue;
+      out.push_back(encode(x[0], x[1], x[2]));
     }
   }
 
@@ -619,6 +638,7 @@ class Octree_lattice_3 {
   int max_level_ = 0, used_level_ = 0;
   std::vector<Octree_block> leaves_;
   Leaf_hash leaf_index_;
+  Leaf_hash split_;  // the blocks split by refine() and balance() (values unused)
   std::vector<Key> keys_;
   std::vector<std::array<std::uint32_t, 4>> tets_;
   std::vector<std::int8_t> box_face_;

@@ -223,7 +223,10 @@ class Sizing_grid {
     if (o.label_sizes) {
       // Halve (octree levels again) until the label holds two cells.
       const double volume = double((*o.label_sizes)[v]) * o.voxel_volume;
-      while (f > lo_fine && 2 * std::pow(double(f) * quantum_, 3) > volume) f = std::max(lo_fine, f >> 1);
+      // x * x * x, not std::pow (a tenth of the budget search): both are
+      // exact wherever 2 x^3 can be as small as a label's volume.
+      auto cube = [](double x) { return x * x * x; };
+      while (f > lo_fine && 2 * cube(double(f) * quantum_) > volume) f = std::max(lo_fine, f >> 1);
     }
     return f;
   }
@@ -300,27 +303,41 @@ class Sizing_grid {
                               [&](std::ptrdiff_t j, std::ptrdiff_t k) { sweep_row(steps, direction, j, k); });
   }
 
+  /// The neighbours in the 12 earlier rows are final, so their minimum
+  /// runs step by step along the row (branch-free, vectorisable); then the
+  /// row's own predecessor as a running minimum. Integer min-plus: the
+  /// order does not change the result.
   template <class Steps>
   void sweep_row(const Steps& steps, int direction, std::ptrdiff_t j, std::ptrdiff_t k) {
     const std::ptrdiff_t nx = std::ptrdiff_t(dims_[0]), ny = std::ptrdiff_t(dims_[1]),
                          nz = std::ptrdiff_t(dims_[2]);
-    std::uint32_t* size = size_.data();
-    const bool inner_row = j > 0 && k > 0 && j + 1 < ny && k + 1 < nz;
-    for (std::ptrdiff_t ii = 0; ii < nx; ++ii) {
-      const std::ptrdiff_t i = direction > 0 ? ii : nx - 1 - ii;
-      const std::ptrdiff_t v = i + nx * (j + ny * k);
-      std::uint64_t best = size[v];
-      if (inner_row && i > 0 && i + 1 < nx) {  // all 13 neighbours exist
-        for (const auto& s : steps) best = std::min(best, std::uint64_t(size[v + s.offset]) + s.weight);
-      } else {
-        for (const auto& s : steps) {
-          const std::ptrdiff_t x = i + s.dx, y = j + s.dy, z = k + s.dz;
-          if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) continue;
-          best = std::min(best, std::uint64_t(size[v + s.offset]) + s.weight);
-        }
+    std::uint32_t* row = size_.data() + nx * (j + ny * k);
+    std::uint32_t in_row = std::numeric_limits<std::uint32_t>::max();
+    for (const auto& s : steps) {
+      // Weights of 2^32 or more never win: a size fits 32 bits.
+      const std::uint32_t w = std::uint32_t(std::min<std::uint64_t>(s.weight, 0xffffffffu));
+      if (s.dy == 0 && s.dz == 0) {
+        in_row = w;
+        continue;
       }
-      size[v] = std::uint32_t(best);
+      if (j + s.dy < 0 || j + s.dy >= ny || k + s.dz < 0 || k + s.dz >= nz) continue;
+      const std::uint32_t* from = row + s.offset;
+      const std::ptrdiff_t i0 = std::max<std::ptrdiff_t>(0, -s.dx), i1 = std::min(nx, nx - s.dx);
+      for (std::ptrdiff_t i = i0; i < i1; ++i) {
+        const std::uint32_t sum = from[i] + w;
+        const std::uint32_t candidate = sum < w ? 0xffffffffu : sum;  // saturated
+        row[i] = std::min(row[i], candidate);
+      }
     }
+    if (in_row == std::numeric_limits<std::uint32_t>::max()) return;
+    auto relax = [&](std::ptrdiff_t i, std::ptrdiff_t before) {
+      const std::uint64_t candidate = std::uint64_t(row[before]) + in_row;
+      if (candidate < row[i]) row[i] = std::uint32_t(candidate);
+    };
+    if (direction > 0)
+      for (std::ptrdiff_t i = 1; i < nx; ++i) relax(i, i - 1);
+    else
+      for (std::ptrdiff_t i = nx - 2; i >= 0; --i) relax(i, i + 1);
   }
 
   void build_pyramid() {
