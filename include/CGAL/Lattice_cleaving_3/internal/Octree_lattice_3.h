@@ -368,10 +368,13 @@ class Octree_lattice_3 {
     return -1;
   }
 
-  /// 2:1 strong balance by splitting, one level at a time from the finest:
-  /// for every leaf B of level l and each of its 26 neighbouring blocks of
-  /// level l, the leaf of level >= l + 2 holding that block (such a leaf
-  /// holds the whole block since both are aligned) is split, and so is its
+  /// 2:1 strong balance by splitting, one level at a time from the finest.
+  /// A leaf of level >= l + 2 next to a leaf B of level l is next to B's
+  /// parent P and holds P's whole neighbouring block of level l + 1 (it is
+  /// aligned); conversely, once the finer levels are balanced, every child
+  /// of P facing such a leaf is a leaf of level l. So for every parent P of
+  /// level-l leaves and each of its 26 neighbouring blocks of level l + 1,
+  /// the leaf of level >= l + 2 holding that block is split, and so is its
   /// child holding the block, down to level l + 1. Every split is forced, so
   /// the result is the unique coarsest balanced refinement whatever the
   /// order. Later levels only split leaves coarser than l + 2, which hold
@@ -380,13 +383,22 @@ class Octree_lattice_3 {
   void balance() {
     std::vector<bool> dead(leaves_.size(), false);
     for (int l = 0; l + 2 <= max_level_; ++l) {
-      std::vector<std::uint32_t> at_level;
+      std::vector<Key> parents;
       for (std::uint32_t i = 0; i < leaves_.size(); ++i)
-        if (!dead[i] && leaves_[i].level == l) at_level.push_back(i);
-      std::vector<Key> blocks = parallel_gather<Key>(
-          at_level.size(), 1024, [&](std::size_t b, std::size_t e, std::vector<Key>& out) {
-            for (std::size_t x = b; x < e; ++x) too_coarse_neighbours(leaves_[at_level[x]], out);
-          });
+        if (!dead[i] && leaves_[i].level == l) {
+          const Octree_block& b = leaves_[i];
+          parents.push_back(
+              encode(b.i >> (l + 1) << (l + 1), b.j >> (l + 1) << (l + 1), b.k >> (l + 1) << (l + 1)));
+        }
+      std::sort(parents.begin(), parents.end());
+      parents.erase(std::unique(parents.begin(), parents.end()), parents.end());
+      std::vector<Key> blocks = parallel_gather<
+          Key>(parents.size(), 1024, [&](std::size_t b, std::size_t e, std::vector<Key>& out) {
+        for (std::size_t x = b; x < e; ++x) {
+          const auto c = decode(parents[x]);
+          too_coarse_neighbours({std::uint32_t(c[0]), std::uint32_t(c[1]), std::uint32_t(c[2]), l + 1}, out);
+        }
+      });
       std::sort(blocks.begin(), blocks.end());
       blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
       for (const Key key : blocks) {
@@ -420,25 +432,25 @@ class Octree_lattice_3 {
     }
   }
 
-  /// The fine cells of the neighbouring blocks of leaf b (level l) held by
-  /// a leaf of level >= l + 2, as encode() keys. Neighbours inside b's
-  /// grandparent block (level l + 2) are skipped: that block is no leaf, so
+  /// The fine cells of the neighbouring blocks of the split block p (level
+  /// l + 1) held by a leaf of level >= l + 2, as encode() keys. Neighbours
+  /// inside p's parent (level l + 2) are skipped: that block is split, so
   /// the leaves inside it are finer. A neighbour whose own level-(l + 2)
   /// block was split is finer too: one lookup decides the common case.
-  void too_coarse_neighbours(const Octree_block& b, std::vector<Key>& out) const {
-    const std::int64_t s = std::int64_t(1) << b.level;
-    const std::int64_t c[3] = {std::int64_t(b.i), std::int64_t(b.j), std::int64_t(b.k)};
-    const int up = b.level + 2;
-    const std::int64_t g = std::int64_t(1) << up;  // the grandparent's extent
+  void too_coarse_neighbours(const Octree_block& p, std::vector<Key>& out) const {
+    const std::int64_t s = std::int64_t(1) << p.level;
+    const std::int64_t c[3] = {std::int64_t(p.i), std::int64_t(p.j), std::int64_t(p.k)};
+    const int up = p.level + 1;
+    const std::int64_t g = std::int64_t(1) << up;  // the parent's extent
     for (int d = 0; d < 27; ++d) {
       if (d == 13) continue;
       const std::int64_t x[3] = {c[0] + (d % 3 - 1) * s, c[1] + (d / 3 % 3 - 1) * s, c[2] + (d / 9 - 1) * s};
-      bool outside_grandparent = false, in_box = true;
+      bool outside_parent = false, in_box = true;
       for (int a = 0; a < 3; ++a) {
         if (x[a] < 0 || x[a] >= std::int64_t(n_[std::size_t(a)])) in_box = false;
-        if (x[a] / g != c[a] / g || x[a] < 0) outside_grandparent = true;
+        if (x[a] / g != c[a] / g || x[a] < 0) outside_parent = true;
       }
-      if (!in_box || !outside_grandparent) continue;
+      if (!in_box || !outside_parent) continue;
       const std::uint32_t xi = std::uint32_t(x[0]), xj = std::uint32_t(x[1]), xk = std::uint32_t(x[2]);
       if (split_.find(block_key(xi >> up << up, xj >> up << up, xk >> up << up, up)) != Leaf_hash::missing)
         continue;
