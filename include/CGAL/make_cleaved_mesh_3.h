@@ -260,18 +260,30 @@ Floor_choice floor_for_budget(const Domain& domain, const Vec3& lo, const Vec3& 
     choice.align = octree_alignment;
     exact_predictions = 1;
   }
-  std::vector<std::pair<double, std::unique_ptr<Octree_lattice_3>>> predicted;
+  // Only the leaves the search can still choose are kept (a head's first
+  // prediction alone has millions): the fitting one of the smallest floor,
+  // and, while none fits, the one of the fewest tetrahedra
+  // (cell_size_for_budget's choice).
+  struct Kept {
+    double floor = 0, n = 0;
+    std::unique_ptr<Octree_lattice_3> leaves;
+  } fit, fewest;
   auto predict = [&](double floor) {
     auto leaves = leaves_at(floor, octree_alignment);
     const double n = predicted_tetrahedra(leaves->leaves_per_level());
-    predicted.emplace_back(floor, std::move(leaves));
+    if (n <= double(budget)) {
+      if (!fit.leaves || floor < fit.floor) fit = {floor, n, std::move(leaves)};
+      fewest = {};
+    } else if (!fit.leaves && (!fewest.leaves || n < fewest.n)) {
+      fewest = {floor, n, std::move(leaves)};
+    }
     return n;
   };
   choice.budget = cell_size_for_budget(h0, double(budget), predict,
                                        std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}));
   choice.budget.predictions += exact_predictions;
-  for (auto& [floor, leaves] : predicted)
-    if (floor == choice.budget.cell_size) choice.leaves = std::move(leaves);
+  for (Kept* k : {&fit, &fewest})
+    if (k->leaves && k->floor == choice.budget.cell_size) choice.leaves = std::move(k->leaves);
   return choice;
 }
 
