@@ -9,6 +9,11 @@
 #   benchmark/indicator_accuracy_shared.sh [run [VOLUME ...]]   runs what the CSV lacks, then report
 #   benchmark/indicator_accuracy_shared.sh lattice [VOLUME ...] cell = voxel, uniform lattice against
 #                                                               graded-fs1e6 (default: the small volumes)
+#   benchmark/indicator_accuracy_shared.sh phantoms             the phantoms of test/label_phantoms.h, every
+#                                                               indicator choice of LC3_PHANTOM_INDICATORS at
+#                                                               cells 1 and 2 on the uniform lattice, the
+#                                                               adaptive one (default sizing) and graded-fs1e6:
+#                                                               phantoms.csv and phantoms.txt rewritten
 #   benchmark/indicator_accuracy_shared.sh times VOLUME CELL N  N more runs of each indicator choice,
 #                                                               logged only (no CSV rows): the labelling
 #                                                               time table takes the median of the runs
@@ -43,14 +48,17 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 mode="${1:-run}"
 [ $# -gt 0 ] && shift
-case "$mode" in run|lattice|times|report) ;;
-  *) echo "usage: $0 [run [VOLUME ...]|lattice [VOLUME ...]|times VOLUME CELL N|report]" >&2; exit 2;; esac
+case "$mode" in run|lattice|phantoms|times|report) ;;
+  *) echo "usage: $0 [run [VOLUME ...]|lattice [VOLUME ...]|phantoms|times VOLUME CELL N|report]" >&2; exit 2;; esac
 [ "$mode" != times ] || [ $# = 3 ] || { echo "usage: $0 times VOLUME CELL N" >&2; exit 2; }
 csv=benchmark/results/indicators/shared_partial.csv
 txt=benchmark/results/indicators/shared_partial.txt
 if [ "$mode" = lattice ]; then
   csv=benchmark/results/indicators/lattice_check.csv
   txt=benchmark/results/indicators/lattice_check.txt
+elif [ "$mode" = phantoms ]; then
+  csv=benchmark/results/indicators/phantoms.csv
+  txt=benchmark/results/indicators/phantoms.txt
 fi
 err="${TMPDIR:-/tmp}/indicator_accuracy_shared.$$.err"  # each run's stderr (its last line goes to $txt on failure)
 
@@ -117,6 +125,19 @@ if [ "$mode" != report ]; then
     fi
     return $st
   }
+  if [ "$mode" = phantoms ]; then  # small (24^3): one run per phantom and lattice, every choice and both cells
+    inds="${LC3_PHANTOM_INDICATORS:-faithful,faithful:4,faithful:32,bspline1,bspline2,bspline3}"
+    rm -f "$csv" "$txt"
+    for p in axis_sheet oblique_sheet tube speck cube3 edge_contact; do
+      for g in uniform graded "graded-fs$fs"; do
+        case "$g" in uniform) flags=(--uniform);; graded) flags=();; *) flags=(--feature-scale "$fs");; esac
+        echo "[indicators] phantom:$p $g" >&2
+        echo "# $(date -u '+%F %T') UTC, $built: $bin --indicators $inds --cells 1,2 ${flags[*]} --threads 1" \
+          "phantom:$p (nice 10; load $(cut -d' ' -f1-3 /proc/loadavg))" >> "$txt"
+        nice -n 10 "$bin" --indicators "$inds" --cells 1,2 "${flags[@]}" --threads 1 --csv "$csv" "phantom:$p" >> "$txt"
+      done
+    done
+  fi
   if [ "$mode" = times ]; then
     IFS=, read -r -a inds <<< "${LC3_INDICATORS:-faithful,bspline2}"
     for ((r = 0; r < $3; ++r)); do

@@ -120,6 +120,7 @@ def main():
                     verdicts.append((name, c, cell, ok, "largest loss %.2f%% (label %d)" % (-100 * min(loss[0], 0),
                                                                                           loss[1])))
         print("| %s | %s%g | %s |" % (inp, mode + " | " if modes else "", cell, " | ".join(cells)))
+    print_sheets(runs, choices)
     if len({(k[0], k[1]) for k in runs}) < len(runs):
         return 0  # an input meshed with several lattices: a comparison of lattices, no targets per volume
     if measured:
@@ -129,6 +130,38 @@ def main():
     if runs_log:
         print_runs(runs_log, runs, choices)
     return 0
+
+
+SHEETS = ("phantom:axis_sheet", "phantom:oblique_sheet")
+
+
+def print_sheets(runs, choices):
+    """Issue 10's sheet target on the one-voxel sheet phantoms: at cell = voxel the sheet (label 1)
+    keeps its voxel volume within 10%, per lattice mode and indicator choice (perforation is checked
+    by test FaithfulIndicators.SheetsAreNotPerforated, not here)."""
+    keys = [k for k in runs if k[0] in SHEETS and k[1] == 1]
+    if not keys:
+        return
+    print()
+    print("One-voxel sheets (%s, label 1) at cell = voxel, volume within 10%% (issue #10):" % ", ".join(
+        "`%s`" % s for s in SHEETS))
+    print()
+    for mode in OrderedDict.fromkeys(k[2] for k in keys):
+        parts = []
+        for c in choices:
+            errs = []
+            for k in keys:
+                if k[2] != mode or c not in runs[k]:
+                    continue
+                for r in runs[k][c]:
+                    if int(r["label"]) == 1:
+                        errs.append((float(r["volume_error"]), k[0]))
+            if not errs:
+                continue
+            worst = max(errs, key=lambda e: abs(e[0]))
+            parts.append("%s %s (worst %+.2f%%, %s)" % (c, "met" if abs(worst[0]) <= 0.10 else "**not met**",
+                                                         100 * worst[0], worst[1][len("phantom:"):]))
+        print("- %s: %s" % (mode, "; ".join(parts)))
 
 
 def print_targets(measured, choices, expect, min_voxels):
