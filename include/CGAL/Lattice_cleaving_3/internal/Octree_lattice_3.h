@@ -323,6 +323,14 @@ class Octree_lattice_3 {
       for (std::uint32_t j = 0; j < n_[1]; j += S)
         for (std::uint32_t i = 0; i < n_[0]; i += S) level.push_back({i, j, k, max_level_});
     while (!level.empty()) {
+      // The blocks of a level share it; at level 0 they are all leaves, and
+      // most of the octree's leaves (the prediction's peak memory): no
+      // gather for them.
+      if (level.front().level == 0) {
+        reserve_leaves(level.size());
+        for (const Octree_block& b : level) add_leaf(b);
+        break;
+      }
       // Leaves, split blocks, and the children of split blocks, in block order.
       enum Kind : std::uint8_t { LEAF, SPLIT, CHILD };
       const auto next = parallel_gather<std::pair<Octree_block, Kind>>(
@@ -344,6 +352,8 @@ class Octree_lattice_3 {
             }
           });
       level.clear();
+      reserve_leaves(std::size_t(
+          std::count_if(next.begin(), next.end(), [](const auto& e) { return e.second == LEAF; })));
       for (const auto& [block, kind] : next)
         if (kind == CHILD)
           level.push_back(block);
@@ -352,6 +362,13 @@ class Octree_lattice_3 {
         else
           add_leaf(block);
     }
+  }
+
+  /// Room for `more` leaves (exact: the doubling of push_back would
+  /// overshoot by up to the octree's size).
+  void reserve_leaves(std::size_t more) {
+    leaves_.reserve(leaves_.size() + more);
+    leaf_index_.reserve(leaf_index_.size() + more);
   }
 
   void add_leaf(const Octree_block& b) {
@@ -424,6 +441,8 @@ class Octree_lattice_3 {
     dead[n] = true;
     leaf_index_.erase(block_key(big.i, big.j, big.k, big.level));
     split_.insert(block_key(big.i, big.j, big.k, big.level), 0);
+    // Grow by a quarter, not double: the leaves were reserved exactly.
+    if (leaves_.size() + 8 > leaves_.capacity()) reserve_leaves(leaves_.size() / 4 + 8);
     const std::uint32_t h = std::uint32_t(1) << (big.level - 1);
     for (int c = 0; c < 8; ++c) {
       dead.push_back(false);
