@@ -231,7 +231,7 @@ def print_verdicts(verdicts, choices, runs, expect, min_voxels):
             print("- %s: " % c + "; ".join("%s %s" % (v[0], v[4].replace("largest loss ", "")) for v in mine))
 
 
-HEADER = re.compile(r"^# .*indicator_accuracy --indicators (\S+) --cells (\S+) (?:--feature-scale (\S+) |(--uniform) )?.*?"
+HEADER = re.compile(r"^# .*indicator_accuracy\S* --indicators (\S+) --cells (\S+) (?:--feature-scale (\S+) |(--uniform) )?.*?"
                     r"(\S+?)(?:\.nii\.gz|\.nrrd|\.nii) \((ulimit -v \d+)")
 PEAK = re.compile(r"^# peak RSS (\d+) KB, wall (\S+) s")
 EXIT = re.compile(r"^# exit (\d+) \((.*)\)$")
