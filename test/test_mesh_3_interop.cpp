@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -216,7 +217,9 @@ class C3t3Conversion : public ::testing::TestWithParam<std::pair<const char*, do
 
 TEST_P(C3t3Conversion, RoundTripAndCgalTools) {
   const auto [name, cell] = GetParam();
-  const LC::Label_image image = LC::read_label_image(std::string(LC3_SHARED_DATA_DIR) + "/" + name + ".nrrd");
+  const std::string path = std::string(LC3_SHARED_DATA_DIR) + "/" + name + ".nrrd";
+  if (!std::ifstream(path)) GTEST_SKIP() << "shared data not found: " << path;
+  const LC::Label_image image = LC::read_label_image(path);
   const CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
   const Mesh mesh =
       CGAL::make_cleaved_mesh_3(domain, CGAL::Cleaving_criteria_3<K>(np::cell_size = cell), np::threads = 1);
