@@ -62,6 +62,23 @@ Vtu_array<Emit> vtu_array(const char* section, std::string name, int components,
   return {section, vtk_type_name<T>(), std::move(name), components, values, std::move(emit), indices};
 }
 
+/// The `offsets` (index type `I`, stored uncompressed by zlib_fast) and
+/// `types` (UInt8) arrays of `cells` cells of `nodes` nodes each, all of VTK
+/// cell type `cell_type` (10 tetrahedron, 5 triangle).
+template <class I>
+auto vtu_cell_offsets_and_types(std::uint64_t cells, std::uint64_t nodes, std::uint8_t cell_type) {
+  auto offsets = vtu_array<I>(
+      "Cells", "offsets", 1, cells,
+      [cells, nodes](auto& s) {
+        for (std::uint64_t c = 0; c < cells; ++c) s.put(I(nodes * (c + 1)));
+      },
+      true);
+  auto types = vtu_array<std::uint8_t>("Cells", "types", 1, cells, [cells, cell_type](auto& s) {
+    for (std::uint64_t c = 0; c < cells; ++c) s.put(cell_type);
+  });
+  return std::make_pair(std::move(offsets), std::move(types));
+}
+
 inline std::size_t vtk_type_size(const char* type) {
   const std::string t = type;
   return t == "Float64" || t == "Int64" ? 8 : t == "Int32" ? 4 : 1;
@@ -427,15 +444,7 @@ bool write_VTU(std::ostream& os, const Cleaved_mesh_3<K>& mesh, VTU_encoding enc
             for (auto v : t) s.put(I(v));
         },
         true);
-    auto offsets = LI::vtu_array<I>(
-        "Cells", "offsets", 1, nt,
-        [&](auto& s) {
-          for (std::uint64_t t = 0; t < nt; ++t) s.put(I(4 * (t + 1)));
-        },
-        true);
-    auto types = LI::vtu_array<std::uint8_t>("Cells", "types", 1, nt, [&](auto& s) {
-      for (std::uint64_t t = 0; t < nt; ++t) s.put(std::uint8_t(10));
-    });
+    auto [offsets, types] = LI::vtu_cell_offsets_and_types<I>(nt, 4, 10);  // VTK_TETRA
     auto material = LI::vtu_array<std::int32_t>("CellData", "material", 1, nt, [&](auto& s) {
       for (auto m : mesh.materials) s.put(std::int32_t(m));
     });
@@ -500,15 +509,7 @@ bool write_VTU_interfaces(std::ostream& os, const Cleaved_mesh_3<K>& mesh,
               for (auto v : f) s.put(I(local[v]));
           },
           true);
-      auto offsets = LI::vtu_array<I>(
-          "Cells", "offsets", 1, nf,
-          [&](auto& s) {
-            for (std::uint64_t i = 0; i < nf; ++i) s.put(I(3 * (i + 1)));
-          },
-          true);
-      auto types = LI::vtu_array<std::uint8_t>("Cells", "types", 1, nf, [&](auto& s) {
-        for (std::uint64_t i = 0; i < nf; ++i) s.put(std::uint8_t(5));
-      });
+      auto [offsets, types] = LI::vtu_cell_offsets_and_types<I>(nf, 3, 5);  // VTK_TRIANGLE
       auto materials = LI::vtu_array<std::int32_t>("CellData", "materials", 2, 2 * nf, [&](auto& s) {
         for (const auto& ab : mesh.triangle_materials) {
           s.put(std::int32_t(ab[0]));
