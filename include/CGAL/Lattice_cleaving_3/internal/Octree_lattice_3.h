@@ -47,8 +47,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -56,10 +58,13 @@ namespace CGAL {
 namespace Lattice_cleaving_3 {
 namespace internal {
 
-/// Open-addressing hash map from nonzero-free 64-bit keys to 32-bit values
-/// (linear probing, erase by backward shift): the octree's leaf index,
-/// queried a few dozen times per leaf, several times faster than
-/// std::unordered_map. Keys are never ~0.
+/// Open-addressing hash map from 64-bit keys to 32-bit values (linear
+/// probing, erase by backward shift): the octree's leaf index, queried a few
+/// dozen times per leaf, several times faster than std::unordered_map. Keys
+/// are never ~0. The keys are atomics (relaxed: plain loads and stores on
+/// the usual targets) so that distinct keys can be inserted concurrently
+/// into a reserved table (insert_concurrent); the slots a key lands in may
+/// then depend on the threads, but no answer of find() does.
 class Leaf_hash {
  public:
   static constexpr std::uint64_t empty = ~std::uint64_t(0);
@@ -68,49 +73,65 @@ class Leaf_hash {
   void reserve(std::size_t n) {
     std::size_t cap = 16;
     while (cap < 2 * n) cap *= 2;
-    if (cap > keys_.size()) rehash(cap);
+    if (cap > capacity_) rehash(cap);
   }
   std::size_t size() const { return size_; }
   void clear() {
-    std::fill(keys_.begin(), keys_.end(), empty);
+    for (std::size_t i = 0; i < capacity_; ++i) store(i, empty);
     size_ = 0;
   }
   std::uint32_t find(std::uint64_t key) const {
-    if (keys_.empty()) return missing;
+    if (capacity_ == 0) return missing;
     for (std::size_t i = slot(key);; i = (i + 1) & mask_) {
-      if (keys_[i] == key) return values_[i];
-      if (keys_[i] == empty) return missing;
+      const std::uint64_t k = load(i);
+      if (k == key) return values_[i];
+      if (k == empty) return missing;
     }
   }
   void insert(std::uint64_t key, std::uint32_t value) {
-    if (2 * (size_ + 1) > keys_.size()) rehash(std::max<std::size_t>(16, 2 * keys_.size()));
+    if (2 * (size_ + 1) > capacity_) rehash(std::max<std::size_t>(16, 2 * capacity_));
     std::size_t i = slot(key);
-    while (keys_[i] != empty && keys_[i] != key) i = (i + 1) & mask_;
-    if (keys_[i] == empty) ++size_;
-    keys_[i] = key;
+    while (load(i) != empty && load(i) != key) i = (i + 1) & mask_;
+    if (load(i) == empty) ++size_;
+    store(i, key);
     values_[i] = value;
   }
+  /// insert() of a key that is not in the table, safe against concurrent
+  /// calls with other such keys; reserve(size() + all of them) first, and
+  /// add_count(how many) after.
+  void insert_concurrent(std::uint64_t key, std::uint32_t value) {
+    for (std::size_t i = slot(key);; i = (i + 1) & mask_) {
+      std::uint64_t expected = empty;
+      if (keys_[i].compare_exchange_strong(expected, key, std::memory_order_relaxed)) {
+        values_[i] = value;
+        return;
+      }
+    }
+  }
+  void add_count(std::size_t n) { size_ += n; }
   void erase(std::uint64_t key) {
-    if (keys_.empty()) return;
+    if (capacity_ == 0) return;
     std::size_t i = slot(key);
-    while (keys_[i] != key) {
-      if (keys_[i] == empty) return;
+    while (load(i) != key) {
+      if (load(i) == empty) return;
       i = (i + 1) & mask_;
     }
     // Backward-shift deletion keeps every probe chain unbroken.
-    for (std::size_t j = (i + 1) & mask_; keys_[j] != empty; j = (j + 1) & mask_) {
-      const std::size_t home = slot(keys_[j]);
+    for (std::size_t j = (i + 1) & mask_; load(j) != empty; j = (j + 1) & mask_) {
+      const std::size_t home = slot(load(j));
       if (((j - home) & mask_) >= ((j - i) & mask_)) {
-        keys_[i] = keys_[j];
+        store(i, load(j));
         values_[i] = values_[j];
         i = j;
       }
     }
-    keys_[i] = empty;
+    store(i, empty);
     --size_;
   }
 
  private:
+  std::uint64_t load(std::size_t i) const { return keys_[i].load(std::memory_order_relaxed); }
+  void store(std::size_t i, std::uint64_t k) { keys_[i].store(k, std::memory_order_relaxed); }
   std::size_t slot(std::uint64_t key) const {
     key ^= key >> 31;
     key *= 0x9e3779b97f4a7c15ull;
@@ -118,18 +139,23 @@ class Leaf_hash {
     return std::size_t(key) & mask_;
   }
   void rehash(std::size_t cap) {
-    std::vector<std::uint64_t> old_keys(cap, empty);
+    std::unique_ptr<std::atomic<std::uint64_t>[]> old_keys(new std::atomic<std::uint64_t>[cap]);
     std::vector<std::uint32_t> old_values(cap);
+    for (std::size_t i = 0; i < cap; ++i) old_keys[i].store(empty, std::memory_order_relaxed);
     old_keys.swap(keys_);
     old_values.swap(values_);
+    const std::size_t old_capacity = capacity_;
+    capacity_ = cap;
     mask_ = cap - 1;
     size_ = 0;
-    for (std::size_t i = 0; i < old_keys.size(); ++i)
-      if (old_keys[i] != empty) insert(old_keys[i], old_values[i]);
+    for (std::size_t i = 0; i < old_capacity; ++i) {
+      const std::uint64_t k = old_keys[i].load(std::memory_order_relaxed);
+      if (k != empty) insert(k, old_values[i]);
+    }
   }
-  std::vector<std::uint64_t> keys_;
+  std::unique_ptr<std::atomic<std::uint64_t>[]> keys_;
   std::vector<std::uint32_t> values_;
-  std::size_t mask_ = 0, size_ = 0;
+  std::size_t capacity_ = 0, mask_ = 0, size_ = 0;
 };
 
 /// An aligned block of 2^level fine cells per axis, low corner (i, j, k).
@@ -179,7 +205,7 @@ class Octree_lattice_3 {
     refine(split);
     balance();
     split_ = Leaf_hash();  // only refinement and balance need it
-    collect_leaves();
+    count_levels();
   }
 
   /// Adds the tetrahedra to an octree built with Leaves_only (no-op when it
@@ -293,6 +319,8 @@ class Octree_lattice_3 {
     return -1;  // not reached: the leaves tile the box
   }
 
+  /// The leaves; in (k, j, i) order of their low corners once the
+  /// tetrahedra are built.
   const std::vector<Octree_block>& leaves() const { return leaves_; }
 
  private:
@@ -327,8 +355,7 @@ class Octree_lattice_3 {
       // most of the octree's leaves (the prediction's peak memory): no
       // gather for them.
       if (level.front().level == 0) {
-        reserve_leaves(level.size());
-        for (const Octree_block& b : level) add_leaf(b);
+        add_leaves(level);
         break;
       }
       // Leaves, split blocks, and the children of split blocks, in block order.
@@ -371,6 +398,22 @@ class Octree_lattice_3 {
     leaf_index_.reserve(leaf_index_.size() + more);
   }
 
+  /// add_leaf() of every block of `blocks` (none of them a leaf yet), in
+  /// parallel.
+  void add_leaves(const std::vector<Octree_block>& blocks) {
+    reserve_leaves(blocks.size());
+    const std::size_t first = leaves_.size();
+    leaves_.resize(first + blocks.size());
+    parallel_chunks(blocks.size(), 1 << 12, [&](std::size_t b, std::size_t e) {
+      for (std::size_t x = b; x < e; ++x) {
+        const Octree_block& c = blocks[x];
+        leaves_[first + x] = c;
+        leaf_index_.insert_concurrent(block_key(c.i, c.j, c.k, c.level), std::uint32_t(first + x));
+      }
+    });
+    leaf_index_.add_count(blocks.size());
+  }
+
   void add_leaf(const Octree_block& b) {
     leaf_index_.insert(block_key(b.i, b.j, b.k, b.level), std::uint32_t(leaves_.size()));
     leaves_.push_back(b);
@@ -400,15 +443,16 @@ class Octree_lattice_3 {
   void balance() {
     std::vector<bool> dead(leaves_.size(), false);
     for (int l = 0; l + 2 <= max_level_; ++l) {
-      std::vector<Key> parents;
-      for (std::uint32_t i = 0; i < leaves_.size(); ++i)
-        if (!dead[i] && leaves_[i].level == l) {
-          const Octree_block& b = leaves_[i];
-          parents.push_back(
-              encode(b.i >> (l + 1) << (l + 1), b.j >> (l + 1) << (l + 1), b.k >> (l + 1) << (l + 1)));
-        }
-      std::sort(parents.begin(), parents.end());
-      parents.erase(std::unique(parents.begin(), parents.end()), parents.end());
+      std::vector<Key> parents = parallel_gather<Key>(
+          leaves_.size(), 1 << 14, [&](std::size_t b, std::size_t e, std::vector<Key>& out) {
+            for (std::size_t i = b; i < e; ++i)
+              if (!dead[i] && leaves_[i].level == l) {
+                const Octree_block& c = leaves_[i];
+                out.push_back(
+                    encode(c.i >> (l + 1) << (l + 1), c.j >> (l + 1) << (l + 1), c.k >> (l + 1) << (l + 1)));
+              }
+          });
+      sort_unique(parents);
       std::vector<Key> blocks = parallel_gather<
           Key>(parents.size(), 1024, [&](std::size_t b, std::size_t e, std::vector<Key>& out) {
         for (std::size_t x = b; x < e; ++x) {
@@ -416,8 +460,7 @@ class Octree_lattice_3 {
           too_coarse_neighbours({std::uint32_t(c[0]), std::uint32_t(c[1]), std::uint32_t(c[2]), l + 1}, out);
         }
       });
-      std::sort(blocks.begin(), blocks.end());
-      blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
+      sort_unique(blocks);
       for (const Key key : blocks) {
         const auto c = decode(key);
         for (;;) {
@@ -477,23 +520,33 @@ class Octree_lattice_3 {
     }
   }
 
-  /// Leaves in (k, j, i) order of their low corners (unique: leaves are
-  /// disjoint), renumbered.
-  void collect_leaves() {
-    std::sort(leaves_.begin(), leaves_.end(), [](const Octree_block& a, const Octree_block& b) {
+  static void sort_unique(std::vector<Key>& keys) {
+    tbb::parallel_sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  }
+
+  /// Leaves and the finest level used, per level. After the balance the
+  /// index holds exactly the leaves (its values, positions during the
+  /// refinement and the balance, are stale: leaf_level() does not read
+  /// them), so nothing else is rebuilt; a size prediction stops here.
+  void count_levels() {
+    leaves_per_level_.assign(std::size_t(max_level_ + 1), 0);
+    used_level_ = 0;
+    for (const Octree_block& b : leaves_) {
+      ++leaves_per_level_[std::size_t(b.level)];
+      used_level_ = std::max(used_level_, b.level);
+    }
+  }
+
+  /// Leaves in (k, j, i) order of their low corners (a total order: leaves
+  /// are disjoint), so that the tetrahedra do not depend on the order of
+  /// the refinement and the balance.
+  void sort_leaves() {
+    tbb::parallel_sort(leaves_.begin(), leaves_.end(), [](const Octree_block& a, const Octree_block& b) {
       if (a.k != b.k) return a.k < b.k;
       if (a.j != b.j) return a.j < b.j;
       return a.i < b.i;
     });
-    leaf_index_.clear();
-    leaf_index_.reserve(leaves_.size());
-    leaves_per_level_.assign(std::size_t(max_level_ + 1), 0);
-    used_level_ = 0;
-    for (std::uint32_t i = 0; i < leaves_.size(); ++i) {
-      leaf_index_.insert(block_key(leaves_[i].i, leaves_[i].j, leaves_[i].k, leaves_[i].level), i);
-      ++leaves_per_level_[std::size_t(leaves_[i].level)];
-      used_level_ = std::max(used_level_, leaves_[i].level);
-    }
   }
 
   /// A finer leaf touches the edge PQ (half coordinates; an edge of a face
@@ -613,6 +666,7 @@ class Octree_lattice_3 {
   }
 
   void tetrahedralise() {
+    sort_leaves();
     std::vector<Raw_tet> raw = parallel_gather<Raw_tet>(
         leaves_.size(), 512, [&](std::size_t b, std::size_t e, std::vector<Raw_tet>& out) {
           for (std::size_t x = b; x < e; ++x) leaf_tetrahedra(leaves_[x], out);
@@ -652,16 +706,36 @@ class Octree_lattice_3 {
     box_face_[t] = raw_t.box;
   }
 
+  /// CSR incidence, vertex -> tetrahedra in increasing tetrahedron order.
+  /// Counted and filled in parallel with atomic cursors, so each vertex's
+  /// list comes out in some order, then sorted: the same lists for any
+  /// number of threads.
   void build_incidence() {
-    // CSR incidence: vertex -> tetrahedra, in increasing tetrahedron order.
-    incident_start_.assign(keys_.size() + 1, 0);
-    for (const auto& t : tets_)
-      for (std::uint32_t v : t) ++incident_start_[v + 1];
-    for (std::size_t v = 0; v < keys_.size(); ++v) incident_start_[v + 1] += incident_start_[v];
+    const std::size_t nv = keys_.size(), nt = tets_.size();
+    std::unique_ptr<std::atomic<std::uint32_t>[]> cursor(new std::atomic<std::uint32_t>[nv + 1]);
+    parallel_chunks(nv + 1, 1 << 16, [&](std::size_t b, std::size_t e) {
+      for (std::size_t v = b; v < e; ++v) cursor[v].store(0, std::memory_order_relaxed);
+    });
+    parallel_chunks(nt, 1 << 14, [&](std::size_t b, std::size_t e) {
+      for (std::size_t t = b; t < e; ++t)
+        for (std::uint32_t v : tets_[t]) cursor[v + 1].fetch_add(1, std::memory_order_relaxed);
+    });
+    incident_start_.assign(nv + 1, 0);
+    for (std::size_t v = 0; v < nv; ++v)
+      incident_start_[v + 1] = incident_start_[v] + cursor[v + 1].load(std::memory_order_relaxed);
+    parallel_chunks(nv, 1 << 16, [&](std::size_t b, std::size_t e) {
+      for (std::size_t v = b; v < e; ++v) cursor[v].store(incident_start_[v], std::memory_order_relaxed);
+    });
     incident_.resize(incident_start_.back());
-    std::vector<std::uint32_t> fill(incident_start_.begin(), incident_start_.end() - 1);
-    for (std::uint32_t t = 0; t < tets_.size(); ++t)
-      for (std::uint32_t v : tets_[t]) incident_[fill[v]++] = t;
+    parallel_chunks(nt, 1 << 14, [&](std::size_t b, std::size_t e) {
+      for (std::size_t t = b; t < e; ++t)
+        for (std::uint32_t v : tets_[t])
+          incident_[cursor[v].fetch_add(1, std::memory_order_relaxed)] = std::uint32_t(t);
+    });
+    parallel_chunks(nv, 1 << 14, [&](std::size_t b, std::size_t e) {
+      for (std::size_t v = b; v < e; ++v)
+        std::sort(incident_.begin() + incident_start_[v], incident_.begin() + incident_start_[v + 1]);
+    });
   }
 
   Vec3 lo_{}, hi_{}, h_{};
