@@ -15,6 +15,7 @@
 #include <CGAL/Lattice_cleaving_3/IO/write_check_report.h>
 #include <CGAL/Lattice_cleaving_3/check_mesh.h>
 #include <CGAL/Lattice_cleaving_3/improve_quality.h>
+#include <CGAL/Lattice_cleaving_3/internal/parallel.h>
 #include <CGAL/make_cleaved_mesh_3.h>
 #include <gtest/gtest.h>
 
@@ -215,6 +216,58 @@ TEST(ImproveQuality, Deterministic) {
   LC::improve_quality(b);
   EXPECT_EQ(medit(a), medit(b));
   EXPECT_NE(medit(a), medit(m));
+}
+
+// The whole-mesh loops of the pass (screen, volumes, incidence, copies) run
+// in fixed-grain chunks merged in chunk order: the same bytes and the same
+// statistics on 1, 2 and 8 threads (8: the parallel incidence build), with
+// flips (incidence rebuilt) and in the sliver pass (no flips, narrow
+// targets). The mesh has many chunks of 4096 tetrahedra.
+TEST(ImproveQuality, SameBytesOnAnyNumberOfThreads) {
+  const Mesh m = mesh_two_balls(0.05);
+  ASSERT_GT(m.tetrahedra.size(), 8u * 4096);
+  LC::Quality_options sliver;
+  sliver.min_dihedral_target = 8;
+  sliver.max_dihedral_target = 168;
+  sliver.flips = false;
+  LC::Quality_options middle;  // between the two: work without flips
+  middle.min_dihedral_target = 20;
+  middle.max_dihedral_target = 150;
+  middle.flips = false;
+  for (const LC::Quality_options& o : {LC::Quality_options(), middle, sliver}) {
+    const unsigned threads[3] = {1, 2, 8};
+    std::string bytes[3];
+    LC::Quality_statistics q[3];
+    for (int i = 0; i < 3; ++i) {
+      Mesh a = m;
+      LC::internal::Thread_arena arena(threads[i]);
+      q[i] = arena.execute([&] { return LC::improve_quality(a, o); });
+      bytes[i] = medit(a);
+    }
+    std::ostringstream name_stream;
+    name_stream << "targets [" << o.min_dihedral_target << ", " << o.max_dihedral_target << "]";
+    const std::string name = name_stream.str();
+    for (int i = 1; i < 3; ++i) {
+      const std::string at = name + " at " + std::to_string(threads[i]) + " threads";
+      EXPECT_EQ(bytes[0], bytes[i]) << at;
+      EXPECT_EQ(q[0].bad_tetrahedra_before, q[i].bad_tetrahedra_before) << at;
+      EXPECT_EQ(q[0].bad_tetrahedra_after, q[i].bad_tetrahedra_after) << at;
+      EXPECT_EQ(q[0].dihedral_min_before, q[i].dihedral_min_before) << at;
+      EXPECT_EQ(q[0].dihedral_max_before, q[i].dihedral_max_before) << at;
+      EXPECT_EQ(q[0].dihedral_min_after, q[i].dihedral_min_after) << at;
+      EXPECT_EQ(q[0].dihedral_max_after, q[i].dihedral_max_after) << at;
+      EXPECT_EQ(q[0].moves, q[i].moves) << at;
+      EXPECT_EQ(q[0].vertices_moved, q[i].vertices_moved) << at;
+      EXPECT_EQ(q[0].flips, q[i].flips) << at;
+      EXPECT_TRUE(q[0].volume_before == q[i].volume_before) << at;
+      EXPECT_TRUE(q[0].volume_after == q[i].volume_after) << at;
+      EXPECT_EQ(q[0].max_relative_volume_change, q[i].max_relative_volume_change) << at;
+    }
+    std::printf(
+        "%s: %zu tets, bad %zu -> %zu, %zu moves, %zu flips, %.3f / %.3f / %.3f s at 1 / 2 / 8 threads\n",
+        name.c_str(), m.tetrahedra.size(), q[0].bad_tetrahedra_before, q[0].bad_tetrahedra_after, q[0].moves,
+        q[0].flips, q[0].seconds, q[1].seconds, q[2].seconds);
+  }
 }
 
 // A unit cube cut into 12 tetrahedra around one interior vertex pushed close

@@ -19,6 +19,14 @@
 //    sweeps is charged to a per-material budget;
 //  - fixed: box corners, triple lines and quadruple points (three or more
 //    materials), interface vertices on the box, and anything non-manifold.
+//
+// Threads: the vertex visits are serial (each move changes the stars of its
+// neighbours), but the loops over the whole mesh (the copy of the points,
+// the screen of every tetrahedron, the material volumes, the incidence from
+// 8 threads on, the final write) run with internal::parallel_chunks at fixed
+// grains, their per-chunk results merged in chunk order: the same result,
+// bit for bit, on any number of threads. They are most of the time of a
+// pass with few bad tetrahedra (the sliver pass at the end of every mesh).
 
 #ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_QUALITY_SMOOTHING_H
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_QUALITY_SMOOTHING_H
@@ -27,17 +35,20 @@
 #include <CGAL/Cleaved_mesh_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Lattice_cleaving_3/Quality_options.h>
+#include <CGAL/Lattice_cleaving_3/internal/parallel.h>
 #include <CGAL/Lattice_cleaving_3/mesh_faces.h>
 #include <CGAL/Lattice_cleaving_3/quality.h>
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <memory>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -135,7 +146,9 @@ class Quality_smoother {
     const std::size_t nv = mesh_.points.size(), nt = mesh_.tetrahedra.size();
     if (nt == 0) return r;
     p_.resize(nv);
-    for (std::size_t v = 0; v < nv; ++v) p_[v] = to_double_point(mesh_.points[v]);
+    parallel_chunks(nv, vertex_grain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t v = b; v < e; ++v) p_[v] = to_double_point(mesh_.points[v]);
+    });
     box_lo_ = {box_.xmin(), box_.ymin(), box_.zmin()};
     box_hi_ = {box_.xmax(), box_.ymax(), box_.zmax()};
     r.volume_before = material_volumes();
@@ -184,11 +197,19 @@ class Quality_smoother {
       if (r.flips > 0) smooth(&r, &moved, s_.max_passes);
     }
 
-    for (std::size_t v = 0; v < nv; ++v)
-      if (moved[v]) {
-        ++r.vertices_moved;
-        mesh_.points[v] = typename Mesh::Point_3(p_[v][0], p_[v][1], p_[v][2]);
-      }
+    // The moved vertices back into the mesh (disjoint writes; the count is
+    // an integer sum, exact in any order).
+    std::atomic<std::size_t> vertices_moved{0};
+    parallel_chunks(nv, vertex_grain, [&](std::size_t b, std::size_t e) {
+      std::size_t n = 0;
+      for (std::size_t v = b; v < e; ++v)
+        if (moved[v]) {
+          ++n;
+          mesh_.points[v] = typename Mesh::Point_3(p_[v][0], p_[v][1], p_[v][2]);
+        }
+      vertices_moved.fetch_add(n, std::memory_order_relaxed);
+    });
+    r.vertices_moved = vertices_moved.load(std::memory_order_relaxed);
     screen_all(&r.dihedral_min_after, &r.dihedral_max_after, &r.bad_tetrahedra_after);
     r.volume_after = material_volumes();
     for (const auto& mv : r.volume_before) {
@@ -203,20 +224,23 @@ class Quality_smoother {
   }
 
   /// Smoothing passes over the vertices of the bad tetrahedra (incidence
-  /// rebuilt from the current tetrahedra).
+  /// rebuilt when the tetrahedra changed: smoothing moves only points, so
+  /// the stages share one build until a flip).
   void smooth(Quality_statistics* r, std::vector<char>* moved, unsigned passes) {
     const std::size_t nv = p_.size(), nt = mesh_.tetrahedra.size();
-    build_incidence();
+    if (!incidence_current_) build_incidence();
     classes_.assign(nv, Vertex_class::unknown);
     touched_.assign(nv, 0);
     settled_.assign(nv, 0);
     // The tetrahedra that can be bad: the bad ones now and every one whose
     // score is recomputed later (optimise_vertex() adds them), so that a
     // pass costs nothing per good tetrahedron of the mesh.
-    watch_.clear();
     watched_.assign(nt, 0);
-    for (std::size_t t = 0; t < nt; ++t)
-      if (tet_g_[t] < g_target_) watch_.push_back(Index(t)), watched_[t] = 1;
+    watch_ =
+        parallel_gather<Index>(nt, tet_grain, [&](std::size_t b, std::size_t e, std::vector<Index>& out) {
+          for (std::size_t t = b; t < e; ++t)
+            if (tet_g_[t] < g_target_) out.push_back(Index(t)), watched_[t] = 1;
+        });
     for (unsigned pass = 0; pass < passes; ++pass) {
       // Vertices of the bad tetrahedra, worst first (ties by index: the
       // order, and so the result, is fixed).
@@ -409,6 +433,7 @@ class Quality_smoother {
       if (done) ++r->flips;
     }
     if (r->flips == 0) return;
+    incidence_current_ = false;  // the tetrahedra are renumbered below
     std::size_t k = 0;
     for (std::size_t t = 0; t < mesh_.tetrahedra.size(); ++t) {
       if (dead_[t]) continue;
@@ -427,24 +452,97 @@ class Quality_smoother {
  private:
   double g(double angle) const { return std::min(angle, c_ * (180.0 - angle)); }
 
+  /// CSR incidence, vertex -> tetrahedra in increasing tetrahedron order
+  /// (that of a serial loop). Two builds of the same lists, so the choice
+  /// between them changes no result:
+  ///  - with many threads, counted and filled in parallel with atomic
+  ///    cursors, each vertex's list then sorted (as in Octree_lattice_3);
+  ///  - with few, the serial loop: the atomic version costs 4x its time on
+  ///    one thread (76 against 19 ms on 1.4M tetrahedra: every increment a
+  ///    locked instruction and a cache miss), so it only wins from about 4
+  ///    threads on; 8 leaves a margin (not measured: the development
+  ///    machine has 2 cores).
   void build_incidence() {
     const std::size_t nv = p_.size(), nt = mesh_.tetrahedra.size();
+    incidence_current_ = true;
+    if (tbb::this_task_arena::max_concurrency() < 8) {
+      offsets_.assign(nv + 1, 0);
+      for (const auto& t : mesh_.tetrahedra)
+        for (Index v : t) ++offsets_[v + 1];
+      for (std::size_t v = 0; v < nv; ++v) offsets_[v + 1] += offsets_[v];
+      incident_.resize(offsets_[nv]);
+      std::vector<std::size_t> fill(offsets_.begin(), offsets_.end() - 1);
+      for (std::size_t t = 0; t < nt; ++t)
+        for (Index v : mesh_.tetrahedra[t]) incident_[fill[v]++] = Index(t);
+      return;
+    }
+    std::unique_ptr<std::atomic<std::size_t>[]> cursor(new std::atomic<std::size_t>[nv + 1]);
+    parallel_chunks(nv + 1, vertex_grain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t v = b; v < e; ++v) cursor[v].store(0, std::memory_order_relaxed);
+    });
+    parallel_chunks(nt, tet_grain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t t = b; t < e; ++t)
+        for (Index v : mesh_.tetrahedra[t]) cursor[v + 1].fetch_add(1, std::memory_order_relaxed);
+    });
+    // The prefix sum stays serial: one addition per vertex.
     offsets_.assign(nv + 1, 0);
-    for (const auto& t : mesh_.tetrahedra)
-      for (Index v : t) ++offsets_[v + 1];
-    for (std::size_t v = 0; v < nv; ++v) offsets_[v + 1] += offsets_[v];
+    for (std::size_t v = 0; v < nv; ++v)
+      offsets_[v + 1] = offsets_[v] + cursor[v + 1].load(std::memory_order_relaxed);
+    parallel_chunks(nv, vertex_grain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t v = b; v < e; ++v) cursor[v].store(offsets_[v], std::memory_order_relaxed);
+    });
     incident_.resize(offsets_[nv]);
-    std::vector<std::size_t> fill(offsets_.begin(), offsets_.end() - 1);
-    for (std::size_t t = 0; t < nt; ++t)
-      for (Index v : mesh_.tetrahedra[t]) incident_[fill[v]++] = Index(t);
+    parallel_chunks(nt, tet_grain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t t = b; t < e; ++t)
+        for (Index v : mesh_.tetrahedra[t])
+          incident_[cursor[v].fetch_add(1, std::memory_order_relaxed)] = Index(t);
+    });
+    parallel_chunks(nv, vertex_grain, [&](std::size_t b, std::size_t e) {
+      for (std::size_t v = b; v < e; ++v) {
+        const auto first = incident_.begin() + std::ptrdiff_t(offsets_[v]),
+                   last = incident_.begin() + std::ptrdiff_t(offsets_[v + 1]);
+        if (!std::is_sorted(first, last)) std::sort(first, last);  // sorted unless chunks ran out of order
+      }
+    });
   }
 
+  /// The signed volume of every material. A floating sum depends on its
+  /// order, so the order is fixed by the grain, not by the threads: each
+  /// chunk sums its tetrahedra in index order into a small table of its
+  /// labels (sorted), then the chunks' sums are added per label in chunk
+  /// order, through a dense id of the label. (One chunk gives the serial
+  /// loop's sum; more chunks may differ from it in the last bits.)
   std::map<int, double> material_volumes() const {
+    const std::size_t nt = mesh_.tetrahedra.size();
+    using Sums = std::vector<std::pair<int, double>>;  // (label, volume), sorted by label
+    std::vector<Sums> parts(number_of_chunks(nt, tet_grain));
+    parallel_chunks(nt, tet_grain, [&](std::size_t b, std::size_t e) {
+      Sums& sums = parts[b / tet_grain];
+      std::size_t slot = 0;  // that of the previous tetrahedron's label: neighbours mostly share it
+      for (std::size_t t = b; t < e; ++t) {
+        const int m = mesh_.materials[t];
+        if (slot >= sums.size() || sums[slot].first != m) {
+          const auto it =
+              std::lower_bound(sums.begin(), sums.end(), m, [](const auto& x, int l) { return x.first < l; });
+          slot = std::size_t(it - sums.begin());
+          if (it == sums.end() || it->first != m) sums.insert(it, {m, 0.0});
+        }
+        const auto& c = mesh_.tetrahedra[t];
+        sums[slot].second += q_volume(p_[c[0]], p_[c[1]], p_[c[2]], p_[c[3]]);
+      }
+    });
+    std::vector<int> labels;
+    for (const Sums& sums : parts)
+      for (const auto& x : sums) labels.push_back(x.first);
+    std::sort(labels.begin(), labels.end());
+    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    std::vector<double> total(labels.size(), 0.0);
+    for (const Sums& sums : parts)  // chunk order
+      for (const auto& x : sums)
+        total[std::size_t(std::lower_bound(labels.begin(), labels.end(), x.first) - labels.begin())] +=
+            x.second;
     std::map<int, double> vol;
-    for (std::size_t t = 0; t < mesh_.tetrahedra.size(); ++t) {
-      const auto& c = mesh_.tetrahedra[t];
-      vol[mesh_.materials[t]] += q_volume(p_[c[0]], p_[c[1]], p_[c[2]], p_[c[3]]);
-    }
+    for (std::size_t i = 0; i < labels.size(); ++i) vol.emplace_hint(vol.end(), labels[i], total[i]);
     return vol;
   }
 
@@ -484,52 +582,75 @@ class Quality_smoother {
     // checker's atan2 formula agree to far better than that.
     const double cos_lo = std::cos((s_.min_dihedral_target + 0.5) * deg);
     const double cos_hi = std::cos((s_.max_dihedral_target - 0.5) * deg);
-    double best_small = -2, best_large = 2;  // largest cos (smallest angle), smallest cos
-    std::size_t t_small = 0, t_large = 0;
-    *bad = 0;
-    for (std::size_t t = 0; t < nt; ++t) {
-      const auto& c = mesh_.tetrahedra[t];
-      const Q_vec &a = p_[c[0]], &b = p_[c[1]], &d = p_[c[2]], &e = p_[c[3]];
-      // Outward face normals (up to a common sign).
-      std::array<Q_vec, 4> n = {cross(sub(d, b), sub(e, b)), cross(sub(e, a), sub(d, a)),
-                                cross(sub(b, a), sub(e, a)), cross(sub(d, a), sub(b, a))};
-      std::array<double, 4> len;
-      for (std::size_t i = 0; i < 4; ++i) len[i] = q_norm(n[i]);
-      double cmax = -2, cmin = 2;
-      for (std::size_t i = 0; i < 4; ++i)
-        for (std::size_t j = i + 1; j < 4; ++j) {
-          const double l = len[i] * len[j];
-          const double cs = l > 0 ? -dot(n[i], n[j]) / l : 1.0;
-          cmax = std::max(cmax, cs);
-          cmin = std::min(cmin, cs);
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    // What a chunk finds; merged in chunk order below, the result is the
+    // serial loop's (exact: integer counts, min / max, first index on ties).
+    struct Part {
+      double best_small = -2, best_large = 2;  // largest cos (smallest angle), smallest cos
+      std::size_t t_small = 0, t_large = 0;
+      std::size_t bad = 0;
+      double lo = inf, hi = -inf;  // checker's angles of the flagged tetrahedra
+    };
+    std::vector<Part> parts(number_of_chunks(nt, tet_grain));
+    parallel_chunks(nt, tet_grain, [&](std::size_t b, std::size_t e) {
+      Part& part = parts[b / tet_grain];
+      for (std::size_t t = b; t < e; ++t) {
+        const auto& c = mesh_.tetrahedra[t];
+        const Q_vec &a = p_[c[0]], &pb = p_[c[1]], &d = p_[c[2]], &pe = p_[c[3]];
+        // Outward face normals (up to a common sign).
+        std::array<Q_vec, 4> n = {cross(sub(d, pb), sub(pe, pb)), cross(sub(pe, a), sub(d, a)),
+                                  cross(sub(pb, a), sub(pe, a)), cross(sub(d, a), sub(pb, a))};
+        std::array<double, 4> len;
+        for (std::size_t i = 0; i < 4; ++i) len[i] = q_norm(n[i]);
+        double cmax = -2, cmin = 2;
+        for (std::size_t i = 0; i < 4; ++i)
+          for (std::size_t j = i + 1; j < 4; ++j) {
+            const double l = len[i] * len[j];
+            const double cs = l > 0 ? -dot(n[i], n[j]) / l : 1.0;
+            cmax = std::max(cmax, cs);
+            cmin = std::min(cmin, cs);
+          }
+        if (cmax > part.best_small) part.best_small = cmax, part.t_small = t;
+        if (cmin < part.best_large) part.best_large = cmin, part.t_large = t;
+        if (!(cmax > cos_lo || cmin < cos_hi)) {
+          tet_g_[t] = std::numeric_limits<float>::infinity();
+          continue;
         }
-      if (cmax > best_small) best_small = cmax, t_small = t;
-      if (cmin < best_large) best_large = cmin, t_large = t;
-      if (cmax > cos_lo || cmin < cos_hi) {
-        tet_g_[t] = tet_score(Index(t));
+        // The checker's angles, once for the score, the count and the
+        // extremes (tet_score() computes the same from the same points).
+        const auto an = dihedral_angles(a, pb, d, pe);
+        double w = inf;
+        for (double x : an) w = std::min(w, g(x));
+        tet_g_[t] = float(w);
         if (tet_g_[t] < g_target_) {
-          const auto an = dihedral_angles(a, b, d, e);
           const auto mm = std::minmax_element(an.begin(), an.end());
-          if (*mm.first < s_.min_dihedral_target || *mm.second > s_.max_dihedral_target) ++*bad;
+          if (*mm.first < s_.min_dihedral_target || *mm.second > s_.max_dihedral_target) ++part.bad;
         }
-      } else {
-        tet_g_[t] = std::numeric_limits<float>::infinity();
+        if (tet_g_[t] < std::numeric_limits<float>::infinity())
+          for (double x : an) part.lo = std::min(part.lo, x), part.hi = std::max(part.hi, x);
       }
+    });
+    // Strict comparisons in chunk order: the first chunk with the extreme
+    // cosine, and in it the first tetrahedron, as in one serial loop.
+    Part all;
+    for (const Part& part : parts) {
+      if (part.best_small > all.best_small) all.best_small = part.best_small, all.t_small = part.t_small;
+      if (part.best_large < all.best_large) all.best_large = part.best_large, all.t_large = part.t_large;
+      all.bad += part.bad;
+      all.lo = std::min(all.lo, part.lo), all.hi = std::max(all.hi, part.hi);
     }
     // The extremes with the checker's formula, on the tetrahedra the
-    // screen found (and every tetrahedron the screen flagged).
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    // screen found (and every tetrahedron the screen flagged, above).
     auto consider = [&](std::size_t t) {
       const auto& c = mesh_.tetrahedra[t];
       const auto an = dihedral_angles(p_[c[0]], p_[c[1]], p_[c[2]], p_[c[3]]);
-      for (double x : an) lo = std::min(lo, x), hi = std::max(hi, x);
+      for (double x : an) all.lo = std::min(all.lo, x), all.hi = std::max(all.hi, x);
     };
-    consider(t_small);
-    consider(t_large);
-    for (std::size_t t = 0; t < nt; ++t)
-      if (tet_g_[t] < std::numeric_limits<float>::infinity()) consider(t);
-    *mn = lo;
-    *mx = hi;
+    consider(all.t_small);
+    consider(all.t_large);
+    *bad = all.bad;
+    *mn = all.lo;
+    *mx = all.hi;
   }
 
   bool on_box(const Q_vec& x, std::size_t axis, double* value) const {
@@ -1050,8 +1171,12 @@ class Quality_smoother {
   double min_guard_ = 0, max_guard_ = 180;
   Q_vec box_lo_{}, box_hi_{};
   std::vector<Q_vec> p_;
+  // Grains of the whole-mesh loops: fixed, so that the chunks (and every
+  // floating result merged from them) do not depend on the threads.
+  static constexpr std::size_t tet_grain = std::size_t(1) << 12, vertex_grain = std::size_t(1) << 14;
   std::vector<std::size_t> offsets_;
   std::vector<Index> incident_;
+  bool incidence_current_ = false;  // offsets_ / incident_ match mesh_.tetrahedra
   std::vector<float> tet_g_;
   std::map<Index, std::vector<Index>> overlay_;  // flips: changed incidences
   std::vector<char> dead_;                       // flips: replaced tetrahedra
