@@ -19,6 +19,7 @@
 #include "label_phantoms.h"
 #include "test_support.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -375,6 +376,50 @@ TEST(Adaptive, BudgetTooSmallForTheLabelsKeepsThem) {
   EXPECT_LE(r.stats.interface_floor, 1.01 * extent);
   EXPECT_LT(r.mesh.tetrahedra.size(), full.mesh.tetrahedra.size());
   EXPECT_EQ(labels_present(full), labels_present(r));
+}
+
+// A graded mesh ends with the sliver pass (sliver_pass_options(): vertex
+// moves on the tetrahedra with an angle outside [8, 168] degrees). On the
+// abdomen under a 200k budget the cleaved mesh has a tetrahedron of 7.34
+// degrees. The pass may only move vertices: the same tetrahedra, materials
+// and triangles, the worst angles no worse, every material within 0.1% of
+// its volume, the mesh valid. improve_quality = false gives the cleaved
+// mesh; the uniform lattice has no default pass.
+TEST(Adaptive, DefaultSliverPassMovesVerticesOnly) {
+  const LC::Label_image image =
+      LC::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/totalseg_abdomen_small.nrrd");
+  CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
+  const CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::max_tetrahedra = 200000);
+  const Result passed = run(domain, criteria);
+  Result cleaved;
+  cleaved.mesh = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::improve_quality = false,
+                                           CGAL::parameters::statistics = &cleaved.stats);
+  cleaved.report = LC::check_mesh(cleaved.mesh);
+  expect_valid(passed);
+  EXPECT_EQ(cleaved.stats.quality_pass_vertices_moved, 0u);
+  ASSERT_LT(cleaved.report.dihedral_min, 8.0)
+      << "the input no longer has a sliver: the test would be vacuous";
+  EXPECT_GT(passed.stats.quality_pass_vertices_moved, 0u);
+  EXPECT_EQ(passed.stats.dihedral_min_before_quality_pass, cleaved.report.dihedral_min);
+  EXPECT_GE(passed.report.dihedral_min, 8.0);
+  EXPECT_LE(passed.report.dihedral_max, std::max(168.0, cleaved.report.dihedral_max));
+  EXPECT_EQ(passed.mesh.tetrahedra, cleaved.mesh.tetrahedra);
+  EXPECT_EQ(passed.mesh.materials, cleaved.mesh.materials);
+  EXPECT_EQ(passed.mesh.triangles, cleaved.mesh.triangles);
+  ASSERT_EQ(passed.mesh.points.size(), cleaved.mesh.points.size());
+  std::size_t moved = 0;
+  for (std::size_t v = 0; v < passed.mesh.points.size(); ++v)
+    moved += passed.mesh.points[v] != cleaved.mesh.points[v];
+  EXPECT_EQ(moved, passed.stats.quality_pass_vertices_moved);
+  for (const auto& [label, m] : cleaved.report.materials)
+    EXPECT_NEAR(material_volume(passed, label), m.volume, 1e-3 * m.volume) << "label " << label;
+
+  const CGAL::Cleaving_criteria_3<K> uniform(CGAL::parameters::cell_size = 6.0,
+                                             CGAL::parameters::grading = false);
+  const Mesh u = CGAL::make_cleaved_mesh_3(domain, uniform);
+  const Mesh u_off = CGAL::make_cleaved_mesh_3(domain, uniform, CGAL::parameters::improve_quality = false);
+  EXPECT_EQ(u.points, u_off.points);
+  EXPECT_EQ(u.tetrahedra, u_off.tetrahedra);
 }
 
 }  // namespace

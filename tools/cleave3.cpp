@@ -96,6 +96,8 @@ const char* const usage_text =
     "  --improve           quality pass after cleaving: raises the worst dihedral angles by\n"
     "                      vertex smoothing that keeps labels and interface triangles\n"
     "                      (interface vertices slide on their interface, volumes kept to 0.3%)\n"
+    "  --no-sliver-pass    graded meshes: skip the default sliver pass (vertex moves on the\n"
+    "                      tetrahedra with an angle below 8 or above 168 degrees)\n"
     "  --threads N         number of threads for every stage, the checker and the writers\n"
     "                      included (default: all hardware threads); the mesh, the report\n"
     "                      and the files do not depend on it (also with --check)\n"
@@ -303,6 +305,9 @@ int main(int argc, char** argv) {
       meshing_flags = true;
     } else if (a == "--improve") {
       options.improve = true;
+      meshing_flags = true;
+    } else if (a == "--no-sliver-pass") {
+      options.sliver_pass = false;
       meshing_flags = true;
     } else if (a == "--cell-size" || a == "--min-cell-size") {
       if (!number(&options.cell_size, false)) return exit_usage;

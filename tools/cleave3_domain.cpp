@@ -25,6 +25,9 @@ Mesh run_mesher(const Domain& domain, const Criteria& criteria, const Cleave3_op
   namespace np = CGAL::parameters;
   LC::Progress_callback report;
   if (!o.quiet) report = [&progress](const char* stage, double f) { progress(stage, f); };
+  if (!o.sliver_pass)
+    return CGAL::make_cleaved_mesh_3(domain, criteria, np::threads = o.threads, np::progress = report,
+                                     np::statistics = stats, np::improve_quality = false);
   return CGAL::make_cleaved_mesh_3(domain, criteria, np::threads = o.threads, np::progress = report,
                                    np::statistics = stats);
 }
@@ -70,8 +73,8 @@ Mesh mesh_label_volume(const Cleave3_options& o, const Criteria& criteria, Progr
   }
   *context = o.input;
   const LC::Label_indicators indicators = o.label_indicators.empty()
-                                             ? LC::Label_indicators::faithful
-                                             : LC::label_indicators_from_string(o.label_indicators);
+                                              ? LC::Label_indicators::faithful
+                                              : LC::label_indicators_from_string(o.label_indicators);
   CGAL::Labeled_image_cleaving_domain_3<Kernel> domain(image, CGAL::parameters::indicators = indicators);
   image.labels.clear();
   image.labels.shrink_to_fit();

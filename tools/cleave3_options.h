@@ -44,6 +44,7 @@ struct Cleave3_options {
   bool quiet = false;        ///< --quiet: no progress and no summary, errors and warnings only
   bool strict = false;       ///< --strict: any warning (lost label, volume off) makes exit code 1
   bool improve = false;      ///< --improve: quality pass after cleaving (improve_quality.h)
+  bool sliver_pass = true;   ///< graded meshes: the default sliver pass (--no-sliver-pass: off)
 
   /// What the input is called in messages.
   std::string input_name() const {

@@ -91,6 +91,10 @@ void write_meshing_report(std::ostream& os, const Cleave3_options& o, const Run_
      << ", " << json_number(s.lattice_spacing[2]) << "],\n";
   os << "  \"cut_lattice_tetrahedra\": " << s.cut_tetrahedra << ",\n";
   os << "  \"warps\": " << s.warps << ",\n";
+  // The quality pass inside the mesher (graded: the default sliver pass).
+  os << "  \"quality_pass_vertices_moved\": " << s.quality_pass_vertices_moved << ",\n";
+  os << "  \"dihedral_before_quality_pass\": [" << json_number(s.dihedral_min_before_quality_pass) << ", "
+     << json_number(s.dihedral_max_before_quality_pass) << "],\n";
   os << "  \"graded\": " << (o.uniform ? "false" : "true") << ",\n";
   if (o.indicators.empty())
     os << "  \"label_indicators\": \"" << (o.label_indicators.empty() ? "faithful" : o.label_indicators)

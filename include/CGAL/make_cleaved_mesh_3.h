@@ -394,10 +394,15 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
       stats.background_tetrahedra_per_level[0] = lattice.number_of_tetrahedra();
       mesh = cleave_background_mesh<K>(domain, lattice, params, progress, stats);
     }
-    // The optional quality pass (improve_quality.h, doc/quality.md).
-    if (const auto quality = LC::quality_options_from(np...)) {
+    // The quality pass: by default the sliver pass of graded meshes
+    // (improve_quality.h, doc/quality.md).
+    if (const auto quality = LC::quality_pass_from(criteria.grading(), np...)) {
       if (progress) progress("improving quality", 0);
-      LC::improve_quality(mesh, *quality);
+      const LC::Quality_statistics q = LC::improve_quality(mesh, *quality);
+      stats.quality_pass_vertices_moved = q.vertices_moved;
+      stats.dihedral_min_before_quality_pass = q.dihedral_min_before;
+      stats.dihedral_max_before_quality_pass = q.dihedral_max_before;
+      stats.seconds_quality_pass = q.seconds;
     }
   });
   stats.seconds_total = seconds_since(t_start);

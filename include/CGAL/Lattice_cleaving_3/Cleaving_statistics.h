@@ -45,6 +45,13 @@ struct Cleaving_statistics {
          seconds_grading = 0, seconds_stencil = 0, seconds_total = 0;
   double seconds_sizing = 0;  // the sizing field from the data (adaptive meshes of voxel domains)
   double seconds_budget = 0;  // the budget search (part of seconds_grading)
+  // The quality pass at the end (the default sliver pass of graded meshes,
+  // or the one asked for with improve_quality): the vertices it moved, the
+  // dihedral angle range before it (degrees; both 0 without a pass) and its
+  // time (part of seconds_total).
+  std::uint64_t quality_pass_vertices_moved = 0;
+  double dihedral_min_before_quality_pass = 0, dihedral_max_before_quality_pass = 0;
+  double seconds_quality_pass = 0;
 
   friend std::ostream& operator<<(std::ostream& os, const Cleaving_statistics& s) {
     os << "lattice " << s.lattice_cells[0] << "x" << s.lattice_cells[1] << "x" << s.lattice_cells[2]

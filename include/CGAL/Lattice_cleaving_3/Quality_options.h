@@ -84,6 +84,24 @@ struct Quality_options {
   Quality_statistics* statistics = nullptr;
 };
 
+/// The sliver pass that make_cleaved_mesh_3 runs by default at the end of a
+/// graded mesh (doc/quality.md), as Mesh_3 exudes slivers by default. The
+/// transition tetrahedra of the octree lie outside the paper's angle
+/// argument, and a few stencil tetrahedra of warped coarse leaves come out
+/// below 4 degrees (2 or 3 of 1.4M on the shared volumes). The pass works
+/// on the tetrahedra with an angle below 8 or above 168 degrees only, so it
+/// visits a few dozen vertices; it moves vertices and never flips (the
+/// tetrahedra and the vertex count stay); interface vertices may sweep at
+/// most 0.1% of each material's volume.
+inline Quality_options sliver_pass_options() {
+  Quality_options o;
+  o.min_dihedral_target = 8.0;
+  o.max_dihedral_target = 168.0;
+  o.max_relative_volume_change = 1e-3;
+  o.flips = false;
+  return o;
+}
+
 /// Throws std::invalid_argument when `options` cannot be used.
 inline void check_quality_options(const Quality_options& options) {
   const double lo = options.min_dihedral_target, hi = options.max_dihedral_target;

@@ -43,6 +43,7 @@
 #include <cstddef>
 #include <optional>
 #include <stdexcept>
+#include <type_traits>
 
 namespace CGAL {
 namespace Lattice_cleaving_3 {
@@ -75,11 +76,15 @@ Quality_statistics improve_quality(Cleaved_mesh_3<K>& mesh, const Quality_option
 
 namespace internal {
 
+/// The value of an absent improve_quality: the default pass of the mesher.
+struct Default_quality_pass {};
+
 inline std::optional<Quality_options> quality_request(bool on) {
   if (!on) return std::nullopt;
   return Quality_options();
 }
 inline std::optional<Quality_options> quality_request(const Quality_options& o) { return o; }
+inline std::optional<Quality_options> quality_request(Default_quality_pass) { return std::nullopt; }
 
 }  // namespace internal
 
@@ -95,6 +100,23 @@ std::optional<Quality_options> quality_options_from(const NamedParameters&... np
     const auto args = boost::parameter::compose(np...);
     return internal::quality_request(args[CGAL::parameters::improve_quality | false]);
   }
+}
+
+/// The pass make_cleaved_mesh_3 runs at its end: the one the named
+/// parameter `improve_quality` asks for; without it, the sliver pass
+/// (sliver_pass_options()) on a graded mesh and none on the uniform
+/// lattice, whose angles are the paper's; `improve_quality = false`: none.
+template <class... NamedParameters>
+std::optional<Quality_options> quality_pass_from(bool graded, const NamedParameters&... np) {
+  if constexpr (sizeof...(NamedParameters) > 0) {
+    const auto args = boost::parameter::compose(np...);
+    using Given =
+        std::decay_t<decltype(args[CGAL::parameters::improve_quality | internal::Default_quality_pass()])>;
+    if constexpr (!std::is_same<Given, internal::Default_quality_pass>::value)
+      return quality_options_from(np...);
+  }
+  if (graded) return sliver_pass_options();
+  return std::nullopt;
 }
 
 }  // namespace Lattice_cleaving_3
