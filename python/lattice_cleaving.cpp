@@ -150,22 +150,12 @@ double as_double(const char* key, py::handle v) {
 
 /// The keyword arguments of every meshing function: the criteria named as
 /// in C++ (CGAL::parameters::...) and the execution options.
-const char* const criteria_keywords[] = {"cell_size",
-                                         "min_cell_size",
-                                         "max_cell_size",
-                                         "feature_scale",
-                                         "grading_rate",
-                                         "sizing_field",
-                                         "grading",
-                                         "alpha_short",
-                                         "alpha_long",
-                                         "warp_guard_angle",
-                                         "max_lattice_vertices",
-                                         "max_tetrahedra",
-                                         "thin_label_floors",
-                                         "threads",
-                                         "progress",
-                                         "memory_limit"};
+const char* const criteria_keywords[] = {"cell_size",         "min_cell_size",        "max_cell_size",
+                                         "feature_scale",     "grading_rate",         "sizing_field",
+                                         "grading",           "alpha_short",          "alpha_long",
+                                         "warp_guard_angle",  "max_lattice_vertices", "max_tetrahedra",
+                                         "thin_label_floors", "sliver_pass",          "threads",
+                                         "progress",          "memory_limit"};
 
 std::string keyword_list() {
   std::string s;
@@ -181,6 +171,7 @@ std::string keyword_list() {
 struct Mesher_arguments {
   LC::Cleaving_parameters p;
   LC::Execution_options run;
+  bool sliver_pass = true;  // graded meshes: the default sliver pass (doc/quality.md)
 };
 
 Mesher_arguments criteria_parameters(const py::kwargs& kw) {
@@ -202,12 +193,14 @@ Mesher_arguments criteria_parameters(const py::kwargs& kw) {
     } else if (key == "warp_guard_angle") {
       p.warp_guard_angle_ = as_double(key.c_str(), v);
       p.warp_guard_angle_given_ = true;
-    } else if (key == "grading" || key == "thin_label_floors") {
+    } else if (key == "grading" || key == "thin_label_floors" || key == "sliver_pass") {
       if (!PyBool_Check(v.ptr())) raise(PyExc_TypeError, key + " must be True or False");
       if (key == "grading")
         p.grading_ = v.cast<bool>();
-      else
+      else if (key == "thin_label_floors")
         p.thin_label_floors_ = v.cast<bool>();
+      else
+        a.sliver_pass = v.cast<bool>();
     } else if (key == "threads" || key == "max_lattice_vertices" || key == "memory_limit" ||
                key == "max_tetrahedra") {
       if (!PyLong_Check(v.ptr()) || PyBool_Check(v.ptr()))
@@ -264,6 +257,7 @@ CGAL::Cleaving_criteria_3<K> criteria_of(const LC::Cleaving_parameters& p) {
 struct Mesher_setup {
   CGAL::Cleaving_criteria_3<K> criteria;
   LC::Execution_options run;
+  bool sliver_pass = true;
 };
 
 /// The criteria of **kwargs and the execution options with the progress
@@ -271,7 +265,7 @@ struct Mesher_setup {
 Mesher_setup make_criteria(const py::kwargs& kw, py::object progress) {
   Mesher_arguments a = criteria_parameters(kw);
   a.run.progress = make_progress(std::move(progress));
-  return Mesher_setup{criteria_of(a.p), a.run};
+  return Mesher_setup{criteria_of(a.p), a.run, a.sliver_pass};
 }
 
 // ------------------------------------------------------------- the mesh
@@ -632,9 +626,16 @@ std::shared_ptr<Py_mesh> run_mesher(const Domain& domain, const Mesher_setup& se
     py::gil_scoped_release nogil;
     try {
       namespace np = CGAL::parameters;
-      result->mesh = CGAL::make_cleaved_mesh_3(
-          domain, setup.criteria, np::threads = setup.run.threads, np::progress = setup.run.progress,
-          np::memory_limit = setup.run.memory_limit, np::statistics = &result->stats);
+      // sliver_pass=False: the mesh as cleaved (improve_quality = false).
+      result->mesh = setup.sliver_pass
+                         ? CGAL::make_cleaved_mesh_3(domain, setup.criteria, np::threads = setup.run.threads,
+                                                     np::progress = setup.run.progress,
+                                                     np::memory_limit = setup.run.memory_limit,
+                                                     np::statistics = &result->stats)
+                         : CGAL::make_cleaved_mesh_3(
+                               domain, setup.criteria, np::threads = setup.run.threads,
+                               np::progress = setup.run.progress, np::memory_limit = setup.run.memory_limit,
+                               np::statistics = &result->stats, np::improve_quality = false);
     } catch (const std::length_error& e) {
       throw std::length_error(prefix + e.what());
     } catch (const std::logic_error& e) {

@@ -331,11 +331,22 @@ TEST(ImproveQuality, ExecutionOptionOfTheMesher) {
   const LC::Label_image image = LC::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/cleaver_mickey.nrrd");
   CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
   CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size = 2.0);
-  Mesh separate = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::threads = 1);
+  // improve_quality = true replaces the default sliver pass: the same as
+  // the full pass after the mesh as cleaved (improve_quality = false).
+  Mesh separate = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::threads = 1,
+                                            CGAL::parameters::improve_quality = false);
   LC::improve_quality(separate);
   const Mesh together = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::threads = 1,
                                                   CGAL::parameters::improve_quality = true);
-  EXPECT_EQ(medit(separate), medit(together));
+  // Not EXPECT_EQ: gtest's diff of two 10 MB strings exhausts the memory.
+  EXPECT_TRUE(medit(separate) == medit(together));
+  // The default is the sliver pass, which differs from the full one here.
+  const Mesh by_default = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::threads = 1);
+  Mesh sliver = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::threads = 1,
+                                          CGAL::parameters::improve_quality = false);
+  LC::improve_quality(sliver, LC::sliver_pass_options());
+  EXPECT_TRUE(medit(by_default) == medit(sliver));
+  EXPECT_FALSE(medit(by_default) == medit(together));
 }
 
 TEST(ImproveQuality, RejectsBadOptions) {

@@ -246,6 +246,29 @@ def test_same_bytes_as_cleave3_from_numpy_and_with_criteria(tmp_path, cleave3):
         assert out_c.read_bytes() == out_p.read_bytes(), flags
 
 
+def test_sliver_pass_as_cleave3(tmp_path, cleave3):
+    """sliver_pass=False is cleave3 --no-sliver-pass (the same bytes); the
+    default pass moves vertices only (the same tetrahedra), and on the
+    abdomen under a 200k budget it changes the mesh (so the keyword is not
+    ignored)."""
+    files = {}
+    for on in (True, False):
+        out_c, out_p = tmp_path / f"c{on}.mesh", tmp_path / f"p{on}.mesh"
+        flags = [] if on else ["--no-sliver-pass"]
+        subprocess.run([cleave3, str(ABDOMEN), "-o", str(out_c), "--quiet", "--max-tetrahedra", "200000", *flags],
+                       check=True)
+        m = lc.mesh_file(ABDOMEN, max_tetrahedra=200000, sliver_pass=on, threads=2)
+        m.write(out_p)
+        assert out_c.read_bytes() == out_p.read_bytes(), flags
+        files[on] = (out_p.read_bytes(), np.array(m.tetrahedra), m.check()["dihedral_min"])
+    assert files[True][0] != files[False][0]
+    assert np.array_equal(files[True][1], files[False][1])
+    assert files[True][2] >= 8.0 > files[False][2]
+    assert "sliver_pass" in lc.criteria_keywords
+    with pytest.raises(TypeError, match="sliver_pass must be True or False"):
+        lc.mesh_file(ABDOMEN, sliver_pass=0)
+
+
 def test_surfaces_as_cleave3(tmp_path, cleave3):
     subprocess.run([cleave3, str(MICKEY), "--surfaces", str(tmp_path / "c"), "--cell-size", "3", "--quiet"],
                    check=True)
