@@ -64,13 +64,15 @@ double median(std::vector<double> v) {
   return n == 0 ? 0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-const std::vector<std::string> stage_names = {"sizing field", "budget search", "octree", "labels",    "band",
-                                              "interfaces",   "snap-warp",     "output", "whole call"};
+const std::vector<std::string> stage_names = {"sizing field", "budget search", "octree",    "labels",
+                                              "band",         "interfaces",    "snap-warp", "output",
+                                              "sliver pass",  "whole call"};
 
 std::vector<double> stage_seconds(const LC::Cleaving_statistics& s) {
   return {s.seconds_sizing,    s.seconds_budget,  s.seconds_grading - s.seconds_budget,
           s.seconds_labels,    s.seconds_band,    s.seconds_interfaces,
-          s.seconds_snap_warp, s.seconds_stencil, s.seconds_total};
+          s.seconds_snap_warp, s.seconds_stencil, s.seconds_quality_pass,
+          s.seconds_total};
 }
 
 struct Options {
