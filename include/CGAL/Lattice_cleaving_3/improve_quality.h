@@ -84,7 +84,6 @@ inline std::optional<Quality_options> quality_request(bool on) {
   return Quality_options();
 }
 inline std::optional<Quality_options> quality_request(const Quality_options& o) { return o; }
-inline std::optional<Quality_options> quality_request(Default_quality_pass) { return std::nullopt; }
 
 }  // namespace internal
 
