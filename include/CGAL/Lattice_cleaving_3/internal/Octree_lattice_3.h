@@ -42,6 +42,7 @@
 #include <CGAL/Lattice_cleaving_3/internal/background_mesh.h>
 #include <CGAL/Lattice_cleaving_3/internal/geometry.h>
 #include <CGAL/Lattice_cleaving_3/internal/parallel.h>
+#include <CGAL/Lattice_cleaving_3/internal/tetrahedron_incidence.h>
 
 #include <tbb/parallel_sort.h>
 
@@ -706,37 +707,7 @@ class Octree_lattice_3 {
     box_face_[t] = raw_t.box;
   }
 
-  /// CSR incidence, vertex -> tetrahedra in increasing tetrahedron order.
-  /// Counted and filled in parallel with atomic cursors, so each vertex's
-  /// list comes out in some order, then sorted: the same lists for any
-  /// number of threads.
-  void build_incidence() {
-    const std::size_t nv = keys_.size(), nt = tets_.size();
-    std::unique_ptr<std::atomic<std::uint32_t>[]> cursor(new std::atomic<std::uint32_t>[nv + 1]);
-    parallel_chunks(nv + 1, 1 << 16, [&](std::size_t b, std::size_t e) {
-      for (std::size_t v = b; v < e; ++v) cursor[v].store(0, std::memory_order_relaxed);
-    });
-    parallel_chunks(nt, 1 << 14, [&](std::size_t b, std::size_t e) {
-      for (std::size_t t = b; t < e; ++t)
-        for (std::uint32_t v : tets_[t]) cursor[v + 1].fetch_add(1, std::memory_order_relaxed);
-    });
-    incident_start_.assign(nv + 1, 0);
-    for (std::size_t v = 0; v < nv; ++v)
-      incident_start_[v + 1] = incident_start_[v] + cursor[v + 1].load(std::memory_order_relaxed);
-    parallel_chunks(nv, 1 << 16, [&](std::size_t b, std::size_t e) {
-      for (std::size_t v = b; v < e; ++v) cursor[v].store(incident_start_[v], std::memory_order_relaxed);
-    });
-    incident_.resize(incident_start_.back());
-    parallel_chunks(nt, 1 << 14, [&](std::size_t b, std::size_t e) {
-      for (std::size_t t = b; t < e; ++t)
-        for (std::uint32_t v : tets_[t])
-          incident_[cursor[v].fetch_add(1, std::memory_order_relaxed)] = std::uint32_t(t);
-    });
-    parallel_chunks(nv, 1 << 14, [&](std::size_t b, std::size_t e) {
-      for (std::size_t v = b; v < e; ++v)
-        std::sort(incident_.begin() + incident_start_[v], incident_.begin() + incident_start_[v + 1]);
-    });
-  }
+  void build_incidence() { tetrahedron_incidence(keys_.size(), tets_, incident_start_, incident_); }
 
   Vec3 lo_{}, hi_{}, h_{};
   std::array<std::uint32_t, 3> n_{};

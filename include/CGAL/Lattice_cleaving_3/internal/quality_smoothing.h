@@ -36,6 +36,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Lattice_cleaving_3/Quality_options.h>
 #include <CGAL/Lattice_cleaving_3/internal/parallel.h>
+#include <CGAL/Lattice_cleaving_3/internal/tetrahedron_incidence.h>
 #include <CGAL/Lattice_cleaving_3/mesh_faces.h>
 #include <CGAL/Lattice_cleaving_3/quality.h>
 #include <CGAL/number_utils.h>
@@ -453,57 +454,10 @@ class Quality_smoother {
   double g(double angle) const { return std::min(angle, c_ * (180.0 - angle)); }
 
   /// CSR incidence, vertex -> tetrahedra in increasing tetrahedron order
-  /// (that of a serial loop). Two builds of the same lists, so the choice
-  /// between them changes no result:
-  ///  - with many threads, counted and filled in parallel with atomic
-  ///    cursors, each vertex's list then sorted (as in Octree_lattice_3);
-  ///  - with few, the serial loop: the atomic version costs 4x its time on
-  ///    one thread (76 against 19 ms on 1.4M tetrahedra: every increment a
-  ///    locked instruction and a cache miss), so it only wins from about 4
-  ///    threads on; 8 leaves a margin (not measured: the development
-  ///    machine has 2 cores).
+  /// (tetrahedron_incidence.h).
   void build_incidence() {
-    const std::size_t nv = p_.size(), nt = mesh_.tetrahedra.size();
     incidence_current_ = true;
-    if (tbb::this_task_arena::max_concurrency() < 8) {
-      offsets_.assign(nv + 1, 0);
-      for (const auto& t : mesh_.tetrahedra)
-        for (Index v : t) ++offsets_[v + 1];
-      for (std::size_t v = 0; v < nv; ++v) offsets_[v + 1] += offsets_[v];
-      incident_.resize(offsets_[nv]);
-      std::vector<std::size_t> fill(offsets_.begin(), offsets_.end() - 1);
-      for (std::size_t t = 0; t < nt; ++t)
-        for (Index v : mesh_.tetrahedra[t]) incident_[fill[v]++] = Index(t);
-      return;
-    }
-    std::unique_ptr<std::atomic<std::size_t>[]> cursor(new std::atomic<std::size_t>[nv + 1]);
-    parallel_chunks(nv + 1, vertex_grain, [&](std::size_t b, std::size_t e) {
-      for (std::size_t v = b; v < e; ++v) cursor[v].store(0, std::memory_order_relaxed);
-    });
-    parallel_chunks(nt, tet_grain, [&](std::size_t b, std::size_t e) {
-      for (std::size_t t = b; t < e; ++t)
-        for (Index v : mesh_.tetrahedra[t]) cursor[v + 1].fetch_add(1, std::memory_order_relaxed);
-    });
-    // The prefix sum stays serial: one addition per vertex.
-    offsets_.assign(nv + 1, 0);
-    for (std::size_t v = 0; v < nv; ++v)
-      offsets_[v + 1] = offsets_[v] + cursor[v + 1].load(std::memory_order_relaxed);
-    parallel_chunks(nv, vertex_grain, [&](std::size_t b, std::size_t e) {
-      for (std::size_t v = b; v < e; ++v) cursor[v].store(offsets_[v], std::memory_order_relaxed);
-    });
-    incident_.resize(offsets_[nv]);
-    parallel_chunks(nt, tet_grain, [&](std::size_t b, std::size_t e) {
-      for (std::size_t t = b; t < e; ++t)
-        for (Index v : mesh_.tetrahedra[t])
-          incident_[cursor[v].fetch_add(1, std::memory_order_relaxed)] = Index(t);
-    });
-    parallel_chunks(nv, vertex_grain, [&](std::size_t b, std::size_t e) {
-      for (std::size_t v = b; v < e; ++v) {
-        const auto first = incident_.begin() + std::ptrdiff_t(offsets_[v]),
-                   last = incident_.begin() + std::ptrdiff_t(offsets_[v + 1]);
-        if (!std::is_sorted(first, last)) std::sort(first, last);  // sorted unless chunks ran out of order
-      }
-    });
+    tetrahedron_incidence(p_.size(), mesh_.tetrahedra, offsets_, incident_);
   }
 
   /// The signed volume of every material. A floating sum depends on its
