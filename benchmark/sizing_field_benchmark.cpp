@@ -5,17 +5,23 @@
 // stage on label volumes, to show linear time independent of the label
 // count. Not a timed test.
 //
-//   sizing_field_benchmark [--repeat N] VOLUME...
+//   sizing_field_benchmark [--repeat N] [--threads T] [--lfs-only] [--dump PREFIX] VOLUME...
 //
 // One line per volume and stage: name, voxels, labels, stage, median wall
 // and CPU seconds over N runs (default 3), CPU ns per voxel, bytes held.
 // (The machine is shared: CPU seconds are the comparable number.)
+// --threads T runs in a T-thread arena (default: TBB's default).
+// --lfs-only skips the Sizing_grid and Label_pyramid stages.
+// --dump PREFIX writes the lfs floats of each volume, raw, to
+// PREFIX<volume>.lfs: the files (or their md5s) show that a faster lfs
+// gives the same bytes.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Labeled_image_cleaving_domain_3.h>
 #include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
 #include <CGAL/Lattice_cleaving_3/internal/feature_size.h>
 #include <CGAL/Lattice_cleaving_3/internal/label_pyramid.h>
+#include <CGAL/Lattice_cleaving_3/internal/parallel.h>
 #include <CGAL/Lattice_cleaving_3/internal/sizing_grid.h>
 
 #include <algorithm>
@@ -23,7 +29,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <fstream>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -56,22 +64,48 @@ std::string base_name(const std::string& path) {
   return s.substr(0, s.find('.'));
 }
 
+bool write_floats(const std::string& path, const std::vector<float>& values) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(values.data()), std::streamsize(values.size() * sizeof(float)));
+  return bool(out);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int repeat = 3;
+  unsigned threads = 0;
+  bool lfs_only = false;
+  std::string dump;
   std::vector<std::string> paths;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "--repeat" && a + 1 < argc)
       repeat = std::max(1, std::atoi(argv[++a]));
+    else if (arg == "--threads" && a + 1 < argc)
+      threads = unsigned(std::max(1, std::atoi(argv[++a])));
+    else if (arg == "--dump" && a + 1 < argc)
+      dump = argv[++a];
+    else if (arg == "--lfs-only")
+      lfs_only = true;
     else
       paths.push_back(arg);
   }
   if (paths.empty()) {
-    std::fprintf(stderr, "usage: sizing_field_benchmark [--repeat N] VOLUME...\n");
+    std::fprintf(stderr,
+                 "usage: sizing_field_benchmark [--repeat N] [--threads T] [--lfs-only] [--dump PREFIX] "
+                 "VOLUME...\n");
     return 2;
   }
+  // Without --threads, TBB's default (no arena).
+  std::unique_ptr<internal::Thread_arena> arena;
+  if (threads > 0) arena = std::make_unique<internal::Thread_arena>(threads);
+  auto run = [&](const std::function<void()>& f) {
+    if (arena)
+      arena->execute(f);
+    else
+      f();
+  };
   std::printf("%-24s %11s %6s %-20s %8s %8s %8s %12s\n", "volume", "voxels", "labels", "stage", "wall_s",
               "cpu_s", "ns/voxel", "bytes");
   for (const std::string& path : paths) {
@@ -84,20 +118,30 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     };
     std::vector<float> lfs;
-    report("local_feature_size", median_seconds(repeat, [&] { lfs = internal::local_feature_size(domain); }),
+    report("local_feature_size",
+           median_seconds(repeat, [&] { run([&] { lfs = internal::local_feature_size(domain); }); }),
            14 * n /* peak: labels (2 B) and two face-offset arrays (6 + 6 B) */);
+    if (!dump.empty() && !write_floats(dump + base_name(path) + ".lfs", lfs)) {
+      std::fprintf(stderr, "cannot write %s%s.lfs\n", dump.c_str(), base_name(path).c_str());
+      return 1;
+    }
+    if (lfs_only) continue;
     internal::Sizing_grid_options options;
     options.min_cell_size = domain.sampling_step();
     options.grading_rate = 0.5;
     internal::Sizing_grid grid;
     const Seconds grid_seconds = median_seconds(repeat, [&] {
-      grid = internal::Sizing_grid(lfs, domain.dims(), domain.spacing(), domain.origin(), options);
+      run([&] {
+        grid = internal::Sizing_grid(lfs, domain.dims(), domain.spacing(), domain.origin(), options);
+      });
     });
     report("Sizing_grid", grid_seconds, double(grid.memory_bytes()));
     std::size_t bytes = 0;
     const Seconds pyramid_seconds = median_seconds(repeat, [&] {
-      const internal::Label_pyramid<Domain> pyramid(domain);
-      bytes = pyramid.memory_bytes();
+      run([&] {
+        const internal::Label_pyramid<Domain> pyramid(domain);
+        bytes = pyramid.memory_bytes();
+      });
     });
     report("Label_pyramid", pyramid_seconds, double(bytes));
   }

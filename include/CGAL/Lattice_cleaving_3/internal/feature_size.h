@@ -198,11 +198,12 @@ class Voxel_grid {
   std::size_t n_ = 0;
 };
 
-/// Scratch space of the 1D lower envelopes (one row), and the candidate
-/// offsets of a feature pass.
+/// Scratch space of the 1D lower envelopes (one row): the parabolas'
+/// positions, heights and keys, the envelope, and the candidate offsets and
+/// integer positions of a feature pass.
 struct Envelope_scratch {
   std::vector<double> position, height, key, z;
-  std::vector<int> v, arg;
+  std::vector<int> v, site;
   Face_offsets cand;
   void resize(std::size_t n) {
     cand.resize(n);
@@ -211,17 +212,19 @@ struct Envelope_scratch {
     key.resize(n);
     z.resize(n + 1);
     v.resize(n);
-    arg.resize(n);
+    site.resize(n);
   }
 };
 
 /// Felzenszwalb-Huttenlocher: the lower envelope of the m >= 1 parabolas
-/// s2 (x - position[q])^2 + height[q] (positions strictly increasing),
-/// evaluated at x = 0 .. n-1: arg[x] = index of the lowest one. O(m + n).
-inline void lower_envelope(Envelope_scratch& e, int m, int n, double s2) {
+/// s2 (x - position[q])^2 + height[q] (positions strictly increasing; the
+/// caller fills position and key[q] = height[q] + s2 position[q]^2, in the
+/// loop that collects the sites), evaluated at x = 0 .. n-1 in increasing
+/// order: emit(x, q) with q the index of the lowest one. O(m + n).
+template <class Emit>
+void lower_envelope(Envelope_scratch& e, int m, int n, double s2, Emit emit) {
   const double* p = e.position.data();
-  double* key = e.key.data();
-  for (int q = 0; q < m; ++q) key[q] = e.height[std::size_t(q)] + s2 * p[q] * p[q];
+  const double* key = e.key.data();
   int* v = e.v.data();
   double* z = e.z.data();
   const double inf = std::numeric_limits<double>::infinity();
@@ -244,35 +247,59 @@ inline void lower_envelope(Envelope_scratch& e, int m, int n, double s2) {
   k = 0;
   for (int x = 0; x < n; ++x) {
     while (z[k + 1] < double(x)) ++k;
-    e.arg[std::size_t(x)] = v[k];
+    emit(x, v[k]);
   }
 }
 
-/// Runs f(scratch, row, n) on every row of `data` along axis a, each row
-/// copied to a contiguous buffer and written back. Rows along y and z are
+/// The store of most passes: a plain assignment.
+struct Assign {
+  template <class T>
+  void operator()(T& to, const T& from) const {
+    to = from;
+  }
+};
+
+/// Runs f(scratch, in_row, out_row, n) on every row along axis a of `in`
+/// and `out` (possibly the same array). in_row is the row of `in`,
+/// contiguous; f writes the row's results to out_row and returns true, or
+/// returns false when the row stays as it is (no sites: most rows of the
+/// second EDT). store(out[v], result) then puts each result in place: an
+/// assignment, or the merge of the feature transform, which saves a pass
+/// over the volume. Rows along x are read in place; rows along y and z are
 /// gathered 16 at a time (consecutive x), so that memory is read in cache
 /// lines. Rows are independent: the planes normal to the third axis run in
-/// parallel, each with its own buffer and scratch.
-template <class Array, class F>
-void for_each_row(const Voxel_grid& g, int a, Array& data, F f) {
+/// parallel, each with its own buffers and scratch.
+template <class In, class Out, class F, class Store>
+void for_each_row(const Voxel_grid& g, int a, const In& in, Out& out, F f, Store store) {
+  using In_value = typename In::value_type;
+  using Out_value = typename Out::value_type;
   const std::size_t n = g.dims()[std::size_t(a)], st = g.stride()[std::size_t(a)];
   const std::size_t block = a == 0 ? 1 : 16;
   const std::size_t b_axis = a == 0 ? 1 : 0, c_axis = a == 2 ? 1 : 2;
-  const std::size_t nb = g.dims()[b_axis], nc = g.dims()[c_axis];
+  const std::size_t nb = g.dims()[b_axis], nc = g.dims()[c_axis], sb = g.stride()[b_axis];
   parallel_chunks(nc, 1, [&](std::size_t c, std::size_t) {
-    Array buffer(n * block);
+    std::vector<In_value, Default_init_allocator<In_value>> in_buffer(a == 0 ? 0 : n * block);
+    std::vector<Out_value, Default_init_allocator<Out_value>> out_buffer(n * block);
+    std::array<bool, 16> written;
     Envelope_scratch e;
     e.resize(n);
     for (std::size_t b0 = 0; b0 < nb; b0 += block) {
       const std::size_t count = std::min(block, nb - b0);
-      const std::size_t base = b0 * g.stride()[b_axis] + c * g.stride()[c_axis];
+      const std::size_t base = b0 * sb + c * g.stride()[c_axis];
+      if (a == 0) {
+        if (f(e, in.data() + base, out_buffer.data(), n))
+          for (std::size_t t = 0; t < n; ++t) store(out[base + t], out_buffer[t]);
+        continue;
+      }
+      for (std::size_t t = 0; t < n; ++t)
+        for (std::size_t b = 0; b < count; ++b) in_buffer[b * n + t] = in[base + b * sb + t * st];
+      bool any = false;
+      for (std::size_t b = 0; b < count; ++b)
+        any |= written[b] = f(e, in_buffer.data() + b * n, out_buffer.data() + b * n, n);
+      if (!any) continue;
       for (std::size_t t = 0; t < n; ++t)
         for (std::size_t b = 0; b < count; ++b)
-          buffer[b * n + t] = data[base + b * g.stride()[b_axis] + t * st];
-      for (std::size_t b = 0; b < count; ++b) f(e, buffer.data() + b * n, n);
-      for (std::size_t t = 0; t < n; ++t)
-        for (std::size_t b = 0; b < count; ++b)
-          data[base + b * g.stride()[b_axis] + t * st] = buffer[b * n + t];
+          if (written[b]) store(out[base + b * sb + t * st], out_buffer[b * n + t]);
     }
   });
 }
@@ -285,76 +312,92 @@ void for_each_voxel(const Voxel_grid& g, F f) {
   });
 }
 
-/// First pass of the feature transform of the faces normal to axis o:
-/// along o, the sites are the faces between differing neighbours.
-inline void face_pass(const Voxel_grid& g, const std::vector<std::uint16_t>& labels, int o,
-                      Face_offsets& out) {
-  // The labels ride along in the offsets' storage: d[1] holds the label
-  // until the row is processed.
-  out.resize(g.size());
-  for_each_voxel(g, [&](std::size_t v) { out[v].d[1] = std::int16_t(int(labels[v]) - 32768); });
-  const double s = g.spacing()[std::size_t(o)];
-  for_each_row(g, o, out, [&](Envelope_scratch& e, Face_offset* row, std::size_t n) {
-    int m = 0;
-    for (std::size_t t = 0; t + 1 < n; ++t)
-      if (row[t].d[1] != row[t + 1].d[1]) {
-        e.position[std::size_t(m)] = double(t) + 0.5;
-        e.height[std::size_t(m)] = 0;
-        ++m;
-      }
-    if (m > 0) lower_envelope(e, m, int(n), s * s);
-    for (std::size_t t = 0; t < n; ++t) {
-      Face_offset f = Face_offset::nothing();
-      if (m > 0) {
-        f.d[0] = f.d[1] = f.d[2] = 0;
-        f.d[o] = std::int16_t(2 * (e.position[std::size_t(e.arg[t])] - double(t)));
-      }
-      row[t] = f;
-    }
-  });
+/// `f` with component A set to `value`. The axis is a template parameter
+/// so that the offset is built in registers: a component written at a
+/// run-time index goes through memory, and the wider load of the whole
+/// offset after it stalls on store forwarding (a quarter of a pass).
+template <int A>
+Face_offset with_component(Face_offset f, int value) {
+  f.d[A] = std::int16_t(value);
+  return f;
 }
 
-/// A later pass of the feature transform along axis a: each voxel takes,
-/// among the faces held by the voxels of its row, the nearest.
-inline void feature_pass(const Voxel_grid& g, Face_offsets& ft, int a) {
-  const double s = g.spacing()[std::size_t(a)];
-  for_each_row(g, a, ft, [&](Envelope_scratch& e, Face_offset* row, std::size_t n) {
-    Face_offsets& cand = e.cand;
+/// First pass of the feature transform of the faces normal to axis O:
+/// along O, the sites are the faces between differing neighbours, read
+/// from the labels (site q at t + 1/2 between voxels t and t + 1).
+template <int O>
+void face_pass(const Voxel_grid& g, const std::vector<std::uint16_t>& labels, Face_offsets& out) {
+  out.resize(g.size());
+  const double s = g.spacing()[std::size_t(O)], s2 = s * s;
+  const Face_offset zero = {{0, 0, 0}};
+  auto row_pass = [&](Envelope_scratch& e, const std::uint16_t* row, Face_offset* result, std::size_t n) {
+    int m = 0;
+    for (std::size_t t = 0; t + 1 < n; ++t)
+      if (row[t] != row[t + 1]) {
+        const double p = double(t) + 0.5;
+        e.position[std::size_t(m)] = p;
+        e.key[std::size_t(m)] = s2 * p * p;  // height 0
+        e.site[std::size_t(m)] = int(t);
+        ++m;
+      }
+    if (m == 0) {
+      std::fill(result, result + n, Face_offset::nothing());
+      return true;
+    }
+    lower_envelope(e, m, int(n), s2, [&](int x, int q) {
+      result[x] = with_component<O>(zero, 2 * (e.site[std::size_t(q)] - x) + 1);
+    });
+    return true;
+  };
+  for_each_row(g, O, labels, out, row_pass, Assign());
+}
+
+/// A later pass of the feature transform along axis A: each voxel takes,
+/// among the faces held by the voxels of its row of `in`, the nearest, and
+/// stores it into `out` by `store`.
+template <int A, class Store>
+void feature_pass(const Voxel_grid& g, const Face_offsets& in, Face_offsets& out, Store store) {
+  const double s = g.spacing()[std::size_t(A)], s2 = s * s;
+  auto row_pass = [&](Envelope_scratch& e, const Face_offset* row, Face_offset* result, std::size_t n) {
     int m = 0;
     for (std::size_t t = 0; t < n; ++t) {
       if (row[t].empty()) continue;
-      e.position[std::size_t(m)] = double(t);
-      e.height[std::size_t(m)] = g.squared_length(row[t]);  // row[t].d[a] == 0 here
-      cand[std::size_t(m)] = row[t];
+      const double p = double(t);
+      e.position[std::size_t(m)] = p;
+      e.key[std::size_t(m)] = g.squared_length(row[t]) + s2 * p * p;  // row[t].d[A] == 0 here
+      e.site[std::size_t(m)] = int(t);
+      e.cand[std::size_t(m)] = row[t];
       ++m;
     }
-    if (m == 0) return;
-    lower_envelope(e, m, int(n), s * s);
-    for (std::size_t t = 0; t < n; ++t) {
-      const int q = e.arg[t];
-      Face_offset f = cand[std::size_t(q)];
-      f.d[a] = std::int16_t(2 * (long(e.position[std::size_t(q)]) - long(t)));
-      row[t] = f;
-    }
-  });
+    if (m == 0) return false;
+    lower_envelope(e, m, int(n), s2, [&](int x, int q) {
+      result[x] = with_component<A>(e.cand[std::size_t(q)], 2 * (e.site[std::size_t(q)] - x));
+    });
+    return true;
+  };
+  for_each_row(g, A, in, out, row_pass, store);
 }
 
 /// Exact Euclidean feature transform of the interface: for every voxel the
 /// offset to the nearest interface face centre (empty if the image has one
-/// label). Nine separable passes, three per face orientation.
+/// label). Nine separable passes, three per face orientation; the last pass
+/// of the second and third orientations merges into the first's result by
+/// distance as it stores.
 inline Face_offsets interface_feature_transform(const Voxel_grid& g,
                                                 const std::vector<std::uint16_t>& labels) {
+  auto nearer = [&g](Face_offset& best, const Face_offset& f) {
+    if (!f.empty() && g.squared_length(f) < g.squared_length(best)) best = f;
+  };
   Face_offsets best, ft;
-  for (int o = 0; o < 3; ++o) {
-    Face_offsets& out = o == 0 ? best : ft;
-    face_pass(g, labels, o, out);
-    feature_pass(g, out, (o + 1) % 3);
-    feature_pass(g, out, (o + 2) % 3);
-    if (o == 0) continue;
-    for_each_voxel(g, [&](std::size_t v) {
-      if (!ft[v].empty() && g.squared_length(ft[v]) < g.squared_length(best[v])) best[v] = ft[v];
-    });
-  }
+  face_pass<0>(g, labels, best);
+  feature_pass<1>(g, best, best, Assign());
+  feature_pass<2>(g, best, best, Assign());
+  face_pass<1>(g, labels, ft);
+  feature_pass<2>(g, ft, ft, Assign());
+  feature_pass<0>(g, ft, best, nearer);
+  face_pass<2>(g, labels, ft);
+  feature_pass<0>(g, ft, ft, Assign());
+  feature_pass<1>(g, ft, best, nearer);
   return best;
 }
 
@@ -368,23 +411,25 @@ Face_offsets interface_feature_transform(const Labels& labels) {
 /// min_u |v - u|^2 + values[u]). Three separable passes.
 inline void squared_distance_transform(const Voxel_grid& g, std::vector<float>& values) {
   for (int a = 0; a < 3; ++a) {
-    const double s = g.spacing()[std::size_t(a)];
-    for_each_row(g, a, values, [&](Envelope_scratch& e, float* row, std::size_t n) {
+    const double s = g.spacing()[std::size_t(a)], s2 = s * s;
+    auto row_pass = [&](Envelope_scratch& e, const float* row, float* result, std::size_t n) {
       int m = 0;
       for (std::size_t t = 0; t < n; ++t) {
         if (!(row[t] < std::numeric_limits<float>::infinity())) continue;
-        e.position[std::size_t(m)] = double(t);
-        e.height[std::size_t(m)] = double(row[t]);
+        const double p = double(t), h = double(row[t]);
+        e.position[std::size_t(m)] = p;
+        e.height[std::size_t(m)] = h;
+        e.key[std::size_t(m)] = h + s2 * p * p;
         ++m;
       }
-      if (m == 0) return;
-      lower_envelope(e, m, int(n), s * s);
-      for (std::size_t t = 0; t < n; ++t) {
-        const int q = e.arg[t];
-        const double dx = (double(t) - e.position[std::size_t(q)]) * s;
-        row[t] = float(dx * dx + e.height[std::size_t(q)]);
-      }
-    });
+      if (m == 0) return false;
+      lower_envelope(e, m, int(n), s2, [&](int x, int q) {
+        const double dx = (double(x) - e.position[std::size_t(q)]) * s;
+        result[x] = float(dx * dx + e.height[std::size_t(q)]);
+      });
+      return true;
+    };
+    for_each_row(g, a, values, values, row_pass, Assign());
   }
 }
 
