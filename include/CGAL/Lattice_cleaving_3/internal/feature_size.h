@@ -515,28 +515,30 @@ struct Medial_input {
     return true;
   }
 
-  /// The pair rule for v = (i, j, k) and u = v + e; marks v or u (or both).
-  void test_pair(std::size_t i, std::size_t j, std::size_t k, const std::array<int, 3>& e,
+  /// The pair rule for v = (i, j, k) and u = v + e, e the unit step along
+  /// axis `axis`, of length `step`, when u has a face and it is not v's
+  /// (mark_medial_pairs sorts those out); `depth` is v's distance to its
+  /// face. Marks v or u (or both).
+  void test_pair(std::size_t i, std::size_t j, std::size_t k, std::size_t axis, double step, double depth,
                  std::vector<std::uint8_t>& medial) const {
+    std::array<int, 3> e = {0, 0, 0};
+    e[axis] = 1;
     const std::array<std::size_t, 3> cv = {i, j, k};
-    const std::array<std::size_t, 3> cu = {std::size_t(long(i) + e[0]), std::size_t(long(j) + e[1]),
-                                           std::size_t(long(k) + e[2])};
-    const std::size_t v = g.index(i, j, k), u = g.index(cu[0], cu[1], cu[2]);
-    if (ft[u].empty()) return;
+    const std::array<std::size_t, 3> cu = {i + std::size_t(e[0]), j + std::size_t(e[1]),
+                                           k + std::size_t(e[2])};
+    const std::size_t v = g.index(i, j, k), u = v + g.stride()[axis];
     const std::array<long, 3> hA = site(i, j, k), hB = site(cu[0], cu[1], cu[2]);
-    if (hA == hB) return;
     const auto& sp = g.spacing();
     // Cheap necessary condition first: seen from m at distance >= rho under
     // an angle >= theta, the faces are >= sqrt(2 (1 - cos theta)) rho apart;
     // rho >= depth(v) - |vu| - r with r the faces' half diagonal.
     {
-      double ab2 = 0, step2 = 0;
+      double ab2 = 0;
       for (std::size_t a = 0; a < 3; ++a) {
         const double x = 0.5 * sp[a] * double(hA[a] - hB[a]);
         ab2 += x * x;
-        step2 += e[a] * e[a] * sp[a] * sp[a];
       }
-      const double rho = std::sqrt(g.squared_length(ft[v])) - std::sqrt(step2) - face_radius;
+      const double rho = depth - step - face_radius;
       if (rho > 0 && std::sqrt(ab2) + 2 * face_radius < separation * rho) return;
     }
     const auto A = g.position(hA), B = g.position(hB);
@@ -577,12 +579,27 @@ struct Medial_input {
   }
 };
 
+/// True if the faces of v and of u = v + e_axis (both known) are one face:
+/// the offsets are relative to the voxels, so u's is v's minus 2 e_axis.
+/// Most pairs stop here (80% on brain_aseg), hence the 16-bit compares.
+inline bool same_face(const Face_offset& fv, const Face_offset& fu, std::size_t axis) {
+  return fu.d[0] == fv.d[0] - (axis == 0 ? 2 : 0) && fu.d[1] == fv.d[1] - (axis == 1 ? 2 : 0) &&
+         fu.d[2] == fv.d[2] - (axis == 2 ? 2 : 0);
+}
+
 /// The pair rule over the pairs of 6-neighbours.
 inline void mark_medial_pairs(const Medial_input& in, std::vector<std::uint8_t>& medial) {
-  const auto& d = in.g.dims();
+  const Voxel_grid& g = in.g;
+  const auto& d = g.dims();
+  const auto& sp = g.spacing();
   // The three axis pairs: diagonal pairs cost four times as much and mostly
   // add voxel-scale noise; centres between voxels are depth maxima.
-  const std::array<std::array<int, 3>, 3> steps = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  std::array<double, 3> step;
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    double step2 = 0;
+    for (std::size_t a = 0; a < 3; ++a) step2 += (a == axis ? 1 : 0) * sp[a] * sp[a];
+    step[axis] = std::sqrt(step2);
+  }
   // A pair marks voxels of planes k and k + 1: even planes run in parallel,
   // then odd ones, so that no two tasks write one voxel.
   for (std::size_t parity = 0; parity < 2; ++parity)
@@ -590,12 +607,17 @@ inline void mark_medial_pairs(const Medial_input& in, std::vector<std::uint8_t>&
       const std::size_t k = 2 * half + parity;
       for (std::size_t j = 0; j < d[1]; ++j)
         for (std::size_t i = 0; i < d[0]; ++i) {
-          if (in.ft[in.g.index(i, j, k)].empty()) continue;
-          for (const auto& e : steps) {
-            if ((e[0] < 0 && i == 0) || (e[0] > 0 && i + 1 >= d[0]) || (e[1] < 0 && j == 0) ||
-                (e[1] > 0 && j + 1 >= d[1]) || (e[2] > 0 && k + 1 >= d[2]))
-              continue;
-            in.test_pair(i, j, k, e, medial);
+          const std::size_t v = g.index(i, j, k);
+          const Face_offset& fv = in.ft[v];
+          if (fv.empty()) continue;
+          const std::array<std::size_t, 3> c = {i, j, k};
+          double depth = -1;  // computed for the first pair that needs it
+          for (std::size_t axis = 0; axis < 3; ++axis) {
+            if (c[axis] + 1 >= d[axis]) continue;
+            const Face_offset& fu = in.ft[v + g.stride()[axis]];
+            if (fu.empty() || same_face(fv, fu, axis)) continue;
+            if (depth < 0) depth = std::sqrt(g.squared_length(fv));
+            in.test_pair(i, j, k, axis, step[axis], depth, medial);
           }
         }
     });
@@ -636,6 +658,18 @@ inline void mark_depth_maxima(const Medial_input& in, std::vector<std::uint8_t>&
   });
 }
 
+/// best[i] = max(best[i], from[i] - length) where from_label[i] == label[i],
+/// for i < n: one step of the pruning's sweeps for a whole row, written
+/// without a branch so that it vectorises.
+inline void relax_row(float* best, const std::uint16_t* label, const float* from,
+                      const std::uint16_t* from_label, std::ptrdiff_t n, float length) {
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const float b = best[i], c = from[i] - length;
+    const float m = b < c ? c : b;  // both computed: a short-circuit is a branch
+    best[i] = from_label[i] == label[i] ? m : b;
+  }
+}
+
 /// Scale-axis pruning (see Feature_size_options): F(v) = max over w of the
 /// region of scale * r(w) - d(w, v), d the 26-neighbour chamfer path length
 /// inside the region, by one forward and one backward raster sweep (a path
@@ -653,37 +687,35 @@ inline void prune_medial_voxels(const Medial_input& in, const Feature_size_optio
     const double r2 = g.squared_length(in.ft[v]);
     scratch[v] = std::isinf(r2) ? 0.0f : float(options.scale * std::sqrt(r2));
   });
-  struct Step {
-    int dx, dy, dz;
-    std::ptrdiff_t offset;
-    float length;
+  auto step_length = [&](int dx, int dy, int dz) {
+    return float(std::sqrt(dx * dx * sp[0] * sp[0] + dy * dy * sp[1] * sp[1] + dz * dz * sp[2] * sp[2]));
   };
-  std::vector<Step> steps;  // the 13 neighbours earlier in raster order
-  for (int dz = -1; dz <= 0; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (dz == 0 && (dy > 0 || (dy == 0 && dx >= 0))) continue;
-        steps.push_back(
-            {dx, dy, dz, std::ptrdiff_t(dx) + std::ptrdiff_t(d[0]) * (dy + std::ptrdiff_t(d[1]) * dz),
-             float(std::sqrt(dx * dx * sp[0] * sp[0] + dy * dy * sp[1] * sp[1] + dz * dz * sp[2] * sp[2]))});
-      }
   const std::ptrdiff_t nx = std::ptrdiff_t(d[0]), ny = std::ptrdiff_t(d[1]), nz = std::ptrdiff_t(d[2]);
+  // The 13 neighbours earlier in raster order are the voxel before in the
+  // row and x - 1 .. x + 1 of four earlier rows, (j - 1, k) and (j - 1 ..
+  // j + 1, k - 1), all final when the row runs. So the four rows are taken
+  // first, as whole-row loops that vectorise, and only the in-row step is
+  // sequential. F is a max of the same candidates in another order: the
+  // same floats.
+  const std::array<std::array<int, 2>, 4> earlier_rows = {{{-1, 0}, {-1, -1}, {0, -1}, {1, -1}}};
   auto sweep_row = [&](int sg, std::ptrdiff_t j, std::ptrdiff_t k) {
-    for (std::ptrdiff_t ii = 0; ii < nx; ++ii) {
-      const std::ptrdiff_t i = sg > 0 ? ii : nx - 1 - ii;
-      const std::ptrdiff_t v = i + nx * (j + ny * k);
-      const bool interior = i > 0 && j > 0 && k > 0 && i + 1 < nx && j + 1 < ny && k + 1 < nz;
-      const std::uint16_t label = in.labels[std::size_t(v)];
-      float best = scratch[std::size_t(v)];
-      for (const Step& s : steps) {
-        if (!interior) {
-          const std::ptrdiff_t x = i + sg * s.dx, y = j + sg * s.dy, z = k + sg * s.dz;
-          if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) continue;
-        }
-        const std::size_t w = std::size_t(v + sg * s.offset);
-        if (in.labels[w] == label) best = std::max(best, scratch[w] - s.length);
-      }
-      scratch[std::size_t(v)] = best;
+    const std::size_t row = std::size_t(nx * (j + ny * k));
+    float* best = scratch.data() + row;
+    const std::uint16_t* label = in.labels.data() + row;
+    for (const auto& r : earlier_rows) {
+      const std::ptrdiff_t y = j + sg * r[0], z = k + sg * r[1];
+      if (y < 0 || z < 0 || y >= ny || z >= nz) continue;
+      const std::size_t other = std::size_t(nx * (y + ny * z));
+      const float* from = scratch.data() + other;
+      const std::uint16_t* from_label = in.labels.data() + other;
+      relax_row(best, label, from, from_label, nx, step_length(0, r[0], r[1]));
+      relax_row(best + 1, label + 1, from, from_label, nx - 1, step_length(1, r[0], r[1]));
+      relax_row(best, label, from + 1, from_label + 1, nx - 1, step_length(1, r[0], r[1]));
+    }
+    const float length = step_length(1, 0, 0);
+    for (std::ptrdiff_t ii = 1; ii < nx; ++ii) {
+      const std::ptrdiff_t i = sg > 0 ? ii : nx - 1 - ii, w = i - sg;
+      if (label[w] == label[i]) best[i] = std::max(best[i], best[w] - length);
     }
   };
   // Each sweep reads the 13 neighbours before each voxel: by wavefronts.
