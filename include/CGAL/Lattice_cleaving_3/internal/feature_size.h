@@ -251,28 +251,26 @@ void lower_envelope(Envelope_scratch& e, int m, int n, double s2, Emit emit) {
   }
 }
 
-/// The store of most passes: a plain assignment.
-struct Assign {
-  template <class T>
-  void operator()(T& to, const T& from) const {
-    to = from;
-  }
-};
+/// The store of most passes: out[v] = result.
+template <class Array>
+auto assign_to(Array& out) {
+  return [&out](std::size_t v, const typename Array::value_type& result) { out[v] = result; };
+}
 
-/// Runs f(scratch, in_row, out_row, n) on every row along axis a of `in`
-/// and `out` (possibly the same array). in_row is the row of `in`,
-/// contiguous; f writes the row's results to out_row and returns true, or
-/// returns false when the row stays as it is (no sites: most rows of the
-/// second EDT). store(out[v], result) then puts each result in place: an
-/// assignment, or the merge of the feature transform, which saves a pass
-/// over the volume. Rows along x are read in place; rows along y and z are
-/// gathered 16 at a time (consecutive x), so that memory is read in cache
-/// lines. Rows are independent: the planes normal to the third axis run in
-/// parallel, each with its own buffers and scratch.
-template <class In, class Out, class F, class Store>
-void for_each_row(const Voxel_grid& g, int a, const In& in, Out& out, F f, Store store) {
+/// Runs f(scratch, in_row, out_row, n) on every row along axis a of `in`.
+/// in_row is the row of `in`, contiguous; f writes the row's results to
+/// out_row and returns true, or returns false when the row stays as it is
+/// (no sites: many rows of the second EDT's first pass). store(v, result)
+/// then puts the result of each voxel v in place (`in` may be the array
+/// written): an assignment, or the merge of the feature transform or the
+/// final sum of the lfs, each saving a pass over the volume. Rows along x
+/// are read in place; rows along y and z are gathered 16 at a time
+/// (consecutive x), so that memory is read in cache lines. Rows are
+/// independent: the planes normal to the third axis run in parallel, each
+/// with its own buffers and scratch.
+template <class Out_value, class In, class F, class Store>
+void for_each_row(const Voxel_grid& g, int a, const In& in, F f, Store store) {
   using In_value = typename In::value_type;
-  using Out_value = typename Out::value_type;
   const std::size_t n = g.dims()[std::size_t(a)], st = g.stride()[std::size_t(a)];
   const std::size_t block = a == 0 ? 1 : 16;
   const std::size_t b_axis = a == 0 ? 1 : 0, c_axis = a == 2 ? 1 : 2;
@@ -288,7 +286,7 @@ void for_each_row(const Voxel_grid& g, int a, const In& in, Out& out, F f, Store
       const std::size_t base = b0 * sb + c * g.stride()[c_axis];
       if (a == 0) {
         if (f(e, in.data() + base, out_buffer.data(), n))
-          for (std::size_t t = 0; t < n; ++t) store(out[base + t], out_buffer[t]);
+          for (std::size_t t = 0; t < n; ++t) store(base + t, out_buffer[t]);
         continue;
       }
       for (std::size_t t = 0; t < n; ++t)
@@ -299,7 +297,7 @@ void for_each_row(const Voxel_grid& g, int a, const In& in, Out& out, F f, Store
       if (!any) continue;
       for (std::size_t t = 0; t < n; ++t)
         for (std::size_t b = 0; b < count; ++b)
-          if (written[b]) store(out[base + b * sb + t * st], out_buffer[b * n + t]);
+          if (written[b]) store(base + b * sb + t * st, out_buffer[b * n + t]);
     }
   });
 }
@@ -349,14 +347,14 @@ void face_pass(const Voxel_grid& g, const std::vector<std::uint16_t>& labels, Fa
     });
     return true;
   };
-  for_each_row(g, O, labels, out, row_pass, Assign());
+  for_each_row<Face_offset>(g, O, labels, row_pass, assign_to(out));
 }
 
 /// A later pass of the feature transform along axis A: each voxel takes,
 /// among the faces held by the voxels of its row of `in`, the nearest, and
-/// stores it into `out` by `store`.
+/// stores it by store(v, face).
 template <int A, class Store>
-void feature_pass(const Voxel_grid& g, const Face_offsets& in, Face_offsets& out, Store store) {
+void feature_pass(const Voxel_grid& g, const Face_offsets& in, Store store) {
   const double s = g.spacing()[std::size_t(A)], s2 = s * s;
   auto row_pass = [&](Envelope_scratch& e, const Face_offset* row, Face_offset* result, std::size_t n) {
     int m = 0;
@@ -375,7 +373,7 @@ void feature_pass(const Voxel_grid& g, const Face_offsets& in, Face_offsets& out
     });
     return true;
   };
-  for_each_row(g, A, in, out, row_pass, store);
+  for_each_row<Face_offset>(g, A, in, row_pass, store);
 }
 
 /// Exact Euclidean feature transform of the interface: for every voxel the
@@ -385,19 +383,19 @@ void feature_pass(const Voxel_grid& g, const Face_offsets& in, Face_offsets& out
 /// distance as it stores.
 inline Face_offsets interface_feature_transform(const Voxel_grid& g,
                                                 const std::vector<std::uint16_t>& labels) {
-  auto nearer = [&g](Face_offset& best, const Face_offset& f) {
-    if (!f.empty() && g.squared_length(f) < g.squared_length(best)) best = f;
-  };
   Face_offsets best, ft;
+  auto nearer = [&](std::size_t v, const Face_offset& f) {
+    if (!f.empty() && g.squared_length(f) < g.squared_length(best[v])) best[v] = f;
+  };
   face_pass<0>(g, labels, best);
-  feature_pass<1>(g, best, best, Assign());
-  feature_pass<2>(g, best, best, Assign());
+  feature_pass<1>(g, best, assign_to(best));
+  feature_pass<2>(g, best, assign_to(best));
   face_pass<1>(g, labels, ft);
-  feature_pass<2>(g, ft, ft, Assign());
-  feature_pass<0>(g, ft, best, nearer);
+  feature_pass<2>(g, ft, assign_to(ft));
+  feature_pass<0>(g, ft, nearer);
   face_pass<2>(g, labels, ft);
-  feature_pass<0>(g, ft, ft, Assign());
-  feature_pass<1>(g, ft, best, nearer);
+  feature_pass<0>(g, ft, assign_to(ft));
+  feature_pass<1>(g, ft, nearer);
   return best;
 }
 
@@ -408,8 +406,11 @@ Face_offsets interface_feature_transform(const Labels& labels) {
 
 /// Exact squared Euclidean distance transform in place: `values` holds 0
 /// at the sites and +inf elsewhere (any finite heights work: the result is
-/// min_u |v - u|^2 + values[u]). Three separable passes.
-inline void squared_distance_transform(const Voxel_grid& g, std::vector<float>& values) {
+/// min_u |v - u|^2 + values[u]). Three separable passes; the last stores by
+/// finish(v, squared distance), except in rows with no finite value, which
+/// stay +inf.
+template <class Finish>
+void squared_distance_transform(const Voxel_grid& g, std::vector<float>& values, Finish finish) {
   for (int a = 0; a < 3; ++a) {
     const double s = g.spacing()[std::size_t(a)], s2 = s * s;
     auto row_pass = [&](Envelope_scratch& e, const float* row, float* result, std::size_t n) {
@@ -429,8 +430,16 @@ inline void squared_distance_transform(const Voxel_grid& g, std::vector<float>& 
       });
       return true;
     };
-    for_each_row(g, a, values, values, row_pass, Assign());
+    if (a < 2)
+      for_each_row<float>(g, a, values, row_pass, assign_to(values));
+    else
+      for_each_row<float>(g, a, values, row_pass, finish);
   }
+}
+
+/// The squared distances themselves.
+inline void squared_distance_transform(const Voxel_grid& g, std::vector<float>& values) {
+  squared_distance_transform(g, values, assign_to(values));
 }
 
 struct Feature_size_options {
@@ -644,7 +653,15 @@ inline void mark_depth_maxima(const Medial_input& in, std::vector<std::uint8_t>&
       for (std::size_t i = 1; i + 1 < d[0]; ++i) {
         const std::size_t v = in.g.index(i, j, k);
         if (medial[v] || in.ft[v].empty()) continue;
-        const double depth = in.g.squared_length(in.ft[v]);
+        const Face_offset& f = in.ft[v];
+        const double depth = in.g.squared_length(f);
+        // First the neighbour away from the face, the likeliest to be deeper:
+        // most voxels stop there. (The answer is over all 26 either way.)
+        auto away = [](std::int16_t h) { return std::ptrdiff_t(h < 0) - std::ptrdiff_t(h > 0); };
+        const std::size_t w0 =
+            std::size_t(std::ptrdiff_t(v) + away(f.d[0]) +
+                        std::ptrdiff_t(d[0]) * (away(f.d[1]) + std::ptrdiff_t(d[1]) * away(f.d[2])));
+        if (in.labels[w0] == in.labels[v] && in.g.squared_length(in.ft[w0]) > depth) continue;
         bool maximum = true;
         for (std::ptrdiff_t o : offsets) {
           const std::size_t w = std::size_t(std::ptrdiff_t(v) + o);
@@ -757,9 +774,10 @@ std::vector<float> local_feature_size(const Labels& labels, const Feature_size_o
     for_each_voxel(
         g, [&](std::size_t v) { lfs[v] = medial[v] ? 0.0f : std::numeric_limits<float>::infinity(); });
   }
-  squared_distance_transform(g, lfs);
-  for_each_voxel(g, [&](std::size_t v) {
-    lfs[v] = float(std::sqrt(double(lfs[v])) + std::sqrt(g.squared_length(ft[v])));
+  // The sum is the store of the last pass (a voxel of a row left +inf has
+  // lfs +inf, as the sum would give).
+  squared_distance_transform(g, lfs, [&](std::size_t v, float d2) {
+    lfs[v] = float(std::sqrt(double(d2)) + std::sqrt(g.squared_length(ft[v])));
   });
   return lfs;
 }
