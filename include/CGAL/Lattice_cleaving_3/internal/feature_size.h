@@ -524,11 +524,30 @@ struct Medial_input {
     return true;
   }
 
-  /// The pair rule for v = (i, j, k) and u = v + e, e the unit step along
-  /// axis `axis`, of length `step`, when u has a face and it is not v's
-  /// (mark_medial_pairs sorts those out); `depth` is v's distance to its
-  /// face. Marks v or u (or both).
-  void test_pair(std::size_t i, std::size_t j, std::size_t k, std::size_t axis, double step, double depth,
+  /// Cheap necessary condition of the pair rule for v and u = v + e_axis,
+  /// both with a face, first: seen from m at distance >= rho under an angle
+  /// >= theta, the faces are >= sqrt(2 (1 - cos theta)) rho apart; rho >=
+  /// depth(v) - |vu| - r with r the faces' half diagonal, `step` = |vu|.
+  /// From the offsets alone (A - B = fv - fu - 2 e_axis in half voxels):
+  /// most pairs that get here stop here (80% on iso2mesh_head3).
+  bool may_be_medial(const Face_offset& fv, const Face_offset& fu, std::size_t axis, double step,
+                     double depth) const {
+    const auto& sp = g.spacing();
+    double ab2 = 0;
+    for (std::size_t a = 0; a < 3; ++a) {
+      const long h = long(fv.d[a]) - long(fu.d[a]) - (a == axis ? 2 : 0);
+      const double x = 0.5 * sp[a] * double(h);
+      ab2 += x * x;
+    }
+    const double rho = depth - step - face_radius;
+    return !(rho > 0 && std::sqrt(ab2) + 2 * face_radius < separation * rho);
+  }
+
+  /// The rest of the pair rule for v = (i, j, k) and u = v + e, e the unit
+  /// step along axis `axis`, when u has a face, it is not v's and
+  /// may_be_medial() holds (mark_medial_pairs sorts those out). Marks v or u
+  /// (or both).
+  void test_pair(std::size_t i, std::size_t j, std::size_t k, std::size_t axis,
                  std::vector<std::uint8_t>& medial) const {
     std::array<int, 3> e = {0, 0, 0};
     e[axis] = 1;
@@ -538,18 +557,6 @@ struct Medial_input {
     const std::size_t v = g.index(i, j, k), u = v + g.stride()[axis];
     const std::array<long, 3> hA = site(i, j, k), hB = site(cu[0], cu[1], cu[2]);
     const auto& sp = g.spacing();
-    // Cheap necessary condition first: seen from m at distance >= rho under
-    // an angle >= theta, the faces are >= sqrt(2 (1 - cos theta)) rho apart;
-    // rho >= depth(v) - |vu| - r with r the faces' half diagonal.
-    {
-      double ab2 = 0;
-      for (std::size_t a = 0; a < 3; ++a) {
-        const double x = 0.5 * sp[a] * double(hA[a] - hB[a]);
-        ab2 += x * x;
-      }
-      const double rho = depth - step - face_radius;
-      if (rho > 0 && std::sqrt(ab2) + 2 * face_radius < separation * rho) return;
-    }
     const auto A = g.position(hA), B = g.position(hB);
     const std::array<double, 3> pv = {double(i) * sp[0], double(j) * sp[1], double(k) * sp[2]};
     // Between the face centres: g(t) = |v + t D - A|^2 - |v + t D - B|^2 is
@@ -626,7 +633,7 @@ inline void mark_medial_pairs(const Medial_input& in, std::vector<std::uint8_t>&
             const Face_offset& fu = in.ft[v + g.stride()[axis]];
             if (fu.empty() || same_face(fv, fu, axis)) continue;
             if (depth < 0) depth = std::sqrt(g.squared_length(fv));
-            in.test_pair(i, j, k, axis, step[axis], depth, medial);
+            if (in.may_be_medial(fv, fu, axis, step[axis], depth)) in.test_pair(i, j, k, axis, medial);
           }
         }
     });
