@@ -169,9 +169,20 @@ class Voxel_grid {
       if (dims[std::size_t(a)] > 16000)
         throw std::length_error("feature size: more than 16000 voxels along an axis (offsets are 16-bit)");
       half2_[std::size_t(a)] = 0.25 * spacing[std::size_t(a)] * spacing[std::size_t(a)];
+      // The terms of squared_length() for every offset of the grid,
+      // computed as the formula does (same bits): a load instead of a
+      // conversion and two products, in the hottest expression of the file.
+      const int reach = 2 * int(dims[std::size_t(a)]);
+      auto& table = square_[std::size_t(a)];
+      table.resize(std::size_t(2 * reach + 1));
+      for (int h = -reach; h <= reach; ++h) table[std::size_t(h + reach)] = half2_[std::size_t(a)] * h * h;
+      centre_[std::size_t(a)] = table.data() + reach;
     }
     stride_ = {1, dims[0], dims[0] * dims[1]};
   }
+  // centre_ points into square_.
+  Voxel_grid(const Voxel_grid&) = delete;
+  Voxel_grid& operator=(const Voxel_grid&) = delete;
   std::size_t size() const { return n_; }
   const std::array<std::size_t, 3>& dims() const { return dims_; }
   const std::array<double, 3>& spacing() const { return spacing_; }
@@ -180,10 +191,12 @@ class Voxel_grid {
     return i + dims_[0] * (j + dims_[1] * k);
   }
 
-  /// Squared physical length of an offset (+inf when empty).
+  /// Squared physical length of an offset (+inf when empty) between a
+  /// voxel centre and a point of the grid (|f.d[a]| <= 2 dims[a]):
+  /// half2[0] f.d[0]^2 + half2[1] f.d[1]^2 + half2[2] f.d[2]^2.
   double squared_length(const Face_offset& f) const {
     if (f.empty()) return std::numeric_limits<double>::infinity();
-    return half2_[0] * f.d[0] * f.d[0] + half2_[1] * f.d[1] * f.d[1] + half2_[2] * f.d[2] * f.d[2];
+    return centre_[0][f.d[0]] + centre_[1][f.d[1]] + centre_[2][f.d[2]];
   }
   /// Physical position (relative to the centre of voxel 0) of the point at
   /// half-voxel coordinates h.
@@ -195,6 +208,8 @@ class Voxel_grid {
  private:
   std::array<std::size_t, 3> dims_, stride_;
   std::array<double, 3> spacing_, half2_;
+  std::array<std::vector<double>, 3> square_;  // half2[a] h^2 for h = -2 dims[a] .. 2 dims[a]
+  std::array<const double*, 3> centre_;        // at h = 0
   std::size_t n_ = 0;
 };
 
