@@ -751,10 +751,15 @@ inline void prune_medial_voxels(const Medial_input& in, const Feature_size_optio
       relax_row(best + 1, label + 1, from, from_label, nx - 1, step_length(1, r[0], r[1]));
       relax_row(best, label, from + 1, from_label + 1, nx - 1, step_length(1, r[0], r[1]));
     }
+    // The in-row step, with the previous voxel's value kept in a register
+    // (through memory, each voxel would wait for the store before it).
     const float length = step_length(1, 0, 0);
+    float previous = best[sg > 0 ? 0 : nx - 1];
     for (std::ptrdiff_t ii = 1; ii < nx; ++ii) {
-      const std::ptrdiff_t i = sg > 0 ? ii : nx - 1 - ii, w = i - sg;
-      if (label[w] == label[i]) best[i] = std::max(best[i], best[w] - length);
+      const std::ptrdiff_t i = sg > 0 ? ii : nx - 1 - ii;
+      float b = best[i];
+      if (label[i - sg] == label[i]) b = std::max(b, previous - length);
+      best[i] = previous = b;
     }
   };
   // Each sweep reads the 13 neighbours before each voxel: by wavefronts.
