@@ -5,13 +5,17 @@
 // stage on label volumes, to show linear time independent of the label
 // count. Not a timed test.
 //
-//   sizing_field_benchmark [--repeat N] [--threads T] [--lfs-only] [--dump PREFIX] VOLUME...
+//   sizing_field_benchmark [--repeat N] [--threads T] [--lfs-only] [--stages] [--dump PREFIX] VOLUME...
 //
 // One line per volume and stage: name, voxels, labels, stage, median wall
 // and CPU seconds over N runs (default 3), CPU ns per voxel, bytes held.
 // (The machine is shared: CPU seconds are the comparable number.)
 // --threads T runs in a T-thread arena (default: TBB's default).
 // --lfs-only skips the Sizing_grid and Label_pyramid stages.
+// --stages adds one line per stage of local_feature_size (lfs:...), timed
+// apart by the same calls in the same order, each the median of N runs
+// (a rule's run includes copying the 1-byte marks it starts from; bytes
+// are not tracked there: 0).
 // --dump PREFIX writes the lfs floats of each volume, raw, to
 // PREFIX<volume>.lfs: the files (or their md5s) show that a faster lfs
 // gives the same bytes.
@@ -26,11 +30,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,6 +70,44 @@ std::string base_name(const std::string& path) {
   return s.substr(0, s.find('.'));
 }
 
+/// The stages of internal::local_feature_size() with a label image, each
+/// timed: the same calls as there, in the same order.
+template <class Report>
+void time_lfs_stages(const Domain& domain, int repeat, Report report) {
+  const internal::Feature_size_options options;
+  const internal::Voxel_grid g(domain.dims(), domain.spacing());
+  std::vector<std::uint16_t> labels;
+  internal::Face_offsets ft;
+  std::vector<std::uint8_t> medial;
+  std::vector<float> lfs;
+  report("lfs:label_copy", median_seconds(repeat, [&] { labels = internal::compact_labels(domain); }));
+  report("lfs:transform",
+         median_seconds(repeat, [&] { ft = internal::interface_feature_transform(g, labels); }));
+  const internal::Medial_input in(g, labels, ft, options);
+  report("lfs:pair_rule", median_seconds(repeat, [&] {
+           medial.assign(g.size(), 0);
+           internal::mark_medial_pairs(in, medial);
+         }));
+  const std::vector<std::uint8_t> pairs = medial;
+  report("lfs:depth_maxima", median_seconds(repeat, [&] {
+           medial = pairs;
+           internal::mark_depth_maxima(in, medial);
+         }));
+  const std::vector<std::uint8_t> marked = medial;
+  report("lfs:pruning", median_seconds(repeat, [&] {
+           medial = marked;
+           internal::prune_medial_voxels(in, options, medial, lfs);
+         }));
+  report("lfs:edt_and_sum", median_seconds(repeat, [&] {
+           lfs.resize(g.size());
+           internal::for_each_voxel(
+               g, [&](std::size_t v) { lfs[v] = medial[v] ? 0.0f : std::numeric_limits<float>::infinity(); });
+           internal::squared_distance_transform(g, lfs, [&](std::size_t v, float d2) {
+             lfs[v] = float(std::sqrt(double(d2)) + std::sqrt(g.squared_length(ft[v])));
+           });
+         }));
+}
+
 bool write_floats(const std::string& path, const std::vector<float>& values) {
   std::ofstream out(path, std::ios::binary);
   out.write(reinterpret_cast<const char*>(values.data()), std::streamsize(values.size() * sizeof(float)));
@@ -75,7 +119,7 @@ bool write_floats(const std::string& path, const std::vector<float>& values) {
 int main(int argc, char** argv) {
   int repeat = 3;
   unsigned threads = 0;
-  bool lfs_only = false;
+  bool lfs_only = false, stages = false;
   std::string dump;
   std::vector<std::string> paths;
   for (int a = 1; a < argc; ++a) {
@@ -88,13 +132,15 @@ int main(int argc, char** argv) {
       dump = argv[++a];
     else if (arg == "--lfs-only")
       lfs_only = true;
+    else if (arg == "--stages")
+      stages = true;
     else
       paths.push_back(arg);
   }
   if (paths.empty()) {
     std::fprintf(stderr,
-                 "usage: sizing_field_benchmark [--repeat N] [--threads T] [--lfs-only] [--dump PREFIX] "
-                 "VOLUME...\n");
+                 "usage: sizing_field_benchmark [--repeat N] [--threads T] [--lfs-only] [--stages] "
+                 "[--dump PREFIX] VOLUME...\n");
     return 2;
   }
   // Without --threads, TBB's default (no arena).
@@ -125,6 +171,10 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "cannot write %s%s.lfs\n", dump.c_str(), base_name(path).c_str());
       return 1;
     }
+    if (stages)
+      run([&] {
+        time_lfs_stages(domain, repeat, [&](const char* stage, Seconds s) { report(stage, s, 0); });
+      });
     if (lfs_only) continue;
     internal::Sizing_grid_options options;
     options.min_cell_size = domain.sampling_step();
