@@ -267,39 +267,66 @@ TEST(Adaptive, BudgetSearchFindsTheFloor) {
 
 // Mean thickness T = 2 V / A: a sheet 3 voxels thick across a box of
 // voxels 0.5 wide has T = 1.5 (its faces with the rest of the image; the
-// box faces do not count), and the rest T = 2 * 37 * 0.5 / 2 = 18.5.
+// box faces do not count), and the rest T = 2 * 37 * 0.5 / 2 = 18.5; the
+// two share 2 x 40 x 40 faces of area 0.25.
 TEST(Adaptive, LabelThicknessOfASheet) {
   LC::internal::Voxel_labels labels({40, 40, 40}, {0.5, 0.5, 0.5}, {0, 0, 0});
   for (std::size_t k = 10; k < 13; ++k)
     for (std::size_t j = 0; j < 40; ++j)
       for (std::size_t i = 0; i < 40; ++i) labels.set(i, j, k, 1);
   const LC::internal::Label_thickness t = LC::internal::label_thickness(labels);
-  EXPECT_DOUBLE_EQ(t.per_voxel[5 + 40 * (5 + 40 * 11)], 1.5);
-  EXPECT_DOUBLE_EQ(t.per_voxel[0], 18.5);
-  // Equal interface areas: the weighted median is the smaller value.
-  EXPECT_DOUBLE_EQ(t.reference, 1.5);
-  // One label, no interface: infinite thickness, no reference.
+  EXPECT_DOUBLE_EQ(t.thickness.at(1), 1.5);
+  EXPECT_DOUBLE_EQ(t.thickness.at(0), 18.5);
+  ASSERT_EQ(t.pair_area.size(), 1u);
+  EXPECT_DOUBLE_EQ(t.pair_area.at({0, 1}), 2 * 40 * 40 * 0.25);
+  EXPECT_EQ(t.material[5 + 40 * (5 + 40 * 11)], 1);
+  // One label, no interface: infinite thickness, no pairs.
   const LC::internal::Label_thickness none =
       LC::internal::label_thickness(LC::internal::Voxel_labels({4, 4, 4}, {1, 1, 1}, {0, 0, 0}));
-  EXPECT_TRUE(std::isinf(none.per_voxel[0]));
-  EXPECT_EQ(none.reference, 0.0);
+  EXPECT_TRUE(std::isinf(none.thickness.at(0)));
+  EXPECT_TRUE(none.pair_area.empty());
 }
 
-// The budget's per-label floors (Sizing_grid_options): a label of
-// thickness ratio r below 1/sqrt(2) gets the floor times the power of two
-// nearest to r, never below fine_cell_size; a small label is halved until
-// it holds two cells of its floor.
+// The floor shifts minimise sqrt(interface cost) x worst h / T
+// (label_floors.h): a thin label of small area is refined until it is no
+// longer the worst, a thin label holding half the area is not refined
+// when that would cost more than it gains, and one floor is kept when the
+// labels are equally thick.
+TEST(Adaptive, LabelFloorShiftsAreTheGreedyMinimax) {
+  using Shifts = std::map<int, int>;
+  // Label 1 (T = 1) is 4x thinner than 0 and 2 (T = 4) and has a hundredth
+  // of the area: refining it twice costs 1.03x in sqrt(cost) and divides
+  // the worst loss by 4; a third level would leave 0 and 2 the worst.
+  EXPECT_EQ(
+      LC::internal::label_floor_shifts({{0, 4.0}, {1, 1.0}, {2, 4.0}}, {{{0, 1}, 1.0}, {{0, 2}, 100.0}}),
+      (Shifts{{0, 0}, {1, 2}, {2, 0}}));
+  // A thin label (T = 1) sharing the area half and half with one nearly as
+  // thin (T = 1.5): refining it would multiply sqrt(cost) by 1.58 and
+  // leave the other the worst at 2/3 of the loss: no gain, one floor.
+  EXPECT_EQ(
+      LC::internal::label_floor_shifts({{0, 10.0}, {1, 1.0}, {2, 1.5}}, {{{0, 1}, 100.0}, {{0, 2}, 100.0}}),
+      (Shifts{{0, 0}, {1, 0}, {2, 0}}));
+  // Equal thickness: a single floor.
+  EXPECT_EQ(LC::internal::label_floor_shifts({{0, 2.0}, {1, 2.0}}, {{{0, 1}, 10.0}}),
+            (Shifts{{0, 0}, {1, 0}}));
+  // No interface (infinite thickness): nothing to refine.
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(LC::internal::label_floor_shifts({{0, inf}}, {}), (Shifts{{0, 0}}));
+}
+
+// The budget's per-label floors (Sizing_grid_options): a label of floor
+// shift k gets the floor / 2^k, never below fine_cell_size; a small label
+// is halved until it holds two cells of its floor.
 TEST(Adaptive, ThinAndSmallLabelsGetFinerFloors) {
   const std::array<std::size_t, 3> dims = {6, 1, 1};
   const std::vector<float> lfs(6, 0.0f);  // every target is the floor
-  const std::vector<float> thickness = {10.0f, 7.5f, 6.0f, 2.6f, 1.2f, 0.1f};
+  const std::vector<std::uint8_t> shifts = {0, 0, 1, 2, 3, 9};
   LC::internal::Sizing_grid_options o;
   o.min_cell_size = 16;
   o.fine_cell_size = 1;
-  o.label_thickness = &thickness;
-  o.thickness_reference = 10;
+  o.label_floor_shift = &shifts;
   const LC::internal::Sizing_grid g(lfs, dims, {1, 1, 1}, {0, 0, 0}, o);
-  const double expected[6] = {16, 16, 8, 4, 2, 1};  // ratios 1, 0.75, 0.6, 0.26, 0.12, 0.01
+  const double expected[6] = {16, 16, 8, 4, 2, 1};
   for (std::size_t i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ(g.voxel_size(i, 0, 0), expected[i]) << i;
   // Small labels: 2 * 16^3 > 5000 >= 2 * 8^3, and 1 voxel only fits 1^3.
   const std::vector<std::uint32_t> sizes = {100000, 5000, 1, 100000, 100000, 100000};
@@ -389,7 +416,11 @@ TEST(Adaptive, DefaultSliverPassMovesVerticesOnly) {
   const LC::Label_image image =
       LC::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/totalseg_abdomen_small.nrrd");
   CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
-  const CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::max_tetrahedra = 200000);
+  // One floor for all labels: the thin labels' finer floors leave a
+  // transition tetrahedron at 4.1 degrees that vertex moves alone cannot
+  // lift to 8 (doc/quality.md); this test is about what the pass may move.
+  const CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::max_tetrahedra = 200000,
+                                              CGAL::parameters::thin_label_floors = false);
   const Result passed = run(domain, criteria);
   Result cleaved;
   cleaved.mesh = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::improve_quality = false,

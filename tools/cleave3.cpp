@@ -85,9 +85,9 @@ const char* const usage_text =
     "  --max-tetrahedra N  graded meshes: the finest cell grows until the mesh is predicted to\n"
     "                      have at most about N tetrahedra; 0: no budget. Default 2000000,\n"
     "                      unless --cell-size is given (then no budget)\n"
-    "  --thin-label-floors under the budget, thin labels keep finer interface cells (their\n"
-    "                      floor follows their mean thickness): higher min Dice at the same\n"
-    "                      size, lower min dihedral angle (doc/grading.md)\n"
+    "  --no-thin-label-floors  under the budget, one interface floor for every label; by\n"
+    "                      default thin labels keep finer interface cells, chosen from their\n"
+    "                      mean thickness to lift the worst label's accuracy (doc/grading.md)\n"
     "  --sizing-field F    graded meshes: a scalar volume of maximum cell sizes (physical units)\n"
     "  --alpha-short A     violation threshold on the short (diagonal) lattice edges, in (0, 0.5)\n"
     "  --alpha-long B      violation threshold on the long (axis) lattice edges, in (0, 0.5)\n"
@@ -317,8 +317,9 @@ int main(int argc, char** argv) {
       if (!number(&options.alpha_long, true)) return exit_usage;
     } else if (a == "--uniform") {
       options.uniform = true;
-    } else if (a == "--thin-label-floors") {
-      options.thin_label_floors = true;
+    } else if (a == "--thin-label-floors" || a == "--no-thin-label-floors") {
+      // --thin-label-floors, the default, is still accepted.
+      options.thin_label_floors = a == "--thin-label-floors";
       meshing_flags = true;
     } else if (a == "--label-indicators") {
       if (!value(&options.label_indicators)) return exit_usage;

@@ -34,7 +34,7 @@ struct Cleave3_options {
   std::vector<std::int32_t> strip;          ///< --strip labels
   unsigned threads = 0;                     ///< --threads; 0: library default (all hardware threads)
   bool uniform = false;                     ///< --uniform: no octree grading
-  bool thin_label_floors = false;           ///< --thin-label-floors
+  bool thin_label_floors = true;            ///< --no-thin-label-floors turns it off
   std::string label_indicators;             ///< --label-indicators NAME (Label_indicators); empty: faithful
   std::optional<double> max_cell_size;      ///< --max-cell-size, > 0; unset: no cap
   std::optional<double> grading_rate;       ///< --grading-rate, > 0; unset: library default (1)

@@ -67,10 +67,11 @@ struct Cleaving_parameters {
   double feature_scale_ = 1.0;
   Sizing_function sizing_field_;
   // Under a tetrahedron budget, thin labels get interface floors below the
-  // budget's in proportion to their mean thickness (doc/grading.md, rule
-  // 5): higher min Dice at the same size, lower min dihedral angles (more
-  // level transitions meet interfaces); off by default.
-  bool thin_label_floors_ = false;
+  // budget's, chosen from the labels' mean thickness and shared areas to
+  // lift the worst label (doc/grading.md, rule 5, label_floors.h): higher
+  // min Dice at the same size, lower min dihedral angles (more level
+  // transitions meet interfaces).
+  bool thin_label_floors_ = true;
   // Tetrahedron budget of adaptive meshes (doc/grading.md): the finest cell
   // grows until the predicted mesh has at most this many tetrahedra. Given
   // or not: not given, the default applies only when the finest cell is the
@@ -262,7 +263,7 @@ class Cleaving_criteria_3_impl {
 /// - `max_tetrahedra`: the budget of an adaptive mesh; the finest cell grows
 ///   until the predicted mesh fits (0: none; default: default_max_tetrahedra
 ///   when cell_size is not given either); `thin_label_floors` (bool,
-///   default false): under the budget, thin labels keep finer interface
+///   default true): under the budget, thin labels keep finer interface
 ///   cells (doc/grading.md).
 ///
 /// Throws std::invalid_argument with a one-line message naming the first

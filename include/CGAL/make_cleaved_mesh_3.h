@@ -22,8 +22,8 @@
 #include <CGAL/Lattice_cleaving_3/internal/BCC_lattice_3.h>
 #include <CGAL/Lattice_cleaving_3/internal/Octree_lattice_3.h>
 #include <CGAL/Lattice_cleaving_3/internal/cleaving_pipeline.h>
+#include <CGAL/Lattice_cleaving_3/internal/label_floors.h>
 #include <CGAL/Lattice_cleaving_3/internal/label_sizes.h>
-#include <CGAL/Lattice_cleaving_3/internal/label_thickness.h>
 #include <CGAL/Lattice_cleaving_3/internal/octree_refinement.h>
 #include <CGAL/Lattice_cleaving_3/internal/parallel.h>
 #include <CGAL/Lattice_cleaving_3/internal/tetrahedron_budget.h>
@@ -87,13 +87,13 @@ struct Has_voxel_grid<
 /// What the sizing grids of a voxel-grid domain are made from, computed
 /// once (every sizing grid of a budget search reuses them): the local
 /// feature size (doc/sizing_field.md) and, when a budget may raise the
-/// interface floor, the voxel count and mean thickness of each voxel's
-/// label. Empty for
-/// implicit domains (they have no data to measure).
+/// interface floor, the voxel count of each voxel's label and its floor
+/// shift (label_floors.h). Empty for implicit domains (they have no data
+/// to measure).
 struct Data_sizing_inputs {
   std::shared_ptr<const std::vector<float>> lfs;
   std::shared_ptr<const std::vector<std::uint32_t>> label_sizes;
-  std::shared_ptr<const Label_thickness> thickness;
+  std::shared_ptr<const std::vector<std::uint8_t>> floor_shifts;
 };
 
 template <class Domain>
@@ -104,11 +104,15 @@ Data_sizing_inputs data_sizing_inputs(const Domain& domain, bool with_label_size
     if (with_label_sizes) {
       if constexpr (Has_voxel_labels<Domain>::value) {
         in.label_sizes = std::make_shared<const std::vector<std::uint32_t>>(label_sizes(domain));
-        if (with_thickness) in.thickness = std::make_shared<const Label_thickness>(label_thickness(domain));
+        if (with_thickness)
+          in.floor_shifts =
+              std::make_shared<const std::vector<std::uint8_t>>(voxel_floor_shifts(label_thickness(domain)));
       } else {
         const Voxel_labels labels = argmax_labels(domain);
         in.label_sizes = std::make_shared<const std::vector<std::uint32_t>>(label_sizes(labels));
-        if (with_thickness) in.thickness = std::make_shared<const Label_thickness>(label_thickness(labels));
+        if (with_thickness)
+          in.floor_shifts =
+              std::make_shared<const std::vector<std::uint8_t>>(voxel_floor_shifts(label_thickness(labels)));
       }
     }
   } else {
@@ -119,9 +123,9 @@ Data_sizing_inputs data_sizing_inputs(const Domain& domain, bool with_label_size
 
 /// The sizing field from the data with interface floor `floor` (>= h0, the
 /// domain's own cell); null without data. Above h0, thin labels get a
-/// floor below `floor` in proportion to their mean thickness
-/// (label_thickness.h), and small labels one at which they hold two cells
-/// (label_sizes.h), never below h0 (doc/grading.md, rule 5).
+/// floor `floor` / 2^k chosen from their mean thickness (label_floors.h),
+/// and small labels one at which they hold two cells (label_sizes.h),
+/// never below h0 (doc/grading.md, rule 5).
 template <class Domain>
 std::shared_ptr<const Sizing_grid> data_sizing(const Domain& domain, const Data_sizing_inputs& in,
                                                double floor, double h0, const Cleaving_parameters& params) {
@@ -138,10 +142,7 @@ std::shared_ptr<const Sizing_grid> data_sizing(const Domain& domain, const Data_
       o.fine_cell_size = h0;
       o.voxel_volume = sp[0] * sp[1] * sp[2];
       if (in.label_sizes) o.label_sizes = in.label_sizes.get();
-      if (in.thickness) {
-        o.label_thickness = &in.thickness->per_voxel;
-        o.thickness_reference = in.thickness->reference;
-      }
+      if (in.floor_shifts) o.label_floor_shift = in.floor_shifts.get();
     }
     return std::make_shared<const Sizing_grid>(*in.lfs, domain.dims(), domain.spacing(), domain.origin(), o);
   } else {

@@ -205,8 +205,9 @@ def _thin_sheet_labels(n=48):
 
 
 def test_thin_label_floors_as_cleave3(tmp_path, cleave3):
-    """thin_label_floors=True is cleave3 --thin-label-floors (the same bytes),
-    and it changes the mesh under a budget (so the keyword is not ignored)."""
+    """thin_label_floors=False is cleave3 --no-thin-label-floors (the same
+    bytes), True is the default, and it changes the mesh under a budget (so
+    the keyword is not ignored)."""
     a = _thin_sheet_labels()
     n = a.shape[0]
     volume = tmp_path / "sheet.nrrd"
@@ -217,7 +218,7 @@ def test_thin_label_floors_as_cleave3(tmp_path, cleave3):
     files = {}
     for floors in (False, True):
         out_c, out_p = tmp_path / f"c{floors}.mesh", tmp_path / f"p{floors}.mesh"
-        flags = ["--thin-label-floors"] if floors else []
+        flags = [] if floors else ["--no-thin-label-floors"]
         subprocess.run([cleave3, str(volume), "-o", str(out_c), "--quiet", "--max-tetrahedra", str(budget), *flags],
                        check=True, stderr=subprocess.DEVNULL)
         lc.mesh_labels(a, (1, 1, 1), (0, 0, 0), max_tetrahedra=budget, thin_label_floors=floors,

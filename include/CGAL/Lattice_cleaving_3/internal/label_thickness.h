@@ -3,15 +3,14 @@
 //
 // The mean thickness of each label, T = 2 V / A (V its volume, A the area
 // of the voxel faces it shares with other labels; a sheet of thickness t
-// has T = t, a ball of radius r has T = 2r/3), written to each voxel.
+// has T = t, a ball of radius r has T = 2r/3), and the area each pair of
+// labels shares, from one scan of the voxels.
 //
-// Used by the tetrahedron budget (doc/grading.md, rule 5): at a cell h, a
-// label loses a layer of order h along its interfaces, so its Dice falls
-// roughly as 1 - c h / T. Spending the budget so that h / T is the same for
-// every label keeps the thin tissues (CSF, skull, cartilage: T of 1-3
-// voxels) from setting the worst Dice while the bulky ones (air, soft
-// tissue, white matter) take most of the interface area. The box faces are
-// not interfaces and do not count.
+// Used by the tetrahedron budget's per-label floors (label_floors.h,
+// doc/grading.md, rule 5): at a cell h a label loses a layer of order h
+// along its interfaces, so its Dice falls roughly as 1 - c h / T, and the
+// cost of an interface is its area over h^2. The box faces are not
+// interfaces and do not count.
 
 #ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_LABEL_THICKNESS_H
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_LABEL_THICKNESS_H
@@ -25,6 +24,7 @@
 #include <limits>
 #include <map>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -32,8 +32,9 @@ namespace Lattice_cleaving_3 {
 namespace internal {
 
 struct Label_thickness {
-  std::vector<float> per_voxel;  // T of the voxel's label (x fastest); +inf without interface
-  double reference = 0;          // the interface-area-weighted median of T (0: no interface)
+  std::map<int, double> thickness;                  // T per label (+inf: no interface)
+  std::map<std::pair<int, int>, double> pair_area;  // (a, b), a < b: the area of their shared faces
+  std::vector<int> material;                        // the label of each voxel (x fastest)
 };
 
 namespace label_thickness_detail {
@@ -44,17 +45,6 @@ struct Counts {
   std::uint64_t voxels = 0;
   std::array<std::uint64_t, 3> faces{};
 };
-
-// The weighted median of (value, weight) pairs: the smallest value whose
-// cumulative weight reaches half of the total.
-inline double weighted_median(std::vector<std::pair<double, double>> v) {
-  std::sort(v.begin(), v.end());
-  double total = 0, sum = 0;
-  for (const auto& p : v) total += p.second;
-  for (const auto& p : v)
-    if ((sum += p.second) >= 0.5 * total) return p.first;
-  return v.empty() ? 0 : v.back().first;
-}
 
 }  // namespace label_thickness_detail
 
@@ -74,8 +64,10 @@ Label_thickness label_thickness(const Labels& labels) {
   });
   // Per plane k: its voxels and the faces to the +x, +y and +z neighbours.
   std::vector<std::unordered_map<int, Counts>> per_plane(d[2]);
+  std::vector<std::map<std::pair<int, int>, std::array<std::uint64_t, 3>>> pairs_per_plane(d[2]);
   parallel_chunks(d[2], 1, [&](std::size_t k, std::size_t) {
     auto& c = per_plane[k];
+    auto& pairs = pairs_per_plane[k];
     std::size_t v = plane * k;
     for (std::size_t j = 0; j < d[1]; ++j)
       for (std::size_t i = 0; i < d[0]; ++i, ++v) {
@@ -84,8 +76,10 @@ Label_thickness label_thickness(const Labels& labels) {
         const std::size_t next[3] = {i + 1 < d[0] ? v + 1 : v, j + 1 < d[1] ? v + d[0] : v,
                                      k + 1 < d[2] ? v + plane : v};
         for (int a = 0; a < 3; ++a)
-          if (material[next[a]] != m)
-            ++c[m].faces[std::size_t(a)], ++c[material[next[a]]].faces[std::size_t(a)];
+          if (const int n = material[next[a]]; n != m) {
+            ++c[m].faces[std::size_t(a)], ++c[n].faces[std::size_t(a)];
+            ++pairs[std::minmax(m, n)][std::size_t(a)];
+          }
       }
   });
   std::map<int, Counts> count;  // ordered: the median does not depend on hashing
@@ -95,24 +89,25 @@ Label_thickness label_thickness(const Labels& labels) {
       t.voxels += n.voxels;
       for (std::size_t a = 0; a < 3; ++a) t.faces[a] += n.faces[a];
     }
+  std::map<std::pair<int, int>, std::array<std::uint64_t, 3>> pair_faces;
+  for (const auto& p : pairs_per_plane)
+    for (const auto& [ab, n] : p)
+      for (std::size_t a = 0; a < 3; ++a) pair_faces[ab][a] += n[a];
   const double face_area[3] = {sp[1] * sp[2], sp[0] * sp[2], sp[0] * sp[1]};
   const double voxel_volume = sp[0] * sp[1] * sp[2];
-  std::unordered_map<int, float> thickness;
-  std::vector<std::pair<double, double>> weighted;
-  for (const auto& [m, n] : count) {
+  auto area_of = [&](const std::array<std::uint64_t, 3>& faces) {
     double area = 0;
-    for (std::size_t a = 0; a < 3; ++a) area += double(n.faces[a]) * face_area[a];
-    const double t =
-        area > 0 ? 2 * double(n.voxels) * voxel_volume / area : std::numeric_limits<double>::infinity();
-    thickness[m] = float(t);
-    if (area > 0) weighted.emplace_back(t, area);
-  }
+    for (std::size_t a = 0; a < 3; ++a) area += double(faces[a]) * face_area[a];
+    return area;
+  };
   Label_thickness out;
-  out.reference = label_thickness_detail::weighted_median(std::move(weighted));
-  out.per_voxel.resize(material.size());
-  parallel_chunks(material.size(), std::size_t(1) << 16, [&](std::size_t b, std::size_t e) {
-    for (std::size_t u = b; u < e; ++u) out.per_voxel[u] = thickness.find(material[u])->second;
-  });
+  for (const auto& [m, n] : count) {
+    const double area = area_of(n.faces);
+    out.thickness[m] =
+        area > 0 ? 2 * double(n.voxels) * voxel_volume / area : std::numeric_limits<double>::infinity();
+  }
+  for (const auto& [ab, n] : pair_faces) out.pair_area[ab] = area_of(n);
+  out.material = std::move(material);
   return out;
 }
 

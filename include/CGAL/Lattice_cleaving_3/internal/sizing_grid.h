@@ -52,16 +52,15 @@ struct Sizing_grid_options {
   std::function<double(double, double, double)> sizing_field;     // optional cap, physical units
   // The tetrahedron budget's per-label floors (doc/grading.md, rules 5-6),
   // between fine_cell_size and min_cell_size, both optional:
-  // - thin labels: at a voxel whose label has mean thickness T
-  //   (label_thickness.h), the floor is min_cell_size times the power of
-  //   two nearest to T / thickness_reference (when below 1);
+  // - thin labels: at a voxel whose label has floor shift k
+  //   (label_floors.h: chosen from the labels' mean thickness), the floor
+  //   is min_cell_size / 2^k;
   // - small labels: the floor is halved until the voxel's label
   //   (label_sizes(): its voxel count, times voxel_volume) holds two cells
   //   of it in volume: at a coarser floor it could vanish between vertices.
   //   Halving, not a jump to fine_cell_size, keeps the floors growing with
   //   min_cell_size, so the budget's predictions fall as it grows.
-  const std::vector<float>* label_thickness = nullptr;
-  double thickness_reference = 0;
+  const std::vector<std::uint8_t>* label_floor_shift = nullptr;
   const std::vector<std::uint32_t>* label_sizes = nullptr;
   double voxel_volume = 0;
   double fine_cell_size = 0;
@@ -203,7 +202,7 @@ class Sizing_grid {
   }
 
   static double smallest_cell(const Sizing_grid_options& o) {
-    return (o.label_sizes || o.label_thickness) && o.fine_cell_size > 0
+    return (o.label_sizes || o.label_floor_shift) && o.fine_cell_size > 0
                ? std::min(o.min_cell_size, o.fine_cell_size)
                : o.min_cell_size;
   }
@@ -213,13 +212,7 @@ class Sizing_grid {
   std::uint32_t floor_at(std::size_t v, std::uint32_t lo, std::uint32_t lo_fine,
                          const Sizing_grid_options& o) const {
     std::uint32_t f = lo;
-    if (o.label_thickness && o.thickness_reference > 0) {
-      const double t = double((*o.label_thickness)[v]) / o.thickness_reference;  // +inf: no interface
-      // The floor is an octree level (the fine lattice is floor / 2^k), so
-      // are its halvings; a floor between two levels would round down to
-      // the finer one, up to 8 times the tetrahedra.
-      if (t < std::sqrt(0.5)) f = std::max(lo_fine, lo >> std::min(31, int(std::lround(-std::log2(t)))));
-    }
+    if (o.label_floor_shift) f = std::max(lo_fine, f >> std::min(31, int((*o.label_floor_shift)[v])));
     if (o.label_sizes) {
       // Halve (octree levels again) until the label holds two cells.
       const double volume = double((*o.label_sizes)[v]) * o.voxel_volume;
@@ -235,7 +228,7 @@ class Sizing_grid {
     const std::uint32_t lo = std::uint32_t(std::ceil(o.min_cell_size / quantum_));
     const std::uint32_t lo_fine = std::uint32_t(std::ceil(smallest_cell(o) / quantum_));
     if ((o.label_sizes && o.label_sizes->size() != lfs.size()) ||
-        (o.label_thickness && o.label_thickness->size() != lfs.size()))
+        (o.label_floor_shift && o.label_floor_shift->size() != lfs.size()))
       throw std::invalid_argument("Sizing_grid: the label sizes do not have one value per voxel");
     const std::uint32_t hi = std::max(lo, std::uint32_t(std::floor(max_ / quantum_)));
     size_.resize(lfs.size());

@@ -9,8 +9,8 @@
 // Why the finest cell: it is the floor of the sizing field, so raising it
 // coarsens exactly the places the budget cannot afford (close interfaces,
 // sized below it) and leaves thick regions, already sized by their local
-// feature size, alone. Thin labels get floors below it in proportion to
-// their mean thickness (label_thickness.h), small labels one at which they
+// feature size, alone. Thin labels get floors below it chosen from
+// their mean thickness (label_floors.h), small labels one at which they
 // hold two cells (label_sizes.h); both grow with it.
 //
 // The search: the mesh size N(h) falls roughly as h^-2 (interfaces) to h^-3
