@@ -10,11 +10,16 @@
 // after the walk, by sorting. A half seen once lies on the box or faces a
 // plain background tetrahedron. Each triangle is oriented out of the
 // smaller material ({a, b} with a < b; box: {a, outside} oriented out).
+//
+// The stream runs in chunks (tetrahedron_stream.h): each chunk fills its
+// own Part, and the parts are appended in chunk order, the order of a
+// serial walk.
 
 #ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_FACE_PAIRING_H
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_FACE_PAIRING_H
 
 #include <CGAL/Cleaved_mesh_3.h>
+#include <CGAL/Lattice_cleaving_3/internal/parallel.h>
 
 #include <tbb/parallel_sort.h>
 
@@ -37,72 +42,9 @@ class Face_pairing {
   using Mesh = Cleaved_mesh_3<K>;
   using Index = typename Mesh::Index;
 
-  explicit Face_pairing(Mesh& mesh) : mesh_(mesh) {}
-
-  void reserve(std::size_t halves) { halves_.reserve(halves); }
-
-  /// Face fo of output tetrahedron tet lies on a face of its background
-  /// tetrahedron, whose other side has material neighbour_material if no
-  /// stencil face pairs with it.
-  void add_on_background_face(Index tet, std::uint8_t fo, std::int32_t neighbour_material) {
-    halves_.push_back(make_half(tet, fo, neighbour_material));
-  }
-
-  /// Face fo of output tetrahedron tet is inside its background tetrahedron.
-  void add_inside(Index tet, std::uint8_t fo) { local_.push_back(make_half(tet, fo, 0)); }
-
-  /// Pairs the inside faces of one background tetrahedron's stencil.
-  void pair_inside() {
-    for (std::size_t h = 0; h < local_.size(); ++h)
-      for (std::size_t g = h + 1; g < local_.size(); ++g) {
-        if (!local_[h].same(local_[g])) continue;
-        emit_pair(local_[h], local_[g]);
-        std::swap(local_[g], local_.back());
-        local_.pop_back();
-        break;
-      }
-    local_.clear();
-  }
-
-  /// Box triangle: face fo of output tetrahedron tet, material m inside.
-  void emit_box(Index tet, int fo, std::int32_t m) {
-    const auto& t = mesh_.tetrahedra[tet];
-    mesh_.triangles.push_back({t[std::size_t(outward_face[fo][0])], t[std::size_t(outward_face[fo][1])],
-                               t[std::size_t(outward_face[fo][2])]});
-    mesh_.triangle_materials.push_back({m, Mesh::outside_material});
-  }
-
-  /// Pairs the faces on background faces; `on_box(face vertices)` tells
-  /// the halves seen once on the box from those facing plain tetrahedra.
-  template <class On_box>
-  void pair_background_faces(const On_box& on_box) {
-    // Keys are unique (a face of one tetrahedron), so any sort gives this order.
-    tbb::parallel_sort(halves_.begin(), halves_.end());
-    for (std::size_t h = 0; h < halves_.size(); ++h) {
-      const Half& x = halves_[h];
-      if (h + 1 < halves_.size() && x.same(halves_[h + 1])) {
-        emit_pair(x, halves_[h + 1]);
-        ++h;
-        continue;
-      }
-      const auto mx = mesh_.materials[x.tet];
-      const auto& tet = mesh_.tetrahedra[x.tet];
-      const std::array<Index, 3> f{tet[std::size_t(outward_face[x.face][0])],
-                                   tet[std::size_t(outward_face[x.face][1])],
-                                   tet[std::size_t(outward_face[x.face][2])]};
-      if (on_box(f)) {
-        emit_interface(x, mx, Mesh::outside_material, false);
-      } else if (x.neighbour_material != mx) {
-        // Seen from the plain tetrahedron when its material is the smaller.
-        if (mx < x.neighbour_material)
-          emit_interface(x, mx, x.neighbour_material, false);
-        else
-          emit_interface(x, x.neighbour_material, mx, true);
-      }
-    }
-  }
-
  private:
+  // One side of a face: its key (sorted vertex indices), tetrahedron and
+  // local face.
   struct Half {
     std::uint64_t k0, k1;  // sorted vertex indices (a,b) and c
     Index tet;
@@ -116,35 +58,157 @@ class Face_pairing {
     bool same(const Half& o) const { return k0 == o.k0 && k1 == o.k1; }
   };
 
-  Half make_half(Index tet, std::uint8_t fo, std::int32_t nm) const {
+ public:
+  /// What one chunk of the stream (or of the pairing) outputs: its
+  /// triangles in order, and its halves on background faces.
+  struct Part {
+    std::vector<typename Mesh::Triangle> triangles;
+    std::vector<typename Mesh::Material_pair> materials;
+    std::vector<Half> halves, local;
+  };
+
+  explicit Face_pairing(Mesh& mesh) : mesh_(mesh) {}
+
+  void reserve(std::size_t halves) { halves_.reserve(halves); }
+
+  /// Face fo of output tetrahedron tet lies on a face of its background
+  /// tetrahedron, whose other side has material neighbour_material if no
+  /// stencil face pairs with it.
+  void add_on_background_face(Part& part, Index tet, std::uint8_t fo, std::int32_t neighbour_material) const {
+    part.halves.push_back(make_half(tet, fo, neighbour_material));
+  }
+
+  /// Face fo of output tetrahedron tet is inside its background tetrahedron.
+  void add_inside(Part& part, Index tet, std::uint8_t fo) const {
+    part.local.push_back(make_half(tet, fo, 0));
+  }
+
+  /// Pairs the inside faces of one background tetrahedron's stencil.
+  void pair_inside(Part& part) const {
+    std::vector<Half>& local = part.local;
+    for (std::size_t h = 0; h < local.size(); ++h)
+      for (std::size_t g = h + 1; g < local.size(); ++g) {
+        if (!local[h].same(local[g])) continue;
+        emit_pair(part, local[h], local[g]);
+        std::swap(local[g], local.back());
+        local.pop_back();
+        break;
+      }
+    local.clear();
+  }
+
+  /// Box triangle: face fo of output tetrahedron tet, material m inside.
+  void emit_box(Part& part, Index tet, int fo, std::int32_t m) const {
+    part.triangles.push_back(face(tet, fo));
+    part.materials.push_back({m, Mesh::outside_material});
+  }
+
+  /// Appends the parts, in order: triangles to the mesh, halves to those
+  /// paired at the end. Each part is copied at its offset, in parallel.
+  void append(std::vector<Part>& parts) {
+    append_parts(
+        parts, mesh_.triangles, [](Part & p) -> auto& { return p.triangles; });
+    append_parts(
+        parts, mesh_.triangle_materials, [](Part & p) -> auto& { return p.materials; });
+    append_parts(
+        parts, halves_, [](Part & p) -> auto& { return p.halves; });
+  }
+
+  /// Pairs the faces on background faces; `on_box(face vertices)` tells
+  /// the halves seen once on the box from those facing plain tetrahedra.
+  /// `on_box` is called concurrently.
+  template <class On_box>
+  void pair_background_faces(const On_box& on_box) {
+    // Keys are unique (a face of one tetrahedron), so any sort gives this order.
+    tbb::parallel_sort(halves_.begin(), halves_.end());
+    constexpr std::size_t grain = std::size_t(1) << 14;
+    std::vector<Part> parts(number_of_chunks(halves_.size(), grain));
+    parallel_chunks(halves_.size(), grain, [&](std::size_t b, std::size_t e) {
+      pair_sorted(parts[b / grain], first_unpaired(b), e, on_box);
+    });
+    append(parts);
+    std::vector<Half>().swap(halves_);
+  }
+
+ private:
+  /// Copies field(part) of every part, in order, at the end of `out`.
+  template <class T, class Field>
+  static void append_parts(std::vector<Part>& parts, std::vector<T>& out, const Field& field) {
+    std::vector<std::size_t> offset(parts.size() + 1, out.size());
+    for (std::size_t c = 0; c < parts.size(); ++c) offset[c + 1] = offset[c] + field(parts[c]).size();
+    out.resize(offset.back());
+    parallel_chunks(parts.size(), 1, [&](std::size_t b, std::size_t e) {
+      for (std::size_t c = b; c < e; ++c) {
+        std::vector<T>& from = field(parts[c]);
+        std::copy(from.begin(), from.end(), out.begin() + std::ptrdiff_t(offset[c]));
+        std::vector<T>().swap(from);
+      }
+    });
+  }
+
+  /// The first half at or after b that the serial walk does not consume as
+  /// the second of a pair: the walk pairs equal keys greedily from the start
+  /// of each run of equal keys.
+  std::size_t first_unpaired(std::size_t b) const {
+    std::size_t run = b;
+    while (run > 0 && halves_[run - 1].same(halves_[b])) --run;
+    return (b - run) % 2 == 1 ? b + 1 : b;
+  }
+
+  /// The serial walk over sorted halves [h, e) (a pair may end at e).
+  template <class On_box>
+  void pair_sorted(Part& part, std::size_t h, std::size_t e, const On_box& on_box) const {
+    for (; h < e; ++h) {
+      const Half& x = halves_[h];
+      if (h + 1 < halves_.size() && x.same(halves_[h + 1])) {
+        emit_pair(part, x, halves_[h + 1]);
+        ++h;
+        continue;
+      }
+      const auto mx = mesh_.materials[x.tet];
+      if (on_box(face(x.tet, x.face))) {
+        emit_interface(part, x, mx, Mesh::outside_material, false);
+      } else if (x.neighbour_material != mx) {
+        // Seen from the plain tetrahedron when its material is the smaller.
+        if (mx < x.neighbour_material)
+          emit_interface(part, x, mx, x.neighbour_material, false);
+        else
+          emit_interface(part, x, x.neighbour_material, mx, true);
+      }
+    }
+  }
+
+  /// Vertices of face fo of output tetrahedron tet, oriented outwards.
+  std::array<Index, 3> face(Index tet, int fo) const {
     const auto& ids = mesh_.tetrahedra[tet];
-    std::array<Index, 3> f{ids[std::size_t(outward_face[fo][0])], ids[std::size_t(outward_face[fo][1])],
-                           ids[std::size_t(outward_face[fo][2])]};
+    return {ids[std::size_t(outward_face[fo][0])], ids[std::size_t(outward_face[fo][1])],
+            ids[std::size_t(outward_face[fo][2])]};
+  }
+
+  Half make_half(Index tet, std::uint8_t fo, std::int32_t nm) const {
+    std::array<Index, 3> f = face(tet, fo);
     std::sort(f.begin(), f.end());
     return Half{(std::uint64_t(f[0]) << 32) | f[1], f[2], tet, fo, nm};
   }
 
-  void emit_interface(const Half& A, std::int32_t ma, std::int32_t mb, bool flip) {
-    const auto& tet = mesh_.tetrahedra[A.tet];
-    std::array<Index, 3> t{tet[std::size_t(outward_face[A.face][0])],
-                           tet[std::size_t(outward_face[A.face][1])],
-                           tet[std::size_t(outward_face[A.face][2])]};
+  void emit_interface(Part& part, const Half& A, std::int32_t ma, std::int32_t mb, bool flip) const {
+    std::array<Index, 3> t = face(A.tet, A.face);
     if (flip) std::swap(t[1], t[2]);
-    mesh_.triangles.push_back(t);
-    mesh_.triangle_materials.push_back({ma, mb});
+    part.triangles.push_back(t);
+    part.materials.push_back({ma, mb});
   }
 
-  void emit_pair(const Half& x, const Half& y) {
+  void emit_pair(Part& part, const Half& x, const Half& y) const {
     const auto mx = mesh_.materials[x.tet], my = mesh_.materials[y.tet];
     if (mx == my) return;
     if (mx < my)
-      emit_interface(x, mx, my, false);
+      emit_interface(part, x, mx, my, false);
     else
-      emit_interface(y, my, mx, false);
+      emit_interface(part, y, my, mx, false);
   }
 
   Mesh& mesh_;
-  std::vector<Half> halves_, local_;
+  std::vector<Half> halves_;
 };
 
 }  // namespace internal
