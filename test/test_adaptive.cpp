@@ -292,7 +292,7 @@ TEST(Adaptive, LabelThicknessOfASheet) {
 // longer the worst, a thin label holding half the area is not refined
 // when that would cost more than it gains, and one floor is kept when the
 // labels are equally thick.
-TEST(Adaptive, LabelFloorShiftsAreTheGreedyMinimax) {
+TEST(Adaptive, LabelFloorShiftsMinimiseTheWorstLoss) {
   using Shifts = std::map<int, int>;
   // Label 1 (T = 1) is 4x thinner than 0 and 2 (T = 4) and has a hundredth
   // of the area: refining it twice costs 1.03x in sqrt(cost) and divides
