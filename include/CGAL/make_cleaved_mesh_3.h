@@ -101,19 +101,21 @@ Data_sizing_inputs data_sizing_inputs(const Domain& domain, bool with_label_size
   Data_sizing_inputs in;
   if constexpr (Has_voxel_grid<Domain>::value) {
     in.lfs = std::make_shared<const std::vector<float>>(CGAL::Lattice_cleaving_3::local_feature_size(domain));
-    if (with_label_sizes) {
-      if constexpr (Has_voxel_labels<Domain>::value) {
-        in.label_sizes = std::make_shared<const std::vector<std::uint32_t>>(label_sizes(domain));
-        if (with_thickness)
-          in.floor_shifts =
-              std::make_shared<const std::vector<std::uint8_t>>(voxel_floor_shifts(label_thickness(domain)));
-      } else {
-        const Voxel_labels labels = argmax_labels(domain);
+    // One scan of the labels gives both the sizes and the floor shifts.
+    auto from_labels = [&](const auto& labels) {
+      if (!with_thickness) {
         in.label_sizes = std::make_shared<const std::vector<std::uint32_t>>(label_sizes(labels));
-        if (with_thickness)
-          in.floor_shifts =
-              std::make_shared<const std::vector<std::uint8_t>>(voxel_floor_shifts(label_thickness(labels)));
+        return;
       }
+      const Label_thickness t = label_thickness(labels);
+      in.label_sizes = std::make_shared<const std::vector<std::uint32_t>>(label_sizes(t));
+      in.floor_shifts = std::make_shared<const std::vector<std::uint8_t>>(voxel_floor_shifts(t));
+    };
+    if (with_label_sizes) {
+      if constexpr (Has_voxel_labels<Domain>::value)
+        from_labels(domain);
+      else
+        from_labels(argmax_labels(domain));
     }
   } else {
     (void)domain, (void)with_label_sizes, (void)with_thickness;

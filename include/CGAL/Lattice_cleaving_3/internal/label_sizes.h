@@ -16,6 +16,7 @@
 #ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_LABEL_SIZES_H
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_LABEL_SIZES_H
 
+#include <CGAL/Lattice_cleaving_3/internal/label_thickness.h>
 #include <CGAL/Lattice_cleaving_3/internal/parallel.h>
 
 #include <algorithm>
@@ -51,6 +52,17 @@ std::vector<std::uint32_t> label_sizes(const Labels& labels) {
   parallel_chunks(size.size(), std::size_t(1) << 16, [&](std::size_t b, std::size_t e) {
     for (std::size_t u = b; u < e; ++u)
       size[u] = std::uint32_t(std::min<std::uint64_t>(count.find(material[u])->second, 0xffffffffu));
+  });
+  return size;
+}
+
+/// The same from the voxel counts and labels of label_thickness(), whose
+/// scan already has them (no second pass over the image).
+inline std::vector<std::uint32_t> label_sizes(const Label_thickness& t) {
+  std::vector<std::uint32_t> size(t.material.size());
+  parallel_chunks(size.size(), std::size_t(1) << 16, [&](std::size_t b, std::size_t e) {
+    for (std::size_t u = b; u < e; ++u)
+      size[u] = std::uint32_t(std::min<std::uint64_t>(t.voxels.find(t.material[u])->second, 0xffffffffu));
   });
   return size;
 }

@@ -34,25 +34,14 @@ namespace internal {
 struct Label_thickness {
   std::map<int, double> thickness;                  // T per label (+inf: no interface)
   std::map<std::pair<int, int>, double> pair_area;  // (a, b), a < b: the area of their shared faces
+  std::map<int, std::uint64_t> voxels;              // voxels per label
   std::vector<int> material;                        // the label of each voxel (x fastest)
 };
-
-namespace label_thickness_detail {
-
-// Per label: voxels, and interface faces normal to x, y, z (integers, so
-// that sums in any grouping are exact).
-struct Counts {
-  std::uint64_t voxels = 0;
-  std::array<std::uint64_t, 3> faces{};
-};
-
-}  // namespace label_thickness_detail
 
 /// `labels` has dims(), spacing() and voxel_material(i, j, k) (a
 /// label-image domain or Voxel_labels).
 template <class Labels>
 Label_thickness label_thickness(const Labels& labels) {
-  using label_thickness_detail::Counts;
   const std::array<std::size_t, 3> d = labels.dims();
   const auto& sp = labels.spacing();
   const std::size_t plane = d[0] * d[1];
@@ -62,8 +51,10 @@ Label_thickness label_thickness(const Labels& labels) {
     for (std::size_t j = 0; j < d[1]; ++j)
       for (std::size_t i = 0; i < d[0]; ++i, ++v) material[v] = labels.voxel_material(i, j, k);
   });
-  // Per plane k: its voxels and the faces to the +x, +y and +z neighbours.
-  std::vector<std::unordered_map<int, Counts>> per_plane(d[2]);
+  // Per plane k: its voxels per label and the faces to the +x, +y and +z
+  // neighbours per pair of labels, normal to x, y, z (integers, so that
+  // sums in any grouping are exact); a label's faces are those of its pairs.
+  std::vector<std::unordered_map<int, std::uint64_t>> per_plane(d[2]);
   std::vector<std::map<std::pair<int, int>, std::array<std::uint64_t, 3>>> pairs_per_plane(d[2]);
   parallel_chunks(d[2], 1, [&](std::size_t k, std::size_t) {
     auto& c = per_plane[k];
@@ -72,27 +63,24 @@ Label_thickness label_thickness(const Labels& labels) {
     for (std::size_t j = 0; j < d[1]; ++j)
       for (std::size_t i = 0; i < d[0]; ++i, ++v) {
         const int m = material[v];
-        ++c[m].voxels;
+        ++c[m];
         const std::size_t next[3] = {i + 1 < d[0] ? v + 1 : v, j + 1 < d[1] ? v + d[0] : v,
                                      k + 1 < d[2] ? v + plane : v};
         for (int a = 0; a < 3; ++a)
-          if (const int n = material[next[a]]; n != m) {
-            ++c[m].faces[std::size_t(a)], ++c[n].faces[std::size_t(a)];
-            ++pairs[std::minmax(m, n)][std::size_t(a)];
-          }
+          if (const int n = material[next[a]]; n != m) ++pairs[std::minmax(m, n)][std::size_t(a)];
       }
   });
-  std::map<int, Counts> count;  // ordered: the median does not depend on hashing
+  Label_thickness out;
   for (const auto& c : per_plane)
-    for (const auto& [m, n] : c) {
-      Counts& t = count[m];
-      t.voxels += n.voxels;
-      for (std::size_t a = 0; a < 3; ++a) t.faces[a] += n.faces[a];
-    }
+    for (const auto& [m, n] : c) out.voxels[m] += n;
   std::map<std::pair<int, int>, std::array<std::uint64_t, 3>> pair_faces;
+  std::map<int, std::array<std::uint64_t, 3>> label_faces;
   for (const auto& p : pairs_per_plane)
     for (const auto& [ab, n] : p)
-      for (std::size_t a = 0; a < 3; ++a) pair_faces[ab][a] += n[a];
+      for (std::size_t a = 0; a < 3; ++a) {
+        pair_faces[ab][a] += n[a];
+        label_faces[ab.first][a] += n[a], label_faces[ab.second][a] += n[a];
+      }
   const double face_area[3] = {sp[1] * sp[2], sp[0] * sp[2], sp[0] * sp[1]};
   const double voxel_volume = sp[0] * sp[1] * sp[2];
   auto area_of = [&](const std::array<std::uint64_t, 3>& faces) {
@@ -100,11 +88,11 @@ Label_thickness label_thickness(const Labels& labels) {
     for (std::size_t a = 0; a < 3; ++a) area += double(faces[a]) * face_area[a];
     return area;
   };
-  Label_thickness out;
-  for (const auto& [m, n] : count) {
-    const double area = area_of(n.faces);
+  for (const auto& [m, n] : out.voxels) {
+    const auto f = label_faces.find(m);
+    const double area = f == label_faces.end() ? 0 : area_of(f->second);
     out.thickness[m] =
-        area > 0 ? 2 * double(n.voxels) * voxel_volume / area : std::numeric_limits<double>::infinity();
+        area > 0 ? 2 * double(n) * voxel_volume / area : std::numeric_limits<double>::infinity();
   }
   for (const auto& [ab, n] : pair_faces) out.pair_area[ab] = area_of(n);
   out.material = std::move(material);
