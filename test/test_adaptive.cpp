@@ -314,6 +314,30 @@ TEST(Adaptive, LabelFloorShiftsMinimiseTheWorstLoss) {
   EXPECT_EQ(LC::internal::label_floor_shifts({{0, inf}}, {}), (Shifts{{0, 0}}));
 }
 
+// Labels of fewer than min_steering_voxels voxels do not steer the floors:
+// a 200-voxel speck (T = 0.25 voxel) would take the cap itself (k = 4) and,
+// its loss stuck at 2^-4 / 0.25, hold the 5000-voxel thin label 1 at k = 2;
+// without it, label 1 gets the third level the minimax gives it alone.
+TEST(Adaptive, SmallLabelsDoNotSteerTheFloors) {
+  using Shifts = std::map<int, int>;
+  LC::internal::Label_thickness t;
+  t.thickness = {{0, 10.0}, {1, 1.0}, {2, 0.25}, {3, 10.0}};
+  t.voxels = {{0, 1000000}, {1, 5000}, {2, LC::internal::min_steering_voxels - 800}, {3, 1000000}};
+  t.pair_area = {{{0, 1}, 10.0}, {{0, 2}, 1.0}, {{0, 3}, 1000.0}};
+  EXPECT_EQ(LC::internal::label_floor_shifts(t.thickness, t.pair_area),
+            (Shifts{{0, 0}, {1, 2}, {2, 4}, {3, 0}}));
+  const std::map<int, double> steering = LC::internal::steering_thickness(t);
+  EXPECT_TRUE(std::isinf(steering.at(2)));
+  EXPECT_EQ(steering.at(1), 1.0);
+  EXPECT_EQ(LC::internal::label_floor_shifts(steering, t.pair_area),
+            (Shifts{{0, 0}, {1, 3}, {2, 0}, {3, 0}}));
+  t.material = {0, 1, 2, 3};
+  EXPECT_EQ(LC::internal::voxel_floor_shifts(t), (std::vector<std::uint8_t>{0, 3, 0, 0}));
+  // At exactly min_steering_voxels a label steers.
+  t.voxels[2] = LC::internal::min_steering_voxels;
+  EXPECT_EQ(LC::internal::steering_thickness(t).at(2), 0.25);
+}
+
 // The budget's per-label floors (Sizing_grid_options): a label of floor
 // shift k gets the floor / 2^k, never below fine_cell_size; a small label
 // is halved until it holds two cells of its floor.

@@ -24,6 +24,15 @@
 // the cortex (thin, and a third of the interface area), the budget's floor
 // then doubled, and the cerebellar white matter lost 15% of its volume for
 // no gain on the worst label, a 1337-voxel one already at its floor.
+//
+// Labels of fewer than min_steering_voxels voxels do not steer the choice
+// (they keep k = 0 and follow their neighbours' shifts on shared
+// interfaces; rule 6, label_sizes.h, keeps them present). Their mean
+// thickness is that of their voxelisation, often under one voxel, so they
+// set the minimax's worst loss whatever the others get: on a torso at a
+// 0.2M budget a dozen labels of 70-230 voxels made every other label
+// shift too, the floor rose 3.5x, and two 2500-voxel organs fell from
+// Dice 0.82 to 0.42 and 0.57.
 
 #ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_LABEL_FLOORS_H
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_LABEL_FLOORS_H
@@ -46,6 +55,12 @@ namespace internal {
 
 /// At most this many levels below the budget's floor (16x finer).
 constexpr int max_label_floor_shift = 4;
+
+/// Labels of fewer voxels do not steer the floors (the header comment): the
+/// size below which a label's Dice says more about its voxelisation than
+/// about the mesh (issue #9 and benchmark/mesh_accuracy count labels from
+/// the same size).
+constexpr std::uint64_t min_steering_voxels = 1000;
 
 namespace label_floors_detail {
 
@@ -98,9 +113,21 @@ inline std::map<int, int> label_floor_shifts(const std::map<int, double>& thickn
   return best;
 }
 
+/// The thickness of the labels that steer the floors: +inf (no loss to
+/// lift) for those of fewer than min_steering_voxels voxels.
+inline std::map<int, double> steering_thickness(const Label_thickness& t) {
+  std::map<int, double> out = t.thickness;
+  for (auto& [l, thickness] : out) {
+    const auto n = t.voxels.find(l);
+    if (n == t.voxels.end() || n->second < min_steering_voxels)
+      thickness = std::numeric_limits<double>::infinity();
+  }
+  return out;
+}
+
 /// The floor shift of each voxel's label (x fastest).
 inline std::vector<std::uint8_t> voxel_floor_shifts(const Label_thickness& t) {
-  const std::map<int, int> k = label_floor_shifts(t.thickness, t.pair_area);
+  const std::map<int, int> k = label_floor_shifts(steering_thickness(t), t.pair_area);
   std::vector<std::uint8_t> out(t.material.size());
   parallel_chunks(out.size(), std::size_t(1) << 16, [&](std::size_t b, std::size_t e) {
     for (std::size_t u = b; u < e; ++u) out[u] = std::uint8_t(k.find(t.material[u])->second);
