@@ -298,15 +298,17 @@ def run_adaptive(opts, volume):
 
 def run_matched_budget(opts, volume, target):
     """The current mesher matched to a Mesh_3 mesh by its own knob: --max-tetrahedra = Mesh_3's tet count,
-    then (if the mesh is not within 8% of it) the budget scaled by target / tets of the closest run so far,
-    at most 3 runs. Runs with a budget from the sweep count too."""
+    then (if the mesh is not within 4% of it) the budget scaled by target / tets of the closest run so far,
+    at most 5 runs. Runs with a budget from the sweep count too. 4%, not the report's 10%: the budget
+    search lands its mesh at 85-100% of the budget, and a mesh 8% smaller than Mesh_3's is compared at a
+    handicap the target does not intend."""
     pool = [r for r in load_runs(opts, "adaptive", volume) + load_runs(opts, "adaptive_matched", volume)
             if ok(r) and r["param"] == "max_tetrahedra"]
-    for attempt in range(4):
+    for attempt in range(6):
         exact = float(round(target))
         if attempt == 0 and not any(r["value"] == exact for r in pool):
             v = exact  # first the budget a user would give: Mesh_3's count
-        elif any(abs(r["tets"] / target - 1) <= 0.08 for r in pool):
+        elif any(abs(r["tets"] / target - 1) <= 0.04 for r in pool):
             return
         else:
             below = [r for r in pool if r["tets"] < target]

@@ -23,7 +23,7 @@
 #                           (default max-tetrahedra: the budget, 100000,500000; cell-factor: --cell-size F x
 #                           voxel, F = 16 ... 1.5; or a flag name, e.g. feature-scale)
 #   LC3_MATCHED_BY          budget (default: the current cleave3 matched to each Mesh_3 mesh by
-#                           --max-tetrahedra = its tet count, corrected until within 8%) or sweep (secant
+#                           --max-tetrahedra = its tet count, corrected until within 4%) or sweep (secant
 #                           steps on the swept parameter)
 #   LC3_SKIP_MATCHED        comma list of baseline, adaptive: matched runs not made (baseline: today's
 #                           release is then not built for the matched curve)
