@@ -173,6 +173,10 @@ file(REMOVE ${WORK_DIR}/lost.mesh)
 expect(1 "label 4 is lost.*--strict: 4 warnings" ${mickey} -o ${WORK_DIR}/lost.mesh --cell-size 1e9 --strict)
 # A budget too small for the labels: every label is kept, and the exceeded
 # budget is a warning (the mesh is larger than asked).
+# Where the budget raised the interface floor, a smaller --cell-size would
+# change nothing: the volume warnings advise a larger budget instead.
+expect(0 "label 8: mesh volume [0-9.]+ is [0-9.]+% below its voxel volume 4104 \\(152 voxels; tolerance 10%, try a larger --max-tetrahedra\\)"
+       ${DATA_DIR}/totalseg_abdomen_small.nrrd -o ${WORK_DIR}/budget.mesh --max-tetrahedra 30000 --quiet)
 expect(0 "warning: the tetrahedron budget of 500 \\(--max-tetrahedra\\) cannot be met without losing labels"
        ${mickey} -o ${WORK_DIR}/budget.mesh --max-tetrahedra 500 --quiet)
 file(REMOVE ${WORK_DIR}/budget.mesh)

@@ -36,9 +36,16 @@ Checked_mesh check_and_strip(const Cleave3_options& o, Progress_printer& progres
   return result;
 }
 
+std::string volume_remedy(std::size_t budget, const CGAL::Lattice_cleaving_3::Cleaving_statistics& stats) {
+  // One prediction: the finest cell fitted, so the budget did not coarsen
+  // anything; more: the budget raised the interface floor above it.
+  return budget > 0 && stats.budget_predictions > 1 ? "try a larger --max-tetrahedra"
+                                                    : "try a smaller --cell-size";
+}
+
 std::vector<std::string> volume_warnings(const Input_summary& input,
                                          const CGAL::Lattice_cleaving_3::Mesh_check_report& report,
-                                         const std::vector<std::int32_t>& strip) {
+                                         const std::vector<std::int32_t>& strip, const std::string& remedy) {
   std::vector<std::string> warnings;
   for (const auto& v : input.voxel_volumes) {
     const std::int32_t label = v.first;
@@ -50,13 +57,13 @@ std::vector<std::string> volume_warnings(const Input_summary& input,
     const auto m = report.materials.find(label);
     if (m == report.materials.end() || m->second.tetrahedra == 0) {
       s << "label " << label << " is lost: " << voxels << " voxels (volume " << v.second
-        << ") but no tetrahedron in the mesh (try a smaller --cell-size)";
+        << ") but no tetrahedron in the mesh (" << remedy << ")";
     } else {
       const double ratio = m->second.volume / v.second - 1.0;
       if (!(std::abs(ratio) > volume_warning_tolerance)) continue;
       s << "label " << label << ": mesh volume " << m->second.volume << " is " << std::abs(ratio) * 100
         << "% " << (ratio < 0 ? "below" : "above") << " its voxel volume " << v.second << " (" << voxels
-        << " voxels; tolerance " << volume_warning_tolerance * 100 << "%, try a smaller --cell-size)";
+        << " voxels; tolerance " << volume_warning_tolerance * 100 << "%, " << remedy << ")";
     }
     warnings.push_back(s.str());
   }

@@ -34,11 +34,18 @@ Checked_mesh check_and_strip(const Cleave3_options& o, Progress_printer& progres
 /// above which cleave3 warns.
 constexpr double volume_warning_tolerance = 0.10;
 
+/// What a volume warning advises: a larger --max-tetrahedra where the
+/// budget (0 = none) raised the interface floor above the finest cell (the
+/// finest cell then does not bound the interfaces), else a smaller
+/// --cell-size.
+std::string volume_remedy(std::size_t budget, const CGAL::Lattice_cleaving_3::Cleaving_statistics& stats);
+
 /// One sentence per label (not stripped) that the mesh lost, or whose mesh
-/// volume is off its voxel volume by more than volume_warning_tolerance.
+/// volume is off its voxel volume by more than volume_warning_tolerance,
+/// ending with `remedy` (volume_remedy).
 std::vector<std::string> volume_warnings(const Input_summary& input,
                                          const CGAL::Lattice_cleaving_3::Mesh_check_report& report,
-                                         const std::vector<std::int32_t>& strip);
+                                         const std::vector<std::int32_t>& strip, const std::string& remedy);
 
 /// A sentence when the tetrahedron budget (criteria max_tetrahedra, 0 =
 /// none) could not be met: the search took its smallest prediction, above

@@ -63,7 +63,8 @@ int run_meshing(const Cleave3_options& options) {
     // Never silently wrong: a lost or shrunken label is said on every run.
     std::vector<std::string> warnings = input.warnings;  // already said
     progress.finish();
-    std::vector<std::string> found = volume_warnings(input, checked.report, options.strip);
+    std::vector<std::string> found = volume_warnings(input, checked.report, options.strip,
+                                                     volume_remedy(criteria.max_tetrahedra(), stats));
     if (std::string w = budget_warning(criteria.max_tetrahedra(), stats, mesh.tetrahedra.size()); !w.empty())
       found.push_back(std::move(w));
     for (auto& w : found) {
