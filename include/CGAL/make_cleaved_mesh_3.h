@@ -290,6 +290,113 @@ Floor_choice floor_for_budget(const Domain& domain, const Vec3& lo, const Vec3& 
   return choice;
 }
 
+/// The finest cell: the criteria's, else the domain's sampling step.
+template <class Domain, class K>
+double finest_cell(const Domain& domain, const Cleaving_criteria_3<K>& criteria) {
+  double h = criteria.cell_size();
+  if (!(h > 0)) h = domain.sampling_step();
+  if (!(h > 0) || !std::isfinite(h))
+    throw std::invalid_argument(
+        "make_cleaved_mesh_3: no cell size: give CGAL::parameters::cell_size = h (the domain has no natural "
+        "sampling step)");
+  return h;
+}
+
+/// The domain's box [lo, hi]; throws when it is empty or not finite, or
+/// when an axis is 2e6 cells of h long or more.
+template <class Domain>
+std::pair<Vec3, Vec3> checked_box(const Domain& domain, double h) {
+  const auto& box = domain.bbox();
+  const Vec3 lo{CGAL::to_double(box.xmin()), CGAL::to_double(box.ymin()), CGAL::to_double(box.zmin())};
+  const Vec3 hi{CGAL::to_double(box.xmax()), CGAL::to_double(box.ymax()), CGAL::to_double(box.zmax())};
+  for (std::size_t a = 0; a < 3; ++a) {
+    if (!(hi[a] > lo[a]) || !std::isfinite(lo[a]) || !std::isfinite(hi[a]))
+      throw std::invalid_argument("make_cleaved_mesh_3: the domain's bounding box is empty or not finite");
+    if (!((hi[a] - lo[a]) / h < 2e6)) {
+      std::ostringstream s;
+      s << "make_cleaved_mesh_3: cell size " << h << " is too small for the domain (" << (hi[a] - lo[a])
+        << " long on axis " << a << ")";
+      throw std::length_error(s.str());
+    }
+  }
+  return {lo, hi};
+}
+
+/// The size of the background mesh, into the statistics.
+inline void record_background_mesh(const BCC_lattice_3& lattice, Cleaving_statistics& stats) {
+  stats.lattice_cells = lattice.cells();
+  stats.lattice_spacing = lattice.spacing();
+  stats.lattice_vertices = lattice.number_of_vertices();
+  stats.lattice_tetrahedra = lattice.number_of_tetrahedra();
+  stats.background_tetrahedra_per_level[0] = lattice.number_of_tetrahedra();
+}
+
+inline void record_background_mesh(const Octree_lattice_3& octree, Cleaving_statistics& stats) {
+  stats.lattice_cells = {octree.cells()[0], octree.cells()[1], octree.cells()[2]};
+  stats.lattice_spacing = octree.spacing();
+  stats.lattice_vertices = octree.number_of_vertices();
+  stats.lattice_tetrahedra = octree.number_of_tetrahedra();
+  stats.octree_levels = unsigned(octree.max_level());
+  stats.fine_cells = octree.leaves_per_level()[0];
+  for (std::size_t l = 0;
+       l < octree.tetrahedra_per_level().size() && l < stats.background_tetrahedra_per_level.size(); ++l) {
+    stats.background_tetrahedra_per_level[l] = octree.tetrahedra_per_level()[l];
+    stats.background_leaves_per_level[l] = octree.leaves_per_level()[l];
+  }
+}
+
+/// The adaptive background mesh: the sizing inputs measured on the data,
+/// the interface floor the tetrahedron budget allows (floor_for_budget),
+/// then the octree lattice at that floor, completed.
+template <class Domain, class K>
+Octree_lattice_3 adaptive_lattice(const Domain& domain, const Vec3& lo, const Vec3& hi, double h,
+                                  const Cleaving_criteria_3<K>& criteria, const Progress_callback& progress,
+                                  Cleaving_statistics& stats) {
+  const auto& params = criteria.parameters();
+  auto t0 = std::chrono::steady_clock::now();
+  if (progress) progress("computing the sizing field", 0);
+  const Data_sizing_inputs inputs =
+      data_sizing_inputs(domain, criteria.max_tetrahedra() > 0, criteria.thin_label_floors());
+  stats.seconds_sizing = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  if (progress) progress("building the adaptive octree", 0);
+  Floor_choice floor = floor_for_budget(domain, lo, hi, h, criteria.max_tetrahedra(), params, inputs,
+                                        criteria.max_lattice_vertices());
+  const Budget_choice& budget = floor.budget;
+  stats.seconds_budget = seconds_since(t0);
+  stats.interface_floor = budget.cell_size;
+  stats.predicted_tetrahedra = std::uint64_t(budget.predicted);
+  stats.budget_predictions = unsigned(budget.predictions);
+  // The leaves of the accepted prediction, else (no budget) built now.
+  Octree_lattice_3 octree =
+      floor.leaves ? std::move(*floor.leaves)
+                   : adaptive_background_mesh(
+                         domain, lo, hi,
+                         lattice_cell_for_floor(budget.cell_size, h, lo, hi, criteria.max_lattice_vertices()),
+                         budget.cell_size, params, data_sizing(domain, inputs, budget.cell_size, h, params),
+                         floor.align, Octree_lattice_3::Leaves_only());
+  floor.leaves.reset();
+  octree.complete();
+  stats.seconds_grading = seconds_since(t0);
+  record_background_mesh(octree, stats);
+  return octree;
+}
+
+/// The quality pass the named parameters ask for: by default the sliver
+/// pass of graded meshes (improve_quality.h, doc/quality.md).
+template <class K, class... NamedParameters>
+void run_quality_pass(Cleaved_mesh_3<K>& mesh, bool graded, const Progress_callback& progress,
+                      Cleaving_statistics& stats, const NamedParameters&... np) {
+  const auto quality = quality_pass_from(graded, np...);
+  if (!quality) return;
+  if (progress) progress("improving quality", 0);
+  const Quality_statistics q = improve_quality(mesh, *quality);
+  stats.quality_pass_vertices_moved = q.vertices_moved;
+  stats.dihedral_min_before_quality_pass = q.dihedral_min_before;
+  stats.dihedral_max_before_quality_pass = q.dihedral_max_before;
+  stats.seconds_quality_pass = q.seconds;
+}
+
 }  // namespace internal
 }  // namespace Lattice_cleaving_3
 
@@ -313,34 +420,15 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
   const auto t_start = std::chrono::steady_clock::now();
   const LC::Execution_options options = LC::execution_options(np...);
   LC::Cleaving_statistics stats;
-  const auto& params = criteria.parameters();
   const LC::Progress_callback& progress = options.progress;
 
   const int nm = domain.number_of_materials();
   if (nm < 1) throw std::invalid_argument("make_cleaved_mesh_3: the domain has no material");
   if (nm > 65535) throw std::invalid_argument("make_cleaved_mesh_3: more than 65535 materials");
-  double h = criteria.cell_size();
-  if (!(h > 0)) h = domain.sampling_step();
-  if (!(h > 0) || !std::isfinite(h))
-    throw std::invalid_argument(
-        "make_cleaved_mesh_3: no cell size: give CGAL::parameters::cell_size = h (the domain has no natural "
-        "sampling step)");
-  const auto& box = domain.bbox();
-  const Vec3 lo{CGAL::to_double(box.xmin()), CGAL::to_double(box.ymin()), CGAL::to_double(box.zmin())};
-  const Vec3 hi{CGAL::to_double(box.xmax()), CGAL::to_double(box.ymax()), CGAL::to_double(box.zmax())};
-  for (int a = 0; a < 3; ++a) {
-    if (!(hi[std::size_t(a)] > lo[std::size_t(a)]) || !std::isfinite(lo[std::size_t(a)]) ||
-        !std::isfinite(hi[std::size_t(a)]))
-      throw std::invalid_argument("make_cleaved_mesh_3: the domain's bounding box is empty or not finite");
-    const double cells = (hi[std::size_t(a)] - lo[std::size_t(a)]) / h;
-    if (!(cells < 2e6)) {
-      std::ostringstream s;
-      s << "make_cleaved_mesh_3: cell size " << h << " is too small for the domain ("
-        << (hi[std::size_t(a)] - lo[std::size_t(a)]) << " long on axis " << a << ")";
-      throw std::length_error(s.str());
-    }
-  }
-
+  const double h = finest_cell(domain, criteria);
+  const std::pair<Vec3, Vec3> box = checked_box(domain, h);
+  // References, not a structured binding: C++17 lambdas cannot capture one.
+  const Vec3 &lo = box.first, &hi = box.second;
   check_lattice_size(lo, hi, h, criteria.max_lattice_vertices(), !criteria.grading(), options.memory_limit);
   Cleaved_mesh_3<K> mesh;
   // Every stage runs on the arena's threads (internal/parallel.h); the
@@ -348,65 +436,16 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
   Thread_arena arena(options.threads);
   arena.execute([&] {
     if (criteria.grading()) {
-      auto t0 = std::chrono::steady_clock::now();
-      if (progress) progress("computing the sizing field", 0);
-      const Data_sizing_inputs inputs =
-          data_sizing_inputs(domain, criteria.max_tetrahedra() > 0, criteria.thin_label_floors());
-      stats.seconds_sizing = seconds_since(t0);
-      t0 = std::chrono::steady_clock::now();
-      if (progress) progress("building the adaptive octree", 0);
-      Floor_choice floor = floor_for_budget(domain, lo, hi, h, criteria.max_tetrahedra(), params, inputs,
-                                            criteria.max_lattice_vertices());
-      const Budget_choice& budget = floor.budget;
-      stats.seconds_budget = seconds_since(t0);
-      stats.interface_floor = budget.cell_size;
-      stats.predicted_tetrahedra = std::uint64_t(budget.predicted);
-      stats.budget_predictions = unsigned(budget.predictions);
-      const double fine =
-          lattice_cell_for_floor(budget.cell_size, h, lo, hi, criteria.max_lattice_vertices());
-      // The leaves of the accepted prediction, else (no budget) built now.
-      Octree_lattice_3 octree =
-          floor.leaves ? std::move(*floor.leaves)
-                       : adaptive_background_mesh(domain, lo, hi, fine, budget.cell_size, params,
-                                                  data_sizing(domain, inputs, budget.cell_size, h, params),
-                                                  floor.align, Octree_lattice_3::Leaves_only());
-      floor.leaves.reset();
-      octree.complete();
-      stats.seconds_grading = seconds_since(t0);
-      stats.lattice_cells = {octree.cells()[0], octree.cells()[1], octree.cells()[2]};
-      stats.lattice_spacing = octree.spacing();
-      stats.lattice_vertices = octree.number_of_vertices();
-      stats.lattice_tetrahedra = octree.number_of_tetrahedra();
-      stats.octree_levels = unsigned(octree.max_level());
-      stats.fine_cells = octree.leaves_per_level()[0];
-      for (std::size_t l = 0;
-           l < octree.tetrahedra_per_level().size() && l < stats.background_tetrahedra_per_level.size();
-           ++l) {
-        stats.background_tetrahedra_per_level[l] = octree.tetrahedra_per_level()[l];
-        stats.background_leaves_per_level[l] = octree.leaves_per_level()[l];
-      }
-      LC::Cleaving_parameters adaptive = params;
+      const Octree_lattice_3 octree = adaptive_lattice(domain, lo, hi, h, criteria, progress, stats);
+      LC::Cleaving_parameters adaptive = criteria.parameters();
       adaptive.warp_guard_angle_ = criteria.warp_guard_angle();
       mesh = cleave_background_mesh<K>(domain, octree, adaptive, progress, stats);
     } else {
       const BCC_lattice_3 lattice(lo, hi, h);
-      stats.lattice_cells = lattice.cells();
-      stats.lattice_spacing = lattice.spacing();
-      stats.lattice_vertices = lattice.number_of_vertices();
-      stats.lattice_tetrahedra = lattice.number_of_tetrahedra();
-      stats.background_tetrahedra_per_level[0] = lattice.number_of_tetrahedra();
-      mesh = cleave_background_mesh<K>(domain, lattice, params, progress, stats);
+      record_background_mesh(lattice, stats);
+      mesh = cleave_background_mesh<K>(domain, lattice, criteria.parameters(), progress, stats);
     }
-    // The quality pass: by default the sliver pass of graded meshes
-    // (improve_quality.h, doc/quality.md).
-    if (const auto quality = LC::quality_pass_from(criteria.grading(), np...)) {
-      if (progress) progress("improving quality", 0);
-      const LC::Quality_statistics q = LC::improve_quality(mesh, *quality);
-      stats.quality_pass_vertices_moved = q.vertices_moved;
-      stats.dihedral_min_before_quality_pass = q.dihedral_min_before;
-      stats.dihedral_max_before_quality_pass = q.dihedral_max_before;
-      stats.seconds_quality_pass = q.seconds;
-    }
+    run_quality_pass(mesh, criteria.grading(), progress, stats, np...);
   });
   stats.seconds_total = seconds_since(t_start);
   if (progress) progress("done", 1);
