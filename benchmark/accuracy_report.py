@@ -90,6 +90,11 @@ def sec(x):
     return "-" if x is None else ("%.2f" % x if x < 10 else "%.1f" % x)
 
 
+def dihedral_range(r):
+    a = r["accuracy"]
+    return "%.2f-%.2f" % (a["dihedral_min"], a["dihedral_max"]) if "dihedral_min" in a else "-"
+
+
 def nearest(pool, target, tol=0.10):
     c = [r for r in pool if abs(r["tets"] / target - 1) <= tol]
     return min(c, key=lambda r: abs(r["tets"] / target - 1)) if c else None
@@ -158,25 +163,28 @@ def targets(opts, by_volume, defaults, scale):
         for m in sorted((r for r in runs if r["curve"] == "mesh3"), key=lambda r: r["tets"]):
             a = nearest(adaptive, m["tets"])
             if a is None:
-                lines.append("| %s | %s | %.3f | - (no adaptive mesh within 10%%) | - | - |" % (
-                    v, fmt_tets(m["tets"]), m["accuracy"]["min_dice"]))
+                lines.append("| %s | %s | %.3f | - (no adaptive mesh within 10%%) | - | - | %s / - |" % (
+                    v, fmt_tets(m["tets"]), m["accuracy"]["min_dice"], dihedral_range(m)))
                 flags.append(None)
                 continue
             kept_by_m3 = set(lost_of(a)) - set(lost_of(m))
             good = a["accuracy"]["min_dice"] > m["accuracy"]["min_dice"] and not kept_by_m3
             flags.append(good)
-            lines.append("| %s | %s | %.3f | %.3f (%s, %+.1f%% tets) | %s | %s |" % (
+            lines.append("| %s | %s | %.3f | %.3f (%s, %+.1f%% tets) | %s | %s | %s / %s |" % (
                 v, fmt_tets(m["tets"]), m["accuracy"]["min_dice"], a["accuracy"]["min_dice"], fmt_tets(a["tets"]),
                 100 * (a["tets"] / m["tets"] - 1), ",".join(map(str, sorted(kept_by_m3))) or "none",
-                "yes" if good else "no"))
+                "yes" if good else "no", dihedral_range(m), dihedral_range(a)))
     expected = len(volumes) * 3
     flags += [None] * max(0, expected - len(flags))  # Mesh_3 meshes not made count as unmeasured cases
     overall, complete = combine(flags)
     out += ["1. **Accuracy at equal size** (adaptive min Dice above Mesh_3 default's at a tet count within 10%%, "
             "no label lost that Mesh_3 keeps; 3 sizes x %d volumes): %s" % (len(volumes), verdict(overall, complete)),
             "",
+            "The last column is each mesh's dihedral range in degrees (the quality target is [4, 172]): where Mesh_3 "
+            "keeps a layer thinner than its elements, it does so with flat tetrahedra that the angle bound rules out "
+            "for ours.", "",
             "| volume | Mesh_3 tets | Mesh_3 min Dice | adaptive min Dice (tets, difference) | labels lost by us, kept by "
-            "Mesh_3 | better |", "|---|---|---|---|---|---|"] + lines + [""]
+            "Mesh_3 | better | dihedral min-max, Mesh_3 / ours |", "|---|---|---|---|---|---|---|"] + lines + [""]
 
     # 2. Better than today at every size.
     lines, flags = [], []
