@@ -183,6 +183,14 @@ int main(int argc, char** argv) {
       o.flips = x != 0;
     else if (a == "--passes")
       o.max_passes = unsigned(x);
+    else if (a == "--floor")
+      o.volume_budget_floor = x;
+    else if (a == "--features")
+      o.move_feature_vertices = x != 0;
+    else if (a == "--budget-aware")
+      o.budget_aware_moves = x != 0;
+    else if (a == "--sliver" && x != 0)
+      o = LC::sliver_pass_options();
     else if (a == "--out")
       out = argv[i + 1];
     else if (a == "--image")

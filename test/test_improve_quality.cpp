@@ -19,6 +19,7 @@
 #include <CGAL/make_cleaved_mesh_3.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -124,15 +125,25 @@ void expect_pass_kept_promises(const Mesh& before, const Mesh& after, const LC::
     }
   EXPECT_EQ(off_box, 0u) << name;
 
-  // Per-material volumes within the budget.
+  // Per-material volumes within the budget: max_relative_volume_change of
+  // the volume, or the floor (volume_budget_floor) when that is larger.
   ASSERT_EQ(ra.materials.size(), rb.materials.size());
+  double largest_relative_budget = 0;
   for (const auto& m : rb.materials) {
     const double v0 = m.second.volume, v1 = ra.materials.at(m.first).volume;
-    EXPECT_LE(std::abs(v1 - v0), o.max_relative_volume_change * v0 + 1e-12 * v0)
+    const double relative = o.max_relative_volume_change * v0;
+    ASSERT_EQ(q.volume_budget.count(m.first), 1u) << name << ": material " << m.first;
+    const double budget = q.volume_budget.at(m.first);
+    EXPECT_GE(budget, relative * (1 - 1e-12)) << name << ": material " << m.first;
+    if (o.volume_budget_floor == 0 || o.max_relative_volume_change == 0) {
+      EXPECT_LE(budget, relative * (1 + 1e-12)) << name << ": material " << m.first;
+    }
+    largest_relative_budget = std::max(largest_relative_budget, budget / v0);
+    EXPECT_LE(std::abs(v1 - v0), budget + 1e-12 * v0)
         << name << ": material " << m.first << " " << v0 << " -> " << v1;
   }
-  EXPECT_LE(q.max_relative_volume_change, o.max_relative_volume_change + 1e-12) << name;
-  EXPECT_LE(q.max_relative_swept_volume, o.max_relative_volume_change * (1 + 1e-12)) << name;
+  EXPECT_LE(q.max_relative_volume_change, largest_relative_budget + 1e-12) << name;
+  EXPECT_LE(q.max_relative_swept_volume, largest_relative_budget * (1 + 1e-12)) << name;
 
   std::printf(
       "%s: %zu tets, dihedral [%.3f, %.3f] -> [%.3f, %.3f], bad tets %zu -> %zu, %zu moves of %zu vertices "
@@ -198,6 +209,43 @@ TEST(ImproveQuality, TwoBallsWithTripleLines) {
   EXPECT_EQ(q.max_relative_swept_volume, 0.0);
 }
 
+// The sliver pass's options (move_feature_vertices, budget_aware_moves, the
+// budget floor): the same promises, a result other than without them, the
+// triple-line vertices of the two balls move; with no budget nothing sweeps
+// any volume.
+TEST(ImproveQuality, SliverPassOptions) {
+  const Mesh m = mesh_two_balls(0.09);
+  LC::Quality_options o = LC::sliver_pass_options();
+  o.min_dihedral_target = 25;  // work on this coarse mesh
+  o.max_dihedral_target = 150;
+  run_case(m, "two_balls_sliver_options", o);
+  LC::Quality_options off = o;
+  off.move_feature_vertices = false;
+  off.budget_aware_moves = false;
+  off.volume_budget_floor = 0;
+  Mesh a = m, b = m;
+  const LC::Quality_statistics qa = LC::improve_quality(a, o), qb = LC::improve_quality(b, off);
+  EXPECT_NE(medit(a), medit(b)) << "the options change nothing";
+  EXPECT_GE(qa.dihedral_min_after, qb.dihedral_min_after);
+  // Some vertex of three materials (the two balls' triple lines) moved.
+  std::vector<std::vector<int>> labels(m.points.size());
+  for (std::size_t t = 0; t < m.tetrahedra.size(); ++t)
+    for (auto v : m.tetrahedra[t]) labels[v].push_back(m.materials[t]);
+  std::size_t moved_multi = 0;
+  for (std::size_t v = 0; v < m.points.size(); ++v) {
+    std::sort(labels[v].begin(), labels[v].end());
+    const auto n = std::unique(labels[v].begin(), labels[v].end()) - labels[v].begin();
+    moved_multi += n >= 3 && a.points[v] != m.points[v];
+  }
+  EXPECT_GT(moved_multi, 0u);
+
+  o.max_relative_volume_change = 0;
+  Mesh c = m;
+  const LC::Quality_statistics qc = LC::improve_quality(c, o);
+  expect_pass_kept_promises(m, c, qc, o, "two_balls_sliver_options_no_budget");
+  EXPECT_EQ(qc.max_relative_swept_volume, 0.0);
+}
+
 TEST(ImproveQuality, WithoutFlipsTheConnectivityStays) {
   const Mesh m = mesh_two_balls(0.09);
   LC::Quality_options o;
@@ -222,19 +270,20 @@ TEST(ImproveQuality, Deterministic) {
 // in fixed-grain chunks merged in chunk order: the same bytes and the same
 // statistics on 1, 2 and 8 threads (8: the parallel incidence build), with
 // flips (incidence rebuilt) and in the sliver pass (no flips, narrow
-// targets). The mesh has many chunks of 4096 tetrahedra.
+// targets; and its rules at wider targets, where it has work). The mesh
+// has many chunks of 4096 tetrahedra.
 TEST(ImproveQuality, SameBytesOnAnyNumberOfThreads) {
   const Mesh m = mesh_two_balls(0.05);
   ASSERT_GT(m.tetrahedra.size(), 8u * 4096);
-  LC::Quality_options sliver;
-  sliver.min_dihedral_target = 8;
-  sliver.max_dihedral_target = 168;
-  sliver.flips = false;
+  const LC::Quality_options sliver = LC::sliver_pass_options();
   LC::Quality_options middle;  // between the two: work without flips
   middle.min_dihedral_target = 20;
   middle.max_dihedral_target = 150;
   middle.flips = false;
-  for (const LC::Quality_options& o : {LC::Quality_options(), middle, sliver}) {
+  LC::Quality_options sliver_middle = sliver;  // the sliver pass's rules with work to do
+  sliver_middle.min_dihedral_target = 20;
+  sliver_middle.max_dihedral_target = 150;
+  for (const LC::Quality_options& o : {LC::Quality_options(), middle, sliver, sliver_middle}) {
     const unsigned threads[3] = {1, 2, 8};
     std::string bytes[3];
     LC::Quality_statistics q[3];
@@ -356,6 +405,9 @@ TEST(ImproveQuality, RejectsBadOptions) {
   EXPECT_THROW(LC::improve_quality(m, o), std::invalid_argument);
   o = LC::Quality_options();
   o.max_relative_volume_change = -1;
+  EXPECT_THROW(LC::improve_quality(m, o), std::invalid_argument);
+  o = LC::Quality_options();
+  o.volume_budget_floor = -0.1;
   EXPECT_THROW(LC::improve_quality(m, o), std::invalid_argument);
 }
 

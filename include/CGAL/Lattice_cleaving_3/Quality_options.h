@@ -11,6 +11,7 @@
 
 #include <CGAL/Bbox_3.h>
 
+#include <cmath>
 #include <cstddef>
 #include <map>
 #include <optional>
@@ -41,6 +42,10 @@ struct Quality_statistics {
   /// Largest volume swept by interface moves / volume, over the materials
   /// (the budget that bounds the volume change and the Dice change).
   double max_relative_swept_volume = 0;
+  /// Per material: the volume its interface moves may sweep, the larger of
+  /// max_relative_volume_change times its volume and the floor
+  /// (Quality_options::volume_budget_floor).
+  std::map<int, double> volume_budget;
   std::map<int, double> volume_before;  ///< per material
   std::map<int, double> volume_after;
   double seconds = 0;
@@ -61,10 +66,33 @@ struct Quality_options {
   /// 0 keeps every interface vertex in place. The default, 0.3%, keeps
   /// both within issue 11's targets (0.5% and a Dice change of 0.005).
   double max_relative_volume_change = 3e-3;
+  /// A floor of every material's volume budget, in cubes of the mean edge
+  /// length of the material's interface triangles: the budget is the larger
+  /// of max_relative_volume_change times the volume and this many local
+  /// cells (doc/quality.md: a material of few cells otherwise gets a budget
+  /// far below one cell). 0: no floor; no effect when
+  /// max_relative_volume_change is 0.
+  double volume_budget_floor = 0;
   /// Let the vertices of two-material interfaces slide on their interface.
   bool move_interface_vertices = true;
   /// Let the vertices on the box faces and edges slide on them.
   bool move_box_vertices = true;
+  /// Let the vertices of more than one material also move off their
+  /// interface: interface and curve vertices leave their surface / curve,
+  /// and the vertices that cannot slide (triple lines that are not one
+  /// simple curve, quadruple points, non-manifold interfaces, interfaces on
+  /// a box edge) move too, in 3D (in their box plane, along their box edge;
+  /// box corners stay). Their interface triangles' sweep is charged to the
+  /// volume budget as for sliding moves, so the same bounds hold; what
+  /// changes is that triple lines and corners of the interfaces may shift
+  /// within that budget. Off by default (sliver_pass_options(): on).
+  bool move_feature_vertices = false;
+  /// Choose among a vertex's candidate moves the one with the largest gain
+  /// of the worst angle (counted up to the target) per share of the
+  /// remaining volume budget it spends, instead of the largest worst angle:
+  /// a small budget is not spent on a large step that gains little. Off by
+  /// default (sliver_pass_options(): on).
+  bool budget_aware_moves = false;
   /// After smoothing, try 2-3 and 3-2 flips on the bad tetrahedra whose
   /// tetrahedra involved all have one material (then smooth again). Flips
   /// change the tetrahedra (not the materials' regions, not the interface
@@ -87,18 +115,24 @@ struct Quality_options {
 /// The sliver pass that make_cleaved_mesh_3 runs by default at the end of a
 /// graded mesh (doc/quality.md), as Mesh_3 exudes slivers by default. The
 /// transition tetrahedra of the octree lie outside the paper's angle
-/// argument, and a few stencil tetrahedra of warped coarse leaves come out
-/// below 4 degrees (2 or 3 of 1.4M on the shared volumes). The pass works
-/// on the tetrahedra with an angle below 8 or above 168 degrees only, so it
+/// argument, and a few of them come out below 4 degrees. The pass works on
+/// the tetrahedra with an angle below 8 or above 168 degrees only, so it
 /// visits a few dozen vertices; it moves vertices and never flips (the
-/// tetrahedra and the vertex count stay); interface vertices may sweep at
-/// most 0.1% of each material's volume.
+/// tetrahedra and the vertex count stay). Interface vertices may sweep at
+/// most 0.1% of each material's volume, or 0.05 cubed mean interface edges
+/// of the material when that is more (a material of few cells); within that
+/// budget every vertex of several materials may move (triple lines and
+/// quadruple points too), and the budget goes to the moves that gain the
+/// most angle for it.
 inline Quality_options sliver_pass_options() {
   Quality_options o;
   o.min_dihedral_target = 8.0;
   o.max_dihedral_target = 168.0;
   o.max_relative_volume_change = 1e-3;
   o.flips = false;
+  o.move_feature_vertices = true;
+  o.budget_aware_moves = true;
+  o.volume_budget_floor = 0.05;
   return o;
 }
 
@@ -112,6 +146,8 @@ inline void check_quality_options(const Quality_options& options) {
     throw std::invalid_argument("improve_quality: max_visits_per_tetrahedron must be >= 0");
   if (!(options.max_relative_volume_change >= 0) || !(options.max_relative_volume_change < 1))
     throw std::invalid_argument("improve_quality: max_relative_volume_change must be in [0, 1)");
+  if (!(options.volume_budget_floor >= 0) || !std::isfinite(options.volume_budget_floor))
+    throw std::invalid_argument("improve_quality: volume_budget_floor must be finite and >= 0");
 }
 
 }  // namespace Lattice_cleaving_3

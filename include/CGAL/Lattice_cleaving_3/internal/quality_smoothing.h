@@ -114,7 +114,8 @@ enum class Vertex_class : std::int8_t {
   box_face = 2,
   box_edge = 3,
   interface = 4,
-  curve = 5
+  curve = 5,
+  feature = 6
 };
 
 template <class K>
@@ -162,8 +163,18 @@ class Quality_smoother {
     if (r.bad_tetrahedra_before == 0) {
       r.dihedral_min_after = r.dihedral_min_before, r.dihedral_max_after = r.dihedral_max_before;
       r.volume_after = r.volume_before;
+      r.volume_budget = budget_;
       return r;
     }
+    // The floor of the budgets: volume_budget_floor cubed mean interface
+    // edges of the material (only a pass that has work needs it).
+    if (s_.volume_budget_floor > 0 && s_.max_relative_volume_change > 0)
+      for (const auto& h : interface_edge_means()) {
+        const auto b = budget_.find(h.first);
+        if (b != budget_.end())
+          b->second = std::max(b->second, s_.volume_budget_floor * h.second * h.second * h.second);
+      }
+    r.volume_budget = budget_;
     // The global extremes never get worse.
     min_guard_ = r.dihedral_min_before;
     max_guard_ = r.dihedral_max_before;
@@ -256,10 +267,18 @@ class Quality_smoother {
       queue.erase(std::unique(queue.begin(), queue.end(),
                               [](const auto& a, const auto& b) { return a.second == b.second; }),
                   queue.end());
-      std::sort(queue.begin(), queue.end());
+      // Worst first; with budget_aware_moves, among the vertices of equally
+      // bad tetrahedra those of fewer materials first (one material sweeps
+      // nothing, two slide on a surface, three or more sweep several
+      // sheets), then by index.
+      std::vector<std::tuple<float, std::size_t, Index>> order;
+      order.reserve(queue.size());
+      for (const auto& item : queue)
+        order.emplace_back(item.first, s_.budget_aware_moves ? sweep_rank(item.second) : 0, item.second);
+      std::sort(order.begin(), order.end());
       std::size_t accepted = 0;
-      for (const auto& item : queue) {
-        const Index v = item.second;
+      for (const auto& item : order) {
+        const Index v = std::get<2>(item);
         // A vertex whose last visit ended without a possible move, and whose
         // star has not changed since, would fail again (the volume budgets
         // only shrink): skip it. This changes nothing in the result.
@@ -453,6 +472,49 @@ class Quality_smoother {
  private:
   double g(double angle) const { return std::min(angle, c_ * (180.0 - angle)); }
 
+  /// Per material, the mean edge length of its interface triangles (boundary
+  /// triangles of the box excluded), over the triangles of the mesh in
+  /// their order (serial: the same sum on any number of threads).
+  std::map<int, double> interface_edge_means() const {
+    std::map<int, std::pair<double, std::size_t>> sum;
+    const auto outside = Mesh::outside_material;
+    for (std::size_t i = 0; i < mesh_.triangles.size() && i < mesh_.triangle_materials.size(); ++i) {
+      const auto& pair = mesh_.triangle_materials[i];
+      if (pair[0] == outside || pair[1] == outside) continue;
+      const auto& t = mesh_.triangles[i];
+      if (t[0] >= p_.size() || t[1] >= p_.size() || t[2] >= p_.size()) continue;
+      const double l =
+          q_norm(sub(p_[t[0]], p_[t[1]])) + q_norm(sub(p_[t[1]], p_[t[2]])) + q_norm(sub(p_[t[2]], p_[t[0]]));
+      for (int m : pair) {
+        auto& x = sum[m];
+        x.first += l, x.second += 3;
+      }
+    }
+    std::map<int, double> mean;
+    for (const auto& x : sum)
+      mean.emplace_hint(mean.end(), x.first, x.second.first / double(x.second.second));
+    return mean;
+  }
+
+  /// How much volume a move of v tends to sweep, by its class: 0 for the
+  /// vertices inside one material (nothing), 1 on an interface (a surface
+  /// it slides on), 2 on a curve (it slides along it, several sheets), 3
+  /// for the other vertices of several materials (they leave their sheets),
+  /// 4 for the vertices that may not move.
+  std::size_t sweep_rank(Index v) {
+    if (!make_star(v, &rank_star_)) return 4;
+    switch (rank_star_.cls) {
+      case Vertex_class::interface:
+        return 1;
+      case Vertex_class::curve:
+        return 2;
+      case Vertex_class::feature:
+        return 3;
+      default:
+        return 0;
+    }
+  }
+
   /// CSR incidence, vertex -> tetrahedra in increasing tetrahedron order
   /// (tetrahedron_incidence.h).
   void build_incidence() {
@@ -638,6 +700,11 @@ class Quality_smoother {
     std::vector<int> materials;            // the labels around v
     std::array<Index, 2> ends = {{0, 0}};  // curve: the two neighbours along the curve
     std::vector<Index> neighbours;         // for the Laplacian target and the step length
+    // How the box lets v move (free, box_face, box_edge; fixed at a corner)
+    // and the axis (box_face: the kept one, box_edge: the free one): the
+    // constraint of the moves that leave the interface (move_feature_vertices).
+    Vertex_class box_motion = Vertex_class::free;
+    std::size_t box_axis = 0;
   };
 
   /// Classifies v and fills its star; returns false for a fixed vertex.
@@ -658,7 +725,7 @@ class Quality_smoother {
       classes_[v] = Vertex_class::fixed;
       return false;
     };
-    if (labels.size() > 3) return fixed();
+    if (labels.size() > 3 && !s_.move_feature_vertices) return fixed();
 
     std::vector<Star_face> faces;
     faces.reserve(3 * st->tets.size());
@@ -714,29 +781,52 @@ class Quality_smoother {
         last_off = axis;
     }
     if (box_axes > 0 && !s_.move_box_vertices) return fixed();
+    st->box_motion = box_axes == 0   ? Vertex_class::free
+                     : box_axes == 1 ? Vertex_class::box_face
+                     : box_axes == 2 ? Vertex_class::box_edge
+                                     : Vertex_class::fixed;
+    st->box_axis = box_axes == 1 ? last_on : last_off;
+    // The neighbours on the same box plane / line (the Laplacian target of
+    // a vertex that the box constrains).
+    auto keep_box_neighbours = [&]() {
+      if (box_axes == 0) return;
+      std::vector<Index> same;
+      for (Index w : st->neighbours) {
+        bool ok = true;
+        for (std::size_t axis = 0; axis < 3; ++axis) {
+          const bool fixed_axis =
+              st->box_motion == Vertex_class::box_face ? axis == st->box_axis : axis != st->box_axis;
+          if (fixed_axis && p_[w][axis] != p_[v][axis]) ok = false;
+        }
+        if (ok) same.push_back(w);
+      }
+      st->neighbours.swap(same);
+    };
     if (labels.size() == 1) {
       if (box_axes == 0) {
         st->cls = Vertex_class::free;
       } else {
         if (box_axes == 3) return fixed();
         st->cls = box_axes == 1 ? Vertex_class::box_face : Vertex_class::box_edge;
-        st->axis = box_axes == 1 ? last_on : last_off;
-        // Laplacian target from the neighbours on the same plane / line.
-        std::vector<Index> same;
-        for (Index w : st->neighbours) {
-          bool ok = true;
-          for (std::size_t axis = 0; axis < 3; ++axis) {
-            const bool fixed_axis = st->cls == Vertex_class::box_face ? axis == st->axis : axis != st->axis;
-            if (fixed_axis && p_[w][axis] != p_[v][axis]) ok = false;
-          }
-          if (ok) same.push_back(w);
-        }
-        st->neighbours.swap(same);
+        st->axis = st->box_axis;
+        keep_box_neighbours();
       }
       classes_[v] = st->cls;
       return true;
     }
     if (!s_.move_interface_vertices) return fixed();
+    // A vertex of more than one material that fits none of the sliding
+    // classes below (a triple line that is not a simple curve, a quadruple
+    // point, a non-manifold interface, an interface on a box edge): with
+    // move_feature_vertices it moves as the box lets it, its interface
+    // faces' sweep charged like any other; else it stays.
+    auto feature = [&]() {
+      if (!s_.move_feature_vertices || st->box_motion == Vertex_class::fixed) return fixed();
+      st->cls = Vertex_class::feature;
+      keep_box_neighbours();
+      classes_[v] = st->cls;
+      return true;
+    };
 
     // The outer edges a -> b of the interface faces.
     std::vector<std::array<Index, 2>> e;
@@ -746,18 +836,18 @@ class Quality_smoother {
       // A surface vertex: its interface faces form one disk, their outer
       // edges one directed cycle.
       for (std::size_t i = 1; i < e.size(); ++i)
-        if (e[i][0] == e[i - 1][0]) return fixed();
-      if (e.size() < 3) return fixed();
+        if (e[i][0] == e[i - 1][0]) return feature();
+      if (e.size() < 3) return feature();
       std::size_t steps = 0;
       Index cur = e[0][1];
       while (steps < e.size()) {
         auto it = std::lower_bound(e.begin(), e.end(), std::array<Index, 2>{cur, 0});
-        if (it == e.end() || (*it)[0] != cur) return fixed();
+        if (it == e.end() || (*it)[0] != cur) return feature();
         cur = (*it)[1];
         ++steps;
         if (cur == e[0][1]) break;
       }
-      if (steps != e.size() || cur != e[0][1]) return fixed();
+      if (steps != e.size() || cur != e[0][1]) return feature();
       st->cls = Vertex_class::interface;
       st->neighbours.clear();
       for (const auto& ab : e) st->neighbours.push_back(ab[0]);
@@ -776,26 +866,26 @@ class Quality_smoother {
       for (const auto& ab : e) outs.push_back(ab[0]), ins.push_back(ab[1]);
       std::sort(ins.begin(), ins.end());
       for (std::size_t i = 1; i < e.size(); ++i)
-        if (outs[i] == outs[i - 1]) return fixed();
+        if (outs[i] == outs[i - 1]) return feature();
       for (std::size_t i = 1; i < ins.size(); ++i)
-        if (ins[i] == ins[i - 1]) return fixed();
+        if (ins[i] == ins[i - 1]) return feature();
       Index start = 0, end = 0;
       std::size_t starts = 0, endings = 0;
       for (Index a : outs)
         if (!std::binary_search(ins.begin(), ins.end(), a)) start = a, ++starts;
       for (Index b : ins)
         if (!std::binary_search(outs.begin(), outs.end(), b)) end = b, ++endings;
-      if (starts != 1 || endings != 1) return fixed();
+      if (starts != 1 || endings != 1) return feature();
       std::size_t steps = 0;
       Index cur = start;
       while (cur != end && steps <= e.size()) {
         auto it = std::lower_bound(e.begin(), e.end(), std::array<Index, 2>{cur, 0});
-        if (it == e.end() || (*it)[0] != cur) return fixed();
+        if (it == e.end() || (*it)[0] != cur) return feature();
         cur = (*it)[1];
         ++steps;
       }
-      if (cur != end || steps != e.size()) return fixed();
-      if (p_[start][last_on] != p_[v][last_on] || p_[end][last_on] != p_[v][last_on]) return fixed();
+      if (cur != end || steps != e.size()) return feature();
+      if (p_[start][last_on] != p_[v][last_on] || p_[end][last_on] != p_[v][last_on]) return feature();
       ends = {start, end};
       st->keep_axis = true;
       st->axis = last_on;
@@ -811,10 +901,10 @@ class Quality_smoother {
         }
         if (seen[0] + seen[1] + seen[2] == 3) ends.push_back(w);
       }
-      if (ends.size() != 2) return fixed();
+      if (ends.size() != 2) return feature();
       st->keep_axis = false;
     } else {
-      return fixed();
+      return feature();
     }
     st->cls = Vertex_class::curve;
     st->ends = {ends[0], ends[1]};
@@ -823,10 +913,41 @@ class Quality_smoother {
     return true;
   }
 
+  /// Moves a candidate into the box plane / onto the box line of v (a move
+  /// that may leave the interface).
+  Q_vec constrain_box(const Star& st, const Q_vec& q) const {
+    const Q_vec& x = p_[st.v];
+    Q_vec r = q;
+    if (st.box_motion == Vertex_class::box_face) {
+      r[st.box_axis] = x[st.box_axis];
+    } else if (st.box_motion == Vertex_class::box_edge) {
+      r = x;
+      r[st.box_axis] = q[st.box_axis];
+    } else if (st.box_motion == Vertex_class::fixed) {
+      r = x;
+    }
+    return r;
+  }
+
+  Q_vec project_box(const Star& st, const Q_vec& d) const {
+    Q_vec r = d;
+    if (st.box_motion == Vertex_class::box_face) {
+      r[st.box_axis] = 0;
+    } else if (st.box_motion == Vertex_class::box_edge) {
+      r = {0, 0, 0};
+      r[st.box_axis] = d[st.box_axis];
+    } else if (st.box_motion == Vertex_class::fixed) {
+      r = {0, 0, 0};
+    }
+    return r;
+  }
+
   /// Moves a candidate onto the vertex's constraint.
   Q_vec constrain(const Star& st, const Q_vec& q) const {
     const Q_vec& x = p_[st.v];
     switch (st.cls) {
+      case Vertex_class::feature:
+        return constrain_box(st, q);
       case Vertex_class::box_face: {
         Q_vec r = q;
         r[st.axis] = x[st.axis];
@@ -894,6 +1015,8 @@ class Quality_smoother {
       }
       case Vertex_class::interface:
         return sub(d, q_scale(normal, dot(d, normal)));
+      case Vertex_class::feature:
+        return project_box(st, d);
       default:
         return d;
     }
@@ -991,10 +1114,10 @@ class Quality_smoother {
 
   /// Volume swept by the interface faces of each material around v when v
   /// moves from x to q (an upper bound of the symmetric difference of the
-  /// material's region before and after). Returns false when a material
-  /// would exceed its budget.
-  bool charge(const Star& st, const Q_vec& x, const Q_vec& q, std::array<double, 3>* swept) const {
-    *swept = {0, 0, 0};
+  /// material's region before and after), per material of the star. Returns
+  /// false when a material would exceed its budget.
+  bool charge(const Star& st, const Q_vec& x, const Q_vec& q, std::vector<double>* swept) const {
+    swept->assign(st.materials.size(), 0.0);
     auto slot = [&](int m) {
       std::size_t i = 0;
       while (st.materials[i] != m) ++i;
@@ -1008,6 +1131,19 @@ class Quality_smoother {
     for (std::size_t i = 0; i < st.materials.size(); ++i)
       if (used_.at(st.materials[i]) + (*swept)[i] > budget_.at(st.materials[i])) return false;
     return true;
+  }
+
+  /// The share of the remaining budget that `swept` spends: the largest
+  /// over the materials of swept / (budget - used); 0 for a move that sweeps
+  /// nothing.
+  double budget_share(const Star& st, const std::vector<double>& swept) const {
+    double share = 0;
+    for (std::size_t i = 0; i < st.materials.size(); ++i)
+      if (swept[i] > 0) {
+        const double left = budget_.at(st.materials[i]) - used_.at(st.materials[i]);
+        share = std::max(share, left > 0 ? swept[i] / left : std::numeric_limits<double>::infinity());
+      }
+    return share;
   }
 
   /// Gradient of g at the angle (star tet k, edge e), by central differences.
@@ -1030,7 +1166,12 @@ class Quality_smoother {
     Q_vec x = p_[v];
     if (!positive(st, x)) return 0;
     int accepted = 0;
-    std::vector<Q_vec> candidates;
+    // Candidates, each with whether it is projected onto the vertex's
+    // constraint (false: only onto the box, a move off the interface).
+    std::vector<std::pair<Q_vec, bool>> candidates;
+    std::vector<double> swept, best_swept;
+    const bool off_interface =
+        s_.move_feature_vertices && (st.cls == Vertex_class::interface || st.cls == Vertex_class::curve);
     for (int iteration = 0; iteration < 4; ++iteration) {
       const Star_score cur = score(st, x);
       if (!(cur.g < g_target_)) {
@@ -1041,25 +1182,15 @@ class Quality_smoother {
       for (Index w : st.neighbours) lmin = std::min(lmin, q_norm(sub(p_[w], x)));
       if (st.neighbours.empty() || !(lmin > 0)) break;
       candidates.clear();
-      if (st.cls == Vertex_class::curve) {
-        for (Index w : st.ends)
-          for (double t : {0.4, 0.25, 0.15, 0.08, 0.04, 0.02})
-            candidates.push_back(q_add(x, q_scale(sub(p_[w], x), t)));
-      } else {
-        Q_vec normal = {0, 0, 0};
-        if (st.cls == Vertex_class::interface) {
-          for (const auto& f : st.fan) normal = q_add(normal, cross(sub(p_[f.a], x), sub(p_[f.b], x)));
-          const double nn = q_norm(normal);
-          if (!(nn > 0)) break;
-          normal = q_scale(normal, 1.0 / nn);
-        }
-        // Ascent direction of the worst angle, or the smallest combination
-        // of the two worst gradients when both are nearly active.
+      // Ascent steps along the direction of the worst angle, or the smallest
+      // combination of the two worst gradients when both are nearly active,
+      // after `project` (what the constraint allows of a direction).
+      auto ascent = [&](auto project, bool constrained) {
         const double h = 1e-6 * lmin;
-        const Q_vec g1 = project_direction(st, gradient(st, cur.worst_tet, cur.worst_edge, x, h), normal);
+        const Q_vec g1 = project(gradient(st, cur.worst_tet, cur.worst_edge, x, h));
         Q_vec d = g1;
         if (cur.second_edge >= 0 && cur.g2 - cur.g < 1.0) {
-          const Q_vec g2 = project_direction(st, gradient(st, cur.second_tet, cur.second_edge, x, h), normal);
+          const Q_vec g2 = project(gradient(st, cur.second_tet, cur.second_edge, x, h));
           const Q_vec diff = sub(g1, g2);
           const double dd = dot(diff, diff);
           const double lambda = dd > 0 ? std::clamp(dot(g1, diff) / dd, 0.0, 1.0) : 0.0;
@@ -1069,33 +1200,59 @@ class Quality_smoother {
         const double dn = q_norm(d);
         if (dn > 0)
           for (double step : {0.4, 0.2, 0.1, 0.05, 0.025, 0.0125, 0.00625})
-            candidates.push_back(q_add(x, q_scale(d, step * lmin / dn)));
+            candidates.emplace_back(q_add(x, q_scale(d, step * lmin / dn)), constrained);
+      };
+      if (st.cls == Vertex_class::curve) {
+        for (Index w : st.ends)
+          for (double t : {0.4, 0.25, 0.15, 0.08, 0.04, 0.02})
+            candidates.emplace_back(q_add(x, q_scale(sub(p_[w], x), t)), true);
+      } else {
+        Q_vec normal = {0, 0, 0};
+        if (st.cls == Vertex_class::interface) {
+          for (const auto& f : st.fan) normal = q_add(normal, cross(sub(p_[f.a], x), sub(p_[f.b], x)));
+          const double nn = q_norm(normal);
+          if (!(nn > 0)) break;
+          normal = q_scale(normal, 1.0 / nn);
+        }
+        ascent([&](const Q_vec& d) { return project_direction(st, d, normal); }, true);
       }
+      // Off the interface (move_feature_vertices): what the box allows.
+      if (off_interface) ascent([&](const Q_vec& d) { return project_box(st, d); }, false);
       // Smart Laplacian.
       Q_vec centre = {0, 0, 0};
       for (Index w : st.neighbours) centre = q_add(centre, p_[w]);
       centre = q_scale(centre, 1.0 / double(st.neighbours.size()));
-      for (double beta : {1.0, 0.5, 0.25}) candidates.push_back(q_add(x, q_scale(sub(centre, x), beta)));
+      for (double beta : {1.0, 0.5, 0.25})
+        candidates.emplace_back(q_add(x, q_scale(sub(centre, x), beta)), true);
 
+      // The choice (budget_aware_moves): the most angle per share of the
+      // remaining volume budget, the gain counted up to the target only;
+      // else the best worst angle.
       Star_score best = cur;
       Q_vec best_q = x;
-      std::array<double, 3> best_swept = {0, 0, 0};
+      double best_value = 0;
       bool found = false;
-      for (const Q_vec& c0 : candidates) {
-        const Q_vec q = constrain(st, c0);
+      for (const auto& cand : candidates) {
+        const Q_vec q = cand.second ? constrain(st, cand.first) : constrain_box(st, cand.first);
         if (q == x) continue;
-        const Star_score sc = score(st, q, best.g + 1e-9);
+        const double give_up = s_.budget_aware_moves ? cur.g + 1e-9 : best.g + 1e-9;
+        const Star_score sc = score(st, q, give_up);
         // A better worst angle, and at most one more bad tetrahedron in the
         // star (without that slack, good moves are blocked; with none at all,
         // high targets can multiply the bad tetrahedra).
-        if (!(sc.g > best.g + 1e-9) || sc.bad > cur.bad + 1) continue;
+        if (!(sc.g > give_up) || sc.bad > cur.bad + 1) continue;
         // The global extremes never get worse (with a margin for the
         // rounding of the cosine formula).
         if (sc.min < min_guard_ + 1e-7 || sc.max > max_guard_ - 1e-7) continue;
-        std::array<double, 3> swept;
         if (!charge(st, x, q, &swept)) continue;
+        double value = sc.g;
+        if (s_.budget_aware_moves) {
+          const double gain = std::min(sc.g, g_target_) - cur.g;
+          value = gain / std::max(budget_share(st, swept), free_share);
+          if (found && !(value > best_value || (value == best_value && sc.g > best.g))) continue;
+        }
         if (!positive(st, q)) continue;
-        best = sc, best_q = q, best_swept = swept, found = true;
+        best = sc, best_q = q, best_swept = swept, best_value = value, found = true;
       }
       if (!found) {
         settled_[v] = ++clock_;
@@ -1116,6 +1273,11 @@ class Quality_smoother {
     return accepted;
   }
 
+  // budget_aware_moves: a move that spends less than this share of the
+  // remaining budget counts as spending this share, so that among nearly
+  // free moves (a flat fan, a material far from its budget) the largest gain
+  // wins, as without the option.
+  static constexpr double free_share = 1.0 / 64;
   Mesh& mesh_;
   Quality_options s_;  // a copy: the first stage changes the targets
   CGAL::Bbox_3 box_;
@@ -1138,7 +1300,8 @@ class Quality_smoother {
   std::vector<char> watched_;
   std::vector<Vertex_class> classes_;
   std::map<int, double> budget_, used_;
-  Star star_;  // reused by every visit
+  Star star_;       // reused by every visit
+  Star rank_star_;  // sweep_rank()
   // Move clock: touched_[w], the clock of the last move of a vertex sharing
   // a tetrahedron with w; settled_[w], the clock when a visit of w ended
   // without a possible move (0: never).
