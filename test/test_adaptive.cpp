@@ -440,11 +440,10 @@ TEST(Adaptive, DefaultSliverPassMovesVerticesOnly) {
   const LC::Label_image image =
       LC::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/totalseg_abdomen_small.nrrd");
   CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
-  // One floor for all labels: the thin labels' finer floors leave a
-  // transition tetrahedron at 4.1 degrees that vertex moves alone cannot
-  // lift to 8 (doc/quality.md); this test is about what the pass may move.
-  const CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::max_tetrahedra = 200000,
-                                              CGAL::parameters::thin_label_floors = false);
+  // The default floors (thin labels finer): under this budget the cleaved
+  // mesh has a 2.5 degree tetrahedron whose four vertices all touch small
+  // labels (doc/quality.md, "the default sliver pass").
+  const CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::max_tetrahedra = 200000);
   const Result passed = run(domain, criteria);
   Result cleaved;
   cleaved.mesh = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::improve_quality = false,

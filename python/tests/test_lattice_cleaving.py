@@ -250,18 +250,16 @@ def test_same_bytes_as_cleave3_from_numpy_and_with_criteria(tmp_path, cleave3):
 def test_sliver_pass_as_cleave3(tmp_path, cleave3):
     """sliver_pass=False is cleave3 --no-sliver-pass (the same bytes); the
     default pass moves vertices only (the same tetrahedra), and on the
-    abdomen under a 200k budget it changes the mesh (so the keyword is not
-    ignored). One floor for all labels, as test_adaptive.cpp's
-    DefaultSliverPassMovesVerticesOnly: with the thin labels' finer floors a
-    transition tetrahedron stays at 4.1 degrees, which vertex moves within
-    the pass's volume budget cannot lift to 8."""
+    abdomen under a 200k budget (default floors, as test_adaptive.cpp's
+    DefaultSliverPassMovesVerticesOnly) it changes the mesh (so the keyword
+    is not ignored) and lifts the smallest angle to at least 8 degrees."""
     files = {}
     for on in (True, False):
         out_c, out_p = tmp_path / f"c{on}.mesh", tmp_path / f"p{on}.mesh"
-        flags = ["--no-thin-label-floors"] + ([] if on else ["--no-sliver-pass"])
+        flags = [] if on else ["--no-sliver-pass"]
         subprocess.run([cleave3, str(ABDOMEN), "-o", str(out_c), "--quiet", "--max-tetrahedra", "200000", *flags],
                        check=True)
-        m = lc.mesh_file(ABDOMEN, max_tetrahedra=200000, thin_label_floors=False, sliver_pass=on, threads=2)
+        m = lc.mesh_file(ABDOMEN, max_tetrahedra=200000, sliver_pass=on, threads=2)
         m.write(out_p)
         assert out_c.read_bytes() == out_p.read_bytes(), flags
         files[on] = (out_p.read_bytes(), np.array(m.tetrahedra), m.check()["dihedral_min"])
