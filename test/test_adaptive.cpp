@@ -441,8 +441,8 @@ TEST(Adaptive, DefaultSliverPassMovesVerticesOnly) {
       LC::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/totalseg_abdomen_small.nrrd");
   CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
   // The default floors (thin labels finer): under this budget the cleaved
-  // mesh has a 2.5 degree tetrahedron whose four vertices all touch small
-  // labels (doc/quality.md, "the default sliver pass").
+  // mesh has a tetrahedron below 8 degrees (5.2; 2.5 at 6ba4458, with every
+  // vertex on a small label: doc/quality.md, "the default sliver pass").
   const CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::max_tetrahedra = 200000);
   const Result passed = run(domain, criteria);
   Result cleaved;
