@@ -30,9 +30,12 @@
 //     sorted and made unique (z, then y, then x): deterministic dense ids.
 //
 // In parallel (doc/parallel.md): refinement level by level over the
-// blocks of a level; balance level by level, the search for too coarse
-// neighbours in parallel and the splits serial; tetrahedra per leaf in
-// chunks concatenated in leaf order. The leaves of the refinement and of
+// blocks of a level, its leaves and split blocks written at prefix-sum
+// offsets; balance level by level, the search for too coarse neighbours
+// and the splits (the union of the blocks to split, found on the frozen
+// index) in parallel, only the erasure of split leaves from the index
+// serial; the hash tables' rehashes; tetrahedra per leaf in chunks
+// concatenated in leaf order. The leaves of the refinement and of
 // the balance are sets (the coarsest balanced refinement is unique) and
 // are sorted, so no order of work shows in the result.
 
@@ -64,8 +67,10 @@ namespace internal {
 /// dozen times per leaf, several times faster than std::unordered_map. Keys
 /// are never ~0. The keys are atomics (relaxed: plain loads and stores on
 /// the usual targets) so that distinct keys can be inserted concurrently
-/// into a reserved table (insert_concurrent); the slots a key lands in may
-/// then depend on the threads, but no answer of find() does.
+/// into a reserved table (insert_concurrent, and the rehash); the slots a
+/// key lands in may then depend on the threads, but no answer of find()
+/// does (linear probing and backward-shift erasure are correct for any
+/// order of insertion, and nothing iterates over the slots).
 class Leaf_hash {
  public:
   static constexpr std::uint64_t empty = ~std::uint64_t(0);
@@ -77,10 +82,6 @@ class Leaf_hash {
     if (cap > capacity_) rehash(cap);
   }
   std::size_t size() const { return size_; }
-  void clear() {
-    for (std::size_t i = 0; i < capacity_; ++i) store(i, empty);
-    size_ = 0;
-  }
   std::uint32_t find(std::uint64_t key) const {
     if (capacity_ == 0) return missing;
     for (std::size_t i = slot(key);; i = (i + 1) & mask_) {
@@ -139,23 +140,28 @@ class Leaf_hash {
     key ^= key >> 29;
     return std::size_t(key) & mask_;
   }
+  /// The new table's slots cleared and the old keys moved in, both in
+  /// parallel (the values of empty slots are never read: not initialised).
   void rehash(std::size_t cap) {
     std::unique_ptr<std::atomic<std::uint64_t>[]> old_keys(new std::atomic<std::uint64_t>[cap]);
-    std::vector<std::uint32_t> old_values(cap);
-    for (std::size_t i = 0; i < cap; ++i) old_keys[i].store(empty, std::memory_order_relaxed);
+    std::unique_ptr<std::uint32_t[]> old_values(new std::uint32_t[cap]);
+    parallel_chunks(cap, std::size_t(1) << 16, [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) old_keys[i].store(empty, std::memory_order_relaxed);
+    });
     old_keys.swap(keys_);
     old_values.swap(values_);
     const std::size_t old_capacity = capacity_;
     capacity_ = cap;
     mask_ = cap - 1;
-    size_ = 0;
-    for (std::size_t i = 0; i < old_capacity; ++i) {
-      const std::uint64_t k = old_keys[i].load(std::memory_order_relaxed);
-      if (k != empty) insert(k, old_values[i]);
-    }
+    parallel_chunks(old_capacity, std::size_t(1) << 14, [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i) {
+        const std::uint64_t k = old_keys[i].load(std::memory_order_relaxed);
+        if (k != empty) insert_concurrent(k, old_values[i]);
+      }
+    });
   }
   std::unique_ptr<std::atomic<std::uint64_t>[]> keys_;
-  std::vector<std::uint32_t> values_;
+  std::unique_ptr<std::uint32_t[]> values_;
   std::size_t capacity_ = 0, mask_ = 0, size_ = 0;
 };
 
@@ -379,16 +385,42 @@ class Octree_lattice_3 {
               }
             }
           });
-      level.clear();
-      reserve_leaves(std::size_t(
-          std::count_if(next.begin(), next.end(), [](const auto& e) { return e.second == LEAF; })));
-      for (const auto& [block, kind] : next)
-        if (kind == CHILD)
-          level.push_back(block);
-        else if (kind == SPLIT)
-          split_.insert(block_key(block.i, block.j, block.k, block.level), 0);
-        else
-          add_leaf(block);
+      // Each kind counted per chunk of `next`, then every entry written at
+      // its offset in parallel: the next level and the leaves in the order
+      // of `next`, as a serial pass gives them.
+      const std::size_t grain = std::size_t(1) << 12, chunks = number_of_chunks(next.size(), grain);
+      std::vector<std::array<std::size_t, 3>> offsets(chunks + 1, {0, 0, 0});
+      parallel_chunks(next.size(), grain, [&](std::size_t b, std::size_t e) {
+        auto& c = offsets[b / grain + 1];
+        for (std::size_t x = b; x < e; ++x) ++c[next[x].second];
+      });
+      for (std::size_t c = 0; c < chunks; ++c)
+        for (std::size_t k = 0; k < 3; ++k) offsets[c + 1][k] += offsets[c][k];
+      const std::array<std::size_t, 3> total = offsets[chunks];
+      std::vector<Octree_block> children(total[CHILD]);
+      const std::size_t first = leaves_.size();
+      reserve_leaves(total[LEAF]);
+      leaves_.resize(first + total[LEAF]);
+      split_.reserve(split_.size() + total[SPLIT]);
+      parallel_chunks(next.size(), grain, [&](std::size_t b, std::size_t e) {
+        std::array<std::size_t, 3> at = offsets[b / grain];
+        for (std::size_t x = b; x < e; ++x) {
+          const Octree_block& block = next[x].first;
+          const std::uint64_t key = block_key(block.i, block.j, block.k, block.level);
+          if (next[x].second == CHILD) {
+            children[at[CHILD]++] = block;
+          } else if (next[x].second == SPLIT) {
+            split_.insert_concurrent(key, 0);
+          } else {
+            leaves_[first + at[LEAF]] = block;
+            leaf_index_.insert_concurrent(key, std::uint32_t(first + at[LEAF]));
+            ++at[LEAF];
+          }
+        }
+      });
+      leaf_index_.add_count(total[LEAF]);
+      split_.add_count(total[SPLIT]);
+      level.swap(children);
     }
   }
 
@@ -415,11 +447,6 @@ class Octree_lattice_3 {
     leaf_index_.add_count(blocks.size());
   }
 
-  void add_leaf(const Octree_block& b) {
-    leaf_index_.insert(block_key(b.i, b.j, b.k, b.level), std::uint32_t(leaves_.size()));
-    leaves_.push_back(b);
-  }
-
   /// The leaf of level >= min_level holding fine cell c, or -1.
   std::int64_t coarse_leaf_at(std::uint32_t i, std::uint32_t j, std::uint32_t k, int min_level) const {
     for (int m = min_level; m <= max_level_; ++m) {
@@ -440,9 +467,15 @@ class Octree_lattice_3 {
   /// the result is the unique coarsest balanced refinement whatever the
   /// order. Later levels only split leaves coarser than l + 2, which hold
   /// no neighbour of a level-l leaf any more. The search runs in parallel
-  /// on the frozen index, the splits serially.
+  /// on the frozen index, and so do the splits: splitting the leaf holding a
+  /// cell until it is finer than l + 2 splits the leaf of level m >= l + 2
+  /// that holds the cell in the frozen index and its descendants holding
+  /// the cell down to level l + 2, whatever the order of the cells; the
+  /// union of these blocks is split at once (their children that are not
+  /// split themselves become leaves). Only erasing the split leaves from
+  /// the index is serial.
   void balance() {
-    std::vector<bool> dead(leaves_.size(), false);
+    std::vector<std::uint8_t> dead(leaves_.size(), 0);
     for (int l = 0; l + 2 <= max_level_; ++l) {
       std::vector<Key> parents = parallel_gather<Key>(
           leaves_.size(), 1 << 14, [&](std::size_t b, std::size_t e, std::vector<Key>& out) {
@@ -462,37 +495,63 @@ class Octree_lattice_3 {
         }
       });
       sort_unique(blocks);
-      for (const Key key : blocks) {
-        const auto c = decode(key);
-        for (;;) {
-          const std::int64_t n =
-              coarse_leaf_at(std::uint32_t(c[0]), std::uint32_t(c[1]), std::uint32_t(c[2]), l + 2);
-          if (n < 0) break;
-          split_leaf(std::uint32_t(n), dead);
-        }
-      }
+      std::vector<std::uint64_t> split = parallel_gather<std::uint64_t>(
+          blocks.size(), 1024, [&](std::size_t b, std::size_t e, std::vector<std::uint64_t>& out) {
+            for (std::size_t x = b; x < e; ++x) {
+              const auto c = decode(blocks[x]);
+              const std::uint32_t i = std::uint32_t(c[0]), j = std::uint32_t(c[1]), k = std::uint32_t(c[2]);
+              const std::int64_t n = coarse_leaf_at(i, j, k, l + 2);
+              if (n < 0) continue;
+              for (int m = leaves_[std::size_t(n)].level; m >= l + 2; --m)
+                out.push_back(block_key(i >> m << m, j >> m << m, k >> m << m, m));
+            }
+          });
+      sort_unique(split);
+      if (split.empty()) continue;
+      std::vector<Octree_block> children = parallel_gather<Octree_block>(
+          split.size(), 256, [&](std::size_t b, std::size_t e, std::vector<Octree_block>& out) {
+            for (std::size_t x = b; x < e; ++x) {
+              const Octree_block big = block_of_key(split[x]);
+              const std::uint32_t h = std::uint32_t(1) << (big.level - 1);
+              for (int c = 0; c < 8; ++c) {
+                const Octree_block child{big.i + ((c & 1) ? h : 0), big.j + ((c & 2) ? h : 0),
+                                         big.k + ((c & 4) ? h : 0), big.level - 1};
+                if (!std::binary_search(split.begin(), split.end(),
+                                        block_key(child.i, child.j, child.k, child.level)))
+                  out.push_back(child);
+              }
+            }
+          });
+      // The split blocks that are leaves now (the others are their descendants).
+      std::vector<std::uint64_t> split_leaves = parallel_gather<std::uint64_t>(
+          split.size(), 1024, [&](std::size_t b, std::size_t e, std::vector<std::uint64_t>& out) {
+            for (std::size_t x = b; x < e; ++x) {
+              const std::uint32_t n = leaf_index_.find(split[x]);
+              if (n == Leaf_hash::missing) continue;
+              dead[n] = 1;
+              out.push_back(split[x]);
+            }
+          });
+      for (const std::uint64_t key : split_leaves) leaf_index_.erase(key);
+      split_.reserve(split_.size() + split.size());
+      parallel_chunks(split.size(), 1024, [&](std::size_t b, std::size_t e) {
+        for (std::size_t x = b; x < e; ++x) split_.insert_concurrent(split[x], 0);
+      });
+      split_.add_count(split.size());
+      dead.resize(dead.size() + children.size(), 0);
+      add_leaves(children);
     }
-    std::vector<Octree_block> alive;
-    alive.reserve(leaf_index_.size());
-    for (std::size_t i = 0; i < leaves_.size(); ++i)
-      if (!dead[i]) alive.push_back(leaves_[i]);
-    leaves_.swap(alive);
+    leaves_ = parallel_gather<Octree_block>(
+        leaves_.size(), 1 << 14, [&](std::size_t b, std::size_t e, std::vector<Octree_block>& out) {
+          for (std::size_t i = b; i < e; ++i)
+            if (!dead[i]) out.push_back(leaves_[i]);
+        });
   }
 
-  /// Replaces leaf n by its eight children.
-  void split_leaf(std::uint32_t n, std::vector<bool>& dead) {
-    const Octree_block big = leaves_[n];
-    dead[n] = true;
-    leaf_index_.erase(block_key(big.i, big.j, big.k, big.level));
-    split_.insert(block_key(big.i, big.j, big.k, big.level), 0);
-    // Grow by a quarter, not double: the leaves were reserved exactly.
-    if (leaves_.size() + 8 > leaves_.capacity()) reserve_leaves(leaves_.size() / 4 + 8);
-    const std::uint32_t h = std::uint32_t(1) << (big.level - 1);
-    for (int c = 0; c < 8; ++c) {
-      dead.push_back(false);
-      add_leaf(
-          {big.i + ((c & 1) ? h : 0), big.j + ((c & 2) ? h : 0), big.k + ((c & 4) ? h : 0), big.level - 1});
-    }
+  static Octree_block block_of_key(std::uint64_t key) {
+    const std::uint64_t mask = (std::uint64_t(1) << 20) - 1;
+    return {std::uint32_t(key & mask), std::uint32_t((key >> 20) & mask), std::uint32_t((key >> 40) & mask),
+            int(key >> 60)};
   }
 
   /// The fine cells of the neighbouring blocks of the split block p (level
@@ -531,12 +590,19 @@ class Octree_lattice_3 {
   /// refinement and the balance, are stale: leaf_level() does not read
   /// them), so nothing else is rebuilt; a size prediction stops here.
   void count_levels() {
+    const std::size_t grain = std::size_t(1) << 14;
+    std::vector<std::array<std::uint64_t, max_levels + 1>> counts(number_of_chunks(leaves_.size(), grain));
+    parallel_chunks(leaves_.size(), grain, [&](std::size_t b, std::size_t e) {
+      auto& c = counts[b / grain];
+      c.fill(0);
+      for (std::size_t i = b; i < e; ++i) ++c[std::size_t(leaves_[i].level)];
+    });
     leaves_per_level_.assign(std::size_t(max_level_ + 1), 0);
     used_level_ = 0;
-    for (const Octree_block& b : leaves_) {
-      ++leaves_per_level_[std::size_t(b.level)];
-      used_level_ = std::max(used_level_, b.level);
-    }
+    for (const auto& c : counts)
+      for (std::size_t l = 0; l < leaves_per_level_.size(); ++l) leaves_per_level_[l] += c[l];
+    for (std::size_t l = 0; l < leaves_per_level_.size(); ++l)
+      if (leaves_per_level_[l] > 0) used_level_ = int(l);
   }
 
   /// Leaves in (k, j, i) order of their low corners (a total order: leaves

@@ -23,6 +23,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <thread>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -73,14 +74,27 @@ void parallel_chunks(std::size_t n, std::size_t grain, F&& f) {
 
 /// f(begin, end, out) appends the results of a chunk to `out`; the chunks'
 /// results, concatenated in chunk order (the order a serial loop gives).
+/// Large results are concatenated in parallel, each chunk's results moved
+/// to their offset (a prefix sum of the chunks' sizes): the same vector.
 template <class T, class F>
 std::vector<T> parallel_gather(std::size_t n, std::size_t grain, F&& f) {
   std::vector<std::vector<T>> parts(number_of_chunks(n, grain));
   parallel_chunks(n, grain,
                   [&](std::size_t b, std::size_t e) { f(b, e, parts[b / std::max<std::size_t>(1, grain)]); });
-  std::size_t total = 0;
-  for (const auto& p : parts) total += p.size();
+  std::vector<std::size_t> offset(parts.size() + 1, 0);
+  for (std::size_t c = 0; c < parts.size(); ++c) offset[c + 1] = offset[c] + parts[c].size();
+  const std::size_t total = offset.back();
   std::vector<T> out;
+  if constexpr (std::is_default_constructible<T>::value && std::is_move_assignable<T>::value) {
+    if (parts.size() > 1 && total >= (std::size_t(1) << 15)) {
+      out.resize(total);
+      parallel_chunks(parts.size(), 1, [&](std::size_t c, std::size_t) {
+        std::move(parts[c].begin(), parts[c].end(), out.begin() + std::ptrdiff_t(offset[c]));
+        std::vector<T>().swap(parts[c]);
+      });
+      return out;
+    }
+  }
   out.reserve(total);
   for (auto& p : parts) {
     out.insert(out.end(), std::make_move_iterator(p.begin()), std::make_move_iterator(p.end()));
