@@ -16,7 +16,10 @@
 #include <CGAL/Labeled_image_cleaving_domain_3.h>
 #include <CGAL/Lattice_cleaving_3/IO/read_label_image.h>
 #include <CGAL/Lattice_cleaving_3/check_mesh.h>
+#include <CGAL/Lattice_cleaving_3/internal/BCC_lattice_3.h>
 #include <CGAL/Lattice_cleaving_3/internal/parallel.h>
+#include <CGAL/Lattice_cleaving_3/internal/snap_and_warp.h>
+#include <CGAL/Lattice_cleaving_3/internal/vertex_labels.h>
 #include <CGAL/make_cleaved_mesh_3.h>
 
 #include <gtest/gtest.h>
@@ -126,6 +129,20 @@ TEST(Parallel, ChunksAndGatherDoNotDependOnThreads) {
           });
     });
     EXPECT_EQ(gathered, serial) << t << " threads";
+    // Large results are concatenated in parallel: the same vector.
+    const std::vector<std::size_t> all = arena.execute([&] {
+      return LC::internal::parallel_gather<std::size_t>(
+          n, 1000, [](std::size_t b, std::size_t e, std::vector<std::size_t>& out) {
+            for (std::size_t i = b; i < e; ++i)
+              for (std::size_t k = 0; k < i % 3; ++k) out.push_back(i * 3 + k);
+          });
+    });
+    std::size_t expected_size = 0, mismatches = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < i % 3; ++k)
+        if (expected_size >= all.size() || all[expected_size++] != i * 3 + k) ++mismatches;
+    EXPECT_EQ(all.size(), expected_size) << t << " threads";
+    EXPECT_EQ(mismatches, 0u) << t << " threads";
     std::vector<int> hits(n, 0);
     arena.execute([&] {
       LC::internal::parallel_chunks(n, 1000, [&](std::size_t b, std::size_t e) {
@@ -176,6 +193,147 @@ TEST(Parallel, SharedVolumeSameBytesForAnyThreadCount) {
   const CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
   expect_same_bytes_for_any_thread_count(domain, CGAL::Cleaving_criteria_3<K>(),
                                          "itksnap_mricrop_seg, defaults");
+}
+
+/// The band's interface points after snap and warp, and the snap counts.
+struct Snapped_band {
+  std::vector<std::int32_t> parent;
+  std::vector<double> coordinates;  // bary and pos of every point
+  std::uint64_t warps = 0, vertex_snaps = 0, edge_snaps = 0, face_snaps = 0;
+  bool operator==(const Snapped_band& o) const {
+    return parent == o.parent && coordinates == o.coordinates && warps == o.warps &&
+           vertex_snaps == o.vertex_snaps && edge_snaps == o.edge_snaps && face_snaps == o.face_snaps;
+  }
+};
+
+/// Phases 2 and 3 as the serial loops they replace (edges in edge order,
+/// each snapping the root triples and quadruples around it that violate
+/// it; then quadruples in tetrahedron order): the reference.
+void serial_edge_and_face_phases(LC::internal::Band_complex& B, LC::Cleaving_statistics& stats) {
+  using namespace LC::internal;
+  auto local_index = [](const std::uint32_t* v, int n, std::uint32_t x) {
+    for (int i = 0; i < n; ++i)
+      if (v[i] == x) return i;
+    return -1;
+  };
+  auto face_ratios = [&](const Band_face& f) {
+    Ratio_matrix<3> r{};
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k)
+        if (i != k) r[std::size_t(i)][std::size_t(k)] = alpha_ratio(B.edges[f.e[3 - i - k]].alpha);
+    return r;
+  };
+  auto tet_ratios = [&](const Band_tet& t) {
+    Ratio_matrix<4> r{};
+    for (int i = 0; i < 4; ++i)
+      for (int k = 0; k < 4; ++k)
+        if (i != k) r[std::size_t(i)][std::size_t(k)] = alpha_ratio(B.edges[t.e[local_edge(i, k)]].alpha);
+    return r;
+  };
+  auto snap = [&](std::int32_t p, std::int32_t target) { B.points[std::size_t(p)].parent = B.find(target); };
+  for (std::uint32_t e = 0; e < B.edges.size(); ++e) {
+    const std::int32_t c = B.edges[e].cut;
+    if (c == no_point) continue;
+    const std::int32_t target = B.find(c);
+    const std::uint32_t a = B.edges[e].v[0], b = B.edges[e].v[1];
+    for (const std::uint32_t* f = B.edge_faces.begin(e); f != B.edge_faces.end(e); ++f) {
+      const std::int32_t p = B.faces[*f].triple;
+      if (p == no_point || !B.is_root(p)) continue;
+      const Band_face& bf = B.faces[*f];
+      const std::array<double, 3> bary{B.points[std::size_t(p)].bary[0], B.points[std::size_t(p)].bary[1],
+                                       B.points[std::size_t(p)].bary[2]};
+      if (violates_edge<3>(bary, face_ratios(bf), local_index(bf.v, 3, a), local_index(bf.v, 3, b))) {
+        snap(p, target);
+        ++stats.edge_snaps;
+      }
+    }
+    for (const std::uint32_t* t = B.edge_tets.begin(e); t != B.edge_tets.end(e); ++t) {
+      const std::int32_t p = B.tets[*t].quad;
+      if (p == no_point || !B.is_root(p)) continue;
+      const Band_tet& bt = B.tets[*t];
+      if (violates_edge<4>(B.points[std::size_t(p)].bary, tet_ratios(bt), local_index(bt.v, 4, a),
+                           local_index(bt.v, 4, b))) {
+        snap(p, target);
+        ++stats.edge_snaps;
+      }
+    }
+  }
+  for (std::uint32_t t = 0; t < B.tets.size(); ++t) {
+    const std::int32_t p = B.tets[t].quad;
+    if (p == no_point || !B.is_root(p)) continue;
+    const int l = violated_face(B.points[std::size_t(p)].bary, tet_ratios(B.tets[t]));
+    if (l < 0) continue;
+    const std::int32_t tri = B.faces[B.tets[t].f[l]].triple;
+    if (tri == no_point) continue;
+    snap(p, B.find(tri));
+    ++stats.face_snaps;
+  }
+}
+
+/// Labels, band, interface points and the three snap-and-warp phases of a
+/// uniform lattice on `threads` threads (`reference`: phases 2 and 3 by the
+/// serial loops above).
+template <class Domain>
+Snapped_band snap_and_warp(const Domain& domain, double h, unsigned threads, bool reference) {
+  using namespace LC::internal;
+  const auto& box = domain.bbox();
+  const BCC_lattice_3 lattice(Vec3{box.xmin(), box.ymin(), box.zmin()},
+                              Vec3{box.xmax(), box.ymax(), box.zmax()}, h);
+  const CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::cell_size = h);
+  const LC::Cleaving_parameters& params = criteria.parameters();
+  Snapped_band out;
+  Thread_arena arena(threads);
+  arena.execute([&] {
+    std::vector<Label> labels;
+    label_vertices(domain, lattice, labels, LC::Progress_callback());
+    Band_complex band;
+    build_band(lattice, labels, Violation_alphas(params.alpha_short_, params.alpha_long_), band);
+    const Interface_oracle<Domain> oracle(domain);
+    LC::Cleaving_statistics stats;
+    Snap_and_warp<Domain, BCC_lattice_3> snapper(lattice, band, oracle, params, stats);
+    snapper.compute_interface_points();
+    snapper.vertex_phase();
+    if (reference) {
+      serial_edge_and_face_phases(band, stats);
+    } else {
+      snapper.edge_phase();
+      snapper.face_phase();
+    }
+    for (const Band_point& p : band.points) {
+      out.parent.push_back(p.parent);
+      out.coordinates.insert(out.coordinates.end(), p.bary.begin(), p.bary.end());
+      out.coordinates.insert(out.coordinates.end(), {p.pos[0], p.pos[1], p.pos[2]});
+    }
+    out.warps = stats.warps;
+    out.vertex_snaps = stats.vertex_snaps;
+    out.edge_snaps = stats.edge_snaps;
+    out.face_snaps = stats.face_snaps;
+  });
+  return out;
+}
+
+TEST(Parallel, SnapAndWarpSameForAnyThreadCount) {
+  // Phases 2 and 3 run point by point in parallel: the same snaps as the
+  // serial loops over edges and tetrahedra, at 1, 2, 3 and 8 threads (more
+  // threads than this machine has cores), on three and four materials.
+  const LC::Label_image abdomen =
+      LC::read_label_image(std::string(LC3_TEST_DATA_DIR) + "/totalseg_abdomen_small.nrrd");
+  const CGAL::Labeled_image_cleaving_domain_3<K> abdomen_domain(abdomen);
+  const auto balls = two_balls();
+  auto check = [](const auto& domain, double h, const char* what) {
+    const Snapped_band reference = snap_and_warp(domain, h, 1, true);
+    EXPECT_GT(reference.edge_snaps, 0u) << what;
+    EXPECT_GT(reference.face_snaps + reference.edge_snaps, 0u) << what;
+    for (unsigned t : thread_counts) {
+      const Snapped_band run = snap_and_warp(domain, h, t, false);
+      EXPECT_TRUE(run == reference) << what << ": snap and warp at " << t
+                                    << " threads differs from the serial phases (edge snaps "
+                                    << run.edge_snaps << " vs " << reference.edge_snaps << ", face snaps "
+                                    << run.face_snaps << " vs " << reference.face_snaps << ")";
+    }
+  };
+  check(balls, 0.04, "two balls");
+  check(abdomen_domain, 2.0, "abdomen");
 }
 
 TEST(Parallel, ErrorsOnWorkerThreadsReachTheCaller) {

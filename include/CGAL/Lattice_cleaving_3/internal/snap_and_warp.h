@@ -13,7 +13,9 @@
 // catches violations created after a vertex was first visited.
 // Phase 2 (edges): triples and quadruples violating an edge snap to the
 // edge's cut, wherever it went. Phase 3 (faces): quadruples violating a face
-// snap to that face's triple.
+// snap to that face's triple. Phase 1 is serial (its result depends on the
+// order of the vertices); phases 2 and 3 run point by point in parallel,
+// with the serial loops' result (doc/algorithm.md, section 3.8).
 //
 // Two safeguards the paper leaves implicit: a vertex on the box boundary
 // warps within its boundary plane (edge, corner: not at all) so the mesh
@@ -36,6 +38,7 @@
 #include <CGAL/Lattice_cleaving_3/quality.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <deque>
 #include <vector>
@@ -100,49 +103,85 @@ class Snap_and_warp {
     }
   }
 
+  /// Phase 2, point by point in parallel. The serial rule (edges in order,
+  /// each snapping the root triples and quadruples around it that violate
+  /// it to its cut) snaps a point by the first of its simplex's edges, in
+  /// edge order, that it violates: a snap changes only the snapped point,
+  /// and no cut moves in this phase (the targets are the cuts' roots, fixed
+  /// by phase 1). So each point finds that edge itself, with the same result.
   void edge_phase() {
     auto& B = band_;
-    for (std::uint32_t e = 0; e < B.edges.size(); ++e) {
-      const std::int32_t c = B.edges[e].cut;
-      if (c == no_point) continue;  // no real triple or quadruple can touch an uncut edge
-      const std::int32_t target = B.find(c);
-      const std::uint32_t a = B.edges[e].v[0], b = B.edges[e].v[1];
-      for (const std::uint32_t* f = B.edge_faces.begin(e); f != B.edge_faces.end(e); ++f) {
-        const std::int32_t p = B.faces[*f].triple;
-        if (p == no_point || !B.is_root(p)) continue;
-        const Band_face& bf = B.faces[*f];
-        std::array<double, 3> bary{B.points[std::size_t(p)].bary[0], B.points[std::size_t(p)].bary[1],
-                                   B.points[std::size_t(p)].bary[2]};
-        if (violates_edge<3>(bary, face_ratios(bf), local_index(bf.v, 3, a), local_index(bf.v, 3, b))) {
-          snap(p, target);
-          ++stats_.edge_snaps;
-        }
+    std::atomic<std::uint64_t> snaps{0};
+    // Among the candidate edges of a point, the first in edge order that
+    // `violates(local a, local b)`; no_record if none.
+    auto first_violated = [&](const std::uint32_t* v, int n, const std::uint32_t* edges, int ne,
+                              auto&& violates) {
+      std::uint32_t best = no_record;
+      for (int i = 0; i < ne; ++i) {
+        const std::uint32_t e = edges[i];
+        if (e == no_record || (best != no_record && e > best) || B.edges[e].cut == no_point) continue;
+        if (violates(local_index(v, n, B.edges[e].v[0]), local_index(v, n, B.edges[e].v[1]))) best = e;
       }
-      for (const std::uint32_t* t = B.edge_tets.begin(e); t != B.edge_tets.end(e); ++t) {
-        const std::int32_t p = B.tets[*t].quad;
+      return best;
+    };
+    parallel_chunks(B.faces.size(), 1 << 12, [&](std::size_t fb, std::size_t fe) {
+      std::uint64_t n = 0;
+      for (std::size_t f = fb; f < fe; ++f) {
+        const Band_face& bf = B.faces[f];
+        const std::int32_t p = bf.triple;
         if (p == no_point || !B.is_root(p)) continue;
-        const Band_tet& bt = B.tets[*t];
-        if (violates_edge<4>(B.points[std::size_t(p)].bary, tet_ratios(bt), local_index(bt.v, 4, a),
-                             local_index(bt.v, 4, b))) {
-          snap(p, target);
-          ++stats_.edge_snaps;
-        }
+        const std::array<double, 3> bary{B.points[std::size_t(p)].bary[0], B.points[std::size_t(p)].bary[1],
+                                         B.points[std::size_t(p)].bary[2]};
+        const Ratio_matrix<3> ratios = face_ratios(bf);
+        const std::uint32_t e = first_violated(
+            bf.v, 3, bf.e, 3, [&](int a, int b) { return violates_edge<3>(bary, ratios, a, b); });
+        if (e == no_record) continue;
+        snap(p, B.find(B.edges[e].cut));
+        ++n;
       }
-    }
+      snaps += n;
+    });
+    parallel_chunks(B.tets.size(), 1 << 12, [&](std::size_t tb, std::size_t te) {
+      std::uint64_t n = 0;
+      for (std::size_t t = tb; t < te; ++t) {
+        const Band_tet& bt = B.tets[t];
+        const std::int32_t p = bt.quad;
+        if (p == no_point || !B.is_root(p)) continue;
+        const auto& bary = B.points[std::size_t(p)].bary;
+        const Ratio_matrix<4> ratios = tet_ratios(bt);
+        const std::uint32_t e = first_violated(
+            bt.v, 4, bt.e, 6, [&](int a, int b) { return violates_edge<4>(bary, ratios, a, b); });
+        if (e == no_record) continue;
+        snap(p, B.find(B.edges[e].cut));
+        ++n;
+      }
+      snaps += n;
+    });
+    stats_.edge_snaps += snaps;
   }
 
+  /// Phase 3, tetrahedron by tetrahedron in parallel: a quadruple that
+  /// violates a face snaps to that face's triple (wherever it went); it
+  /// reads only its own point and the triples, which this phase does not
+  /// move.
   void face_phase() {
     auto& B = band_;
-    for (std::uint32_t t = 0; t < B.tets.size(); ++t) {
-      const std::int32_t p = B.tets[t].quad;
-      if (p == no_point || !B.is_root(p)) continue;
-      const int l = violated_face(B.points[std::size_t(p)].bary, tet_ratios(B.tets[t]));
-      if (l < 0) continue;
-      const std::int32_t tri = B.faces[B.tets[t].f[l]].triple;
-      if (tri == no_point) continue;
-      snap(p, B.find(tri));
-      ++stats_.face_snaps;
-    }
+    std::atomic<std::uint64_t> snaps{0};
+    parallel_chunks(B.tets.size(), 1 << 12, [&](std::size_t tb, std::size_t te) {
+      std::uint64_t n = 0;
+      for (std::size_t t = tb; t < te; ++t) {
+        const std::int32_t p = B.tets[t].quad;
+        if (p == no_point || !B.is_root(p)) continue;
+        const int l = violated_face(B.points[std::size_t(p)].bary, tet_ratios(B.tets[t]));
+        if (l < 0) continue;
+        const std::int32_t tri = B.faces[B.tets[t].f[l]].triple;
+        if (tri == no_point) continue;
+        snap(p, B.find(tri));
+        ++n;
+      }
+      snaps += n;
+    });
+    stats_.face_snaps += snaps;
   }
 
  private:
