@@ -135,27 +135,8 @@ struct Face_offset {
   static Face_offset nothing() { return {{none, 0, 0}}; }
 };
 
-/// Leaves elements uninitialised on resize: the passes write every element
-/// before reading it, and zeroing 100 MB is not free.
-template <class T>
-struct Default_init_allocator : std::allocator<T> {
-  template <class U>
-  struct rebind {
-    using other = Default_init_allocator<U>;
-  };
-  Default_init_allocator() = default;
-  template <class U>
-  Default_init_allocator(const Default_init_allocator<U>&) noexcept {}
-  template <class U>
-  void construct(U* p) noexcept {
-    ::new (static_cast<void*>(p)) U;
-  }
-  template <class U, class... A>
-  void construct(U* p, A&&... a) {
-    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
-  }
-};
-
+// Default_init_allocator (parallel.h): the passes write every element
+// before reading it, and zeroing 100 MB is not free.
 using Face_offsets = std::vector<Face_offset, Default_init_allocator<Face_offset>>;
 
 /// The voxel grid: dims, spacing, strides.

@@ -22,6 +22,8 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <new>
 #include <thread>
 #include <type_traits>
 #include <utility>
@@ -46,6 +48,29 @@ class Thread_arena {
  private:
   unsigned threads_;
   tbb::task_arena arena_;
+};
+
+/// An allocator whose value-less construct() leaves trivial types
+/// uninitialised: a std::vector of it resizes without the serial zero fill
+/// (and first touch of its pages in the calling thread), for arrays that a
+/// parallel loop writes in full.
+template <class T>
+struct Default_init_allocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = Default_init_allocator<U>;
+  };
+  Default_init_allocator() = default;
+  template <class U>
+  Default_init_allocator(const Default_init_allocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
 };
 
 /// Number of chunks of [0, n) of `grain` items (the last may be shorter).

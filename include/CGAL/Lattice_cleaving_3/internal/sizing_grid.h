@@ -336,18 +336,22 @@ class Sizing_grid {
   void build_pyramid() {
     levels_.clear();
     std::array<std::size_t, 3> d = dims_;
-    const std::vector<std::uint32_t>* below = &size_;
+    const Values* below = &size_;
     while (levels_.empty() || d[0] > 1 || d[1] > 1 || d[2] > 1) {
       const std::array<std::size_t, 3> u = {(d[0] + 1) / 2, (d[1] + 1) / 2, (d[2] + 1) / 2};
-      std::vector<std::uint32_t> level(u[0] * u[1] * u[2], std::numeric_limits<std::uint32_t>::max());
-      // Planes of the coarser level in parallel (each reads two planes below).
+      Values level(u[0] * u[1] * u[2]);
+      // Planes of the coarser level in parallel, each node the minimum of
+      // its (up to) eight children in the two planes below.
       parallel_chunks(u[2], 1, [&](std::size_t K, std::size_t) {
-        for (std::size_t k = 2 * K; k < std::min(d[2], 2 * K + 2); ++k)
-          for (std::size_t j = 0; j < d[1]; ++j)
-            for (std::size_t i = 0; i < d[0]; ++i) {
-              std::uint32_t& m = level[i / 2 + u[0] * (j / 2 + u[1] * K)];
-              m = std::min(m, (*below)[i + d[0] * (j + d[1] * k)]);
-            }
+        for (std::size_t J = 0; J < u[1]; ++J)
+          for (std::size_t I = 0; I < u[0]; ++I) {
+            std::uint32_t m = std::numeric_limits<std::uint32_t>::max();
+            for (std::size_t k = 2 * K; k < std::min(d[2], 2 * K + 2); ++k)
+              for (std::size_t j = 2 * J; j < std::min(d[1], 2 * J + 2); ++j)
+                for (std::size_t i = 2 * I; i < std::min(d[0], 2 * I + 2); ++i)
+                  m = std::min(m, (*below)[i + d[0] * (j + d[1] * k)]);
+            level[I + u[0] * (J + u[1] * K)] = m;
+          }
       });
       levels_.push_back(std::move(level));
       level_dims_.push_back(u);
@@ -400,8 +404,10 @@ class Sizing_grid {
   std::array<std::size_t, 3> dims_{};
   std::array<double, 3> spacing_{}, origin_{};
   double quantum_ = 1, max_ = 0, chamfer_factor_ = 1;
-  std::vector<std::uint32_t> size_;
-  std::vector<std::vector<std::uint32_t>> levels_;
+  // Written in full by parallel loops: no zero fill.
+  using Values = std::vector<std::uint32_t, Default_init_allocator<std::uint32_t>>;
+  Values size_;
+  std::vector<Values> levels_;
   std::vector<std::array<std::size_t, 3>> level_dims_;
 };
 
