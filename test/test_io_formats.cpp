@@ -308,6 +308,13 @@ TEST(ReadMetaImage, Errors) {
   std::string values;
   for (int i = 0; i < 60; ++i) values += (i == 59 ? "70000 " : "1 ");
   EXPECT_NE(mha(ascii, bytes_of(values)).find("out of range for uint16"), std::string::npos);
+  // A header claiming far more ASCII values than its data holds is refused
+  // before anything that size is allocated (found by fuzz_read_nrrd).
+  std::string huge = ascii;
+  huge.replace(huge.find("DimSize = 5 4 3"), 15, "DimSize = 2000 2000 400");
+  EXPECT_NE(mha(huge, bytes_of("1 2 3"))
+                .find("truncated data: expected 1600000000 ASCII values, but the data has only 5 bytes"),
+            std::string::npos);
 }
 
 TEST(ReadVTK, AllTypesAsciiAndBinary) {

@@ -407,6 +407,15 @@ inline std::string directory_of(const std::string& path) {
 /// Parses ASCII-encoded voxel values into host-order bytes of type t.
 inline std::vector<unsigned char> parse_ascii(const std::string& path, const unsigned char* p, std::size_t n,
                                               std::size_t count, Voxel_kind t) {
+  // Each value takes a character and a separator: a header that claims more
+  // values than n bytes can hold is refused before the output is allocated
+  // (a fuzzed header asked for gigabytes of ASCII data it did not have).
+  if (count > n / 2 + 1) {
+    std::ostringstream s;
+    s << "truncated data: expected " << count << " ASCII values, but the data has only " << n
+      << " bytes (at most " << n / 2 + 1 << " values)";
+    fail(path, s.str());
+  }
   std::vector<unsigned char> out(count * voxel_bytes(t));
   std::string text(reinterpret_cast<const char*>(p), n);
   const char* c = text.c_str();
