@@ -263,6 +263,26 @@ TEST(Adaptive, BudgetSearchFindsTheFloor) {
   const auto fits = LC::internal::cell_size_for_budget(1.0, 1e9, [](double h) { return 4e7 / h; });
   EXPECT_EQ(fits.cell_size, 1.0);
   EXPECT_EQ(fits.predictions, 1);
+  // Predictions above 4x the budget give only a lower bound, as weak as a
+  // tenth of the size: the same floor, a few more predictions.
+  for (double budget : {1e5, 1e6, 3e6}) {
+    int calls = 0, bounds = 0;
+    const auto choice = LC::internal::cell_size_for_budget(1.0, budget, [&](double h) {
+      ++calls;
+      const double n = c / std::pow(h, 2.5);
+      if (n <= 4 * budget) return LC::internal::Size_prediction(n);
+      ++bounds;
+      return LC::internal::Size_prediction(std::max(4 * budget * 1.001, n / 10), true);
+    });
+    const double exact = std::pow(c / budget, 1 / 2.5);
+    EXPECT_GT(bounds, 0);
+    EXPECT_LE(choice.predicted, budget);
+    EXPECT_GE(choice.predicted, 0.85 * budget);
+    EXPECT_GE(choice.cell_size, exact * (1 - 1e-12));
+    EXPECT_LE(choice.cell_size, 1.07 * exact);
+    EXPECT_EQ(choice.predictions, calls);
+    EXPECT_LE(calls, 8);
+  }
 }
 
 // Mean thickness T = 2 V / A: a sheet 3 voxels thick across a box of

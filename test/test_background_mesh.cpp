@@ -7,6 +7,7 @@
 
 #include <CGAL/Lattice_cleaving_3/internal/BCC_lattice_3.h>
 #include <CGAL/Lattice_cleaving_3/internal/Octree_lattice_3.h>
+#include <CGAL/Lattice_cleaving_3/internal/tetrahedron_budget.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <stdexcept>
 #include <vector>
 
 namespace {
@@ -211,6 +213,36 @@ TEST(BackgroundMesh, OctreeTransitionEdgeClasses) {
   EXPECT_GT(count[Edge_class::AXIS], 0u);
   EXPECT_GT(count[Edge_class::FACE_DIAGONAL], 0u);
   EXPECT_GT(count[Edge_class::BODY_DIAGONAL], 0u);
+}
+
+// A size prediction capped at max_leaves stops early with a lower bound:
+// more leaves than the cap, a predicted size no larger than the full
+// octree's, and no tetrahedra. A cap that the refinement stays within (the
+// balance may still pass it) changes nothing.
+TEST(BackgroundMesh, OctreePredictionStopsAtItsCap) {
+  const double h = 1.0 / 40;
+  const Ball_split split{{0, 0, 0}, h, 0.3, {0.52, 0.41, 0.47}};
+  const Vec3 lo{0, 0, 0}, hi{1.3, 1, 1.1};
+  const Octree_lattice_3 full(Octree_lattice_3::Leaves_only(), lo, hi, h, 5, split);
+  ASSERT_FALSE(full.truncated());
+  const std::size_t leaves = full.number_of_leaves();
+  const double n = predicted_tetrahedra(full.leaves_per_level());
+  int truncated = 0;
+  for (std::size_t cap : {leaves / 100, leaves / 8, leaves / 2, leaves - 1}) {
+    Octree_lattice_3 bound(Octree_lattice_3::Leaves_only(), lo, hi, h, 5, split, 0, cap);
+    if (!bound.truncated()) {
+      EXPECT_EQ(bound.leaves_per_level(), full.leaves_per_level()) << cap;
+      continue;
+    }
+    ++truncated;
+    EXPECT_GT(bound.number_of_leaves(), cap);
+    EXPECT_LE(predicted_tetrahedra(bound.leaves_per_level()), n) << cap;
+    EXPECT_THROW(bound.complete(), std::logic_error);
+  }
+  EXPECT_GE(truncated, 2);
+  const Octree_lattice_3 same(Octree_lattice_3::Leaves_only(), lo, hi, h, 5, split, 0, leaves);
+  EXPECT_FALSE(same.truncated());
+  EXPECT_EQ(same.leaves_per_level(), full.leaves_per_level());
 }
 
 TEST(BackgroundMesh, OctreeIsDeterministic) {

@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -201,15 +202,16 @@ inline double lattice_cell_for_floor(double floor, double h0, const Vec3& lo, co
   return h;
 }
 
-/// The adaptive background mesh of `domain` (doc/grading.md): an octree
-/// over the fine lattice of cell h whose interface cells follow the sizing
-/// grid (else the floor), split by the sizing fields and the data. With
-/// Octree_lattice_3::Leaves_only, only its leaves (for a prediction).
-template <class Domain, class... Only>
+/// The leaves of the adaptive background mesh of `domain` (doc/grading.md;
+/// Octree_lattice_3::complete() adds its tetrahedra): an octree over the
+/// fine lattice of cell h whose interface cells follow the sizing grid
+/// (else the floor), split by the sizing fields and the data. With
+/// `max_leaves`, a size prediction that may stop early (truncated()).
+template <class Domain>
 Octree_lattice_3 adaptive_background_mesh(const Domain& domain, const Vec3& lo, const Vec3& hi, double h,
                                           double floor, const Cleaving_parameters& params,
                                           const std::shared_ptr<const Sizing_grid>& sizing, int align,
-                                          Only... only) {
+                                          std::size_t max_leaves = std::numeric_limits<std::size_t>::max()) {
   Refinement_options options;
   options.min_cell_size = floor;
   options.max_cell_size = params.max_cell_size_;
@@ -218,7 +220,8 @@ Octree_lattice_3 adaptive_background_mesh(const Domain& domain, const Vec3& lo, 
     options.interface_size = [sizing](const Vec3& a, const Vec3& b) { return sizing->min_in_box(a, b); };
   const Vec3 spacing = Octree_lattice_3::fine_spacing(lo, hi, h, align);
   Octree_refinement<Domain> refinement(domain, lo, hi, spacing, options);
-  return Octree_lattice_3(only..., lo, hi, h, refinement.max_level(), refinement, align);
+  return Octree_lattice_3(Octree_lattice_3::Leaves_only(), lo, hi, h, refinement.max_level(), refinement,
+                          align, max_leaves);
 }
 
 /// The interface floor of the tetrahedron budget, the octree alignment of
@@ -229,6 +232,11 @@ struct Floor_choice {
   int align = octree_alignment;
   std::unique_ptr<Octree_lattice_3> leaves;
 };
+
+/// Predictions stop once they are known to exceed this multiple of the
+/// budget (Octree_lattice_3's max_leaves): far enough above it that the
+/// search's next cell, stepped from the bound, is at least twice as coarse.
+constexpr double prediction_cap = 4.0;
 
 /// The interface floor for the tetrahedron budget (tetrahedron_budget.h):
 /// h0 when the predicted mesh fits, else the smallest floor that fits. At
@@ -245,17 +253,18 @@ Floor_choice floor_for_budget(const Domain& domain, const Vec3& lo, const Vec3& 
     choice.budget = {h0, 0, 0};
     return choice;
   }
+  // A leaf weighs at least 1.13 x 12.1 predicted tetrahedra.
+  const std::size_t max_leaves = std::size_t(prediction_cap * double(budget) / (1.13 * 12.1)) + 1;
   auto leaves_at = [&](double floor, int align) {
     const double h = lattice_cell_for_floor(floor, h0, lo, hi, max_vertices);
-    return std::make_unique<Octree_lattice_3>(
-        adaptive_background_mesh(domain, lo, hi, h, floor, params, data_sizing(domain, in, floor, h0, params),
-                                 align, Octree_lattice_3::Leaves_only()));
+    return std::make_unique<Octree_lattice_3>(adaptive_background_mesh(
+        domain, lo, hi, h, floor, params, data_sizing(domain, in, floor, h0, params), align, max_leaves));
   };
   unsigned exact_predictions = 0;
   if (exact) {
     choice.leaves = leaves_at(h0, 0);
     const double n = predicted_tetrahedra(choice.leaves->leaves_per_level());
-    if (n <= double(budget)) {
+    if (n <= double(budget) && !choice.leaves->truncated()) {
       choice.budget = {h0, n, 1};
       return choice;
     }
@@ -274,13 +283,14 @@ Floor_choice floor_for_budget(const Domain& domain, const Vec3& lo, const Vec3& 
   auto predict = [&](double floor) {
     auto leaves = leaves_at(floor, octree_alignment);
     const double n = predicted_tetrahedra(leaves->leaves_per_level());
+    if (leaves->truncated()) return Size_prediction(n, true);
     if (n <= double(budget)) {
       if (!fit.leaves || floor < fit.floor) fit = {floor, n, std::move(leaves)};
       fewest = {};
     } else if (!fit.leaves && (!fewest.leaves || n < fewest.n)) {
       fewest = {floor, n, std::move(leaves)};
     }
-    return n;
+    return Size_prediction(n);
   };
   choice.budget = cell_size_for_budget(h0, double(budget), predict,
                                        std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}));
@@ -374,7 +384,7 @@ Octree_lattice_3 adaptive_lattice(const Domain& domain, const Vec3& lo, const Ve
                          domain, lo, hi,
                          lattice_cell_for_floor(budget.cell_size, h, lo, hi, criteria.max_lattice_vertices()),
                          budget.cell_size, params, data_sizing(domain, inputs, budget.cell_size, h, params),
-                         floor.align, Octree_lattice_3::Leaves_only());
+                         floor.align);
   floor.leaves.reset();
   octree.complete();
   stats.seconds_grading = seconds_since(t0);

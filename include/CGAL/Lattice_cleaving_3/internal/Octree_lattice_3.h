@@ -54,6 +54,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -202,15 +203,26 @@ class Octree_lattice_3 {
 
   /// Only the leaves (refined and balanced), no tetrahedra: what a size
   /// prediction needs (leaves_per_level()), at a fraction of the cost.
+  ///
+  /// A prediction that only has to show that the octree is too large stops
+  /// early: once it is known to have more than `max_leaves` leaves (the
+  /// leaves so far and the blocks still to refine, each at least one leaf;
+  /// the balance only splits), the refinement stops and truncated() is
+  /// true. leaves_per_level() then counts those leaves and blocks at their
+  /// levels: a lower bound of the full octree's, in that any weight per
+  /// leaf whose 8 children together weigh at least as much as their parent
+  /// gives a smaller total (predicted_tetrahedra's: 8 x 12.1 > 17.5). A
+  /// truncated octree cannot be completed.
   template <class Split>
   Octree_lattice_3(Leaves_only, const Vec3& lo, const Vec3& hi, double h, int max_level, Split&& split,
-                   int align = 0)
+                   int align = 0, std::size_t max_leaves = std::numeric_limits<std::size_t>::max())
       : lo_(lo), hi_(hi), n_(fine_cells(lo, hi, h, align)) {
     for (std::size_t a = 0; a < 3; ++a) h_[a] = (hi[a] - lo[a]) / double(n_[a]);
     max_level_ = std::max(0, std::min(max_level, max_levels));
     while (max_level_ > 0 && (std::uint32_t(1) << max_level_) > std::max({n_[0], n_[1], n_[2]})) --max_level_;
-    refine(split);
-    balance();
+    refine(split, max_leaves);
+    truncated_ = truncated_ || leaves_.size() > max_leaves;
+    if (!truncated_) balance();
     split_ = Leaf_hash();  // only refinement and balance need it
     count_levels();
   }
@@ -218,8 +230,13 @@ class Octree_lattice_3 {
   /// Adds the tetrahedra to an octree built with Leaves_only (no-op when it
   /// has them): the same background mesh as the full constructor gives.
   void complete() {
+    if (truncated_) throw std::logic_error("octree lattice: a truncated size prediction cannot be completed");
     if (tets_.empty()) tetrahedralise();
   }
+
+  /// Whether the refinement stopped at `max_leaves` (the Leaves_only
+  /// constructor): leaves_per_level() is then a lower bound.
+  bool truncated() const { return truncated_; }
 
   /// The fine cells per axis of the octree lattice of cell h over [lo, hi]
   /// (see the constructor for `align`).
@@ -351,13 +368,19 @@ class Octree_lattice_3 {
   /// Top-down, one level at a time: the blocks of a level are asked in
   /// parallel (`split` must answer concurrent calls).
   template <class Split>
-  void refine(Split& split) {
+  void refine(Split& split, std::size_t max_leaves) {
     const std::uint32_t S = std::uint32_t(1) << max_level_;
     std::vector<Octree_block> level;
     for (std::uint32_t k = 0; k < n_[2]; k += S)
       for (std::uint32_t j = 0; j < n_[1]; j += S)
         for (std::uint32_t i = 0; i < n_[0]; i += S) level.push_back({i, j, k, max_level_});
     while (!level.empty()) {
+      if (leaves_.size() + level.size() > max_leaves) {
+        // Counted only (count_levels reads leaves_), never indexed.
+        leaves_.insert(leaves_.end(), level.begin(), level.end());
+        truncated_ = true;
+        return;
+      }
       // The blocks of a level share it; at level 0 they are all leaves, and
       // most of the octree's leaves (the prediction's peak memory): no
       // gather for them.
@@ -778,6 +801,7 @@ class Octree_lattice_3 {
   Vec3 lo_{}, hi_{}, h_{};
   std::array<std::uint32_t, 3> n_{};
   int max_level_ = 0, used_level_ = 0;
+  bool truncated_ = false;
   std::vector<Octree_block> leaves_;
   Leaf_hash leaf_index_;
   Leaf_hash split_;  // the blocks split by refine() and balance() (values unused)

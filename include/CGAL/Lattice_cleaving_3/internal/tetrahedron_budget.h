@@ -16,7 +16,11 @@
 // The search: the mesh size N(h) falls roughly as h^-2 (interfaces) to h^-3
 // (volume); secant steps on log N against log h, starting from slope -2,
 // reach the budget in 2-4 predictions. Each prediction costs one octree
-// build without its tetrahedra.
+// build without its tetrahedra, except that a prediction far above the
+// budget may stop early (Octree_lattice_3's max_leaves) and give only a
+// lower bound: the first cells of a coarse budget (a head at voxel cells
+// predicts 40M tetrahedra for a budget of 0.3M) cost what the budget does,
+// not what the finest mesh would.
 
 #ifndef CGAL_LATTICE_CLEAVING_3_INTERNAL_TETRAHEDRON_BUDGET_H
 #define CGAL_LATTICE_CLEAVING_3_INTERNAL_TETRAHEDRON_BUDGET_H
@@ -43,6 +47,14 @@ inline double predicted_tetrahedra(const std::vector<std::uint64_t>& leaves_per_
   return 1.13 * n;
 }
 
+/// A predicted size, or only a lower bound of it (a prediction stopped
+/// once it exceeded a cap above the budget).
+struct Size_prediction {
+  double tetrahedra = 0;
+  bool lower_bound = false;
+  Size_prediction(double n = 0, bool bound = false) : tetrahedra(n), lower_bound(bound) {}
+};
+
 struct Budget_choice {
   double cell_size = 0;  // the finest cell chosen
   double predicted = 0;  // the predicted output tetrahedra at that cell
@@ -51,7 +63,13 @@ struct Budget_choice {
 
 /// The smallest finest cell h >= h0 (up to the search's resolution of a few
 /// percent of the budget) with predict(h) <= budget; predict(h) is the
-/// predicted output size with finest cell h. Gives h0 when it fits.
+/// predicted output size with finest cell h (a Size_prediction, or a
+/// double: exact). Gives h0 when it fits. A lower bound above the budget
+/// rules its cell out and moves the search on as if the size fell only as
+/// h^-1, the shallowest slope the search allows: the true size is larger,
+/// so a step by the slope of the exact predictions would fall short (a
+/// step past the answer costs one exact prediction, of a smaller octree).
+/// Only exact predictions give the slope.
 /// `h_max` caps the cell: a floor beyond the box coarsens nothing more, and
 /// far beyond it the sizing grid's quantum would grow past the small labels'
 /// cell (they would be lost). The prediction need not fall with the cell
@@ -63,43 +81,53 @@ Budget_choice cell_size_for_budget(double h0, double budget, Predict&& predict,
                                    double h_max = std::numeric_limits<double>::infinity()) {
   h_max = std::max(h_max, 1.01 * h0);
   Budget_choice best;
-  double h = h0, n = predict(h);
+  double h = h0;
+  Size_prediction p = predict(h);
+  double n = p.tetrahedra;
   best.predictions = 1;
-  if (n <= budget) {
+  if (n <= budget && !p.lower_bound) {
     best.cell_size = h, best.predicted = n;
     return best;
   }
-  double min_h = h, min_n = n;  // the smallest prediction so far
-  auto note = [&](double hh, double nn) {
+  // The smallest prediction so far (an exact one before any lower bound).
+  double min_h = h, min_n = n;
+  bool min_bound = p.lower_bound;
+  auto note = [&](double hh, const Size_prediction& q) {
     ++best.predictions;
-    if (nn < min_n) min_h = hh, min_n = nn;
+    if ((q.lower_bound == min_bound && q.tetrahedra < min_n) || (min_bound && !q.lower_bound))
+      min_h = hh, min_n = q.tetrahedra, min_bound = q.lower_bound;
   };
   // Aim a little below the budget so that the accepted prediction lands in
   // [0.85, 1] x budget; at most 8 predictions.
   const double target = 0.93 * budget;
-  double slope = -2.0, h_prev = 0, n_prev = 0;
-  double fits_h = 0, fits_n = 0;  // smallest cell found that fits
+  double slope = -2.0, h_prev = 0, n_prev = 0;  // the last exact prediction
+  double fits_h = 0, fits_n = 0;                // smallest cell found that fits
   for (int step = 0; step < 7; ++step) {
-    if (h_prev > 0 && h != h_prev && n != n_prev && n > 0 && n_prev > 0)
-      slope = std::clamp(std::log(n / n_prev) / std::log(h / h_prev), -3.5, -1.0);
-    const double next = h * std::pow(target / n, 1.0 / slope);
-    h_prev = h, n_prev = n;
+    if (!p.lower_bound) {
+      if (h_prev > 0 && h != h_prev && n != n_prev && n > 0 && n_prev > 0)
+        slope = std::clamp(std::log(n / n_prev) / std::log(h / h_prev), -3.5, -1.0);
+      h_prev = h, n_prev = n;
+    }
+    const double next = h * std::pow(target / n, 1.0 / (p.lower_bound ? -1.0 : slope));
     h = fits_h > 0 ? std::min(next, fits_h) : next;
     if (!(h > h0)) h = h0 * 1.01;
     h = std::min(h, h_max);
-    n = predict(h);
-    note(h, n);
-    if (n <= budget && (fits_h == 0 || h < fits_h)) fits_h = h, fits_n = n;
-    if (n <= budget && n >= 0.85 * budget) break;
-    if (h >= h_max && n > budget) break;  // nothing coarser is possible
+    p = predict(h);
+    n = p.tetrahedra;
+    note(h, p);
+    const bool fits = n <= budget && !p.lower_bound;
+    if (fits && (fits_h == 0 || h < fits_h)) fits_h = h, fits_n = n;
+    if (fits && n >= 0.85 * budget) break;
+    if (h >= h_max && !fits) break;  // nothing coarser is possible
   }
   if (fits_h == 0) {
     // Not reached in the steps given: double the cell until it fits, a
     // bounded number of times, up to h_max; else the smallest prediction.
     for (double x = std::min(2 * h, h_max); h < h_max; x = std::min(2 * x, h_max)) {
-      const double nx = predict(x);
-      note(x, nx);
-      if (nx <= budget) {
+      const Size_prediction px = predict(x);
+      const double nx = px.tetrahedra;
+      note(x, px);
+      if (nx <= budget && !px.lower_bound) {
         fits_h = x, fits_n = nx;
         break;
       }
