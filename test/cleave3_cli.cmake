@@ -176,7 +176,16 @@ expect(1 "label 4 is lost.*--strict: 4 warnings" ${mickey} -o ${WORK_DIR}/lost.m
 # Where the budget raised the interface floor, a smaller --cell-size would
 # change nothing: the volume warnings advise a larger budget instead.
 expect(0 "label 8: mesh volume [0-9.]+ is [0-9.]+% below its voxel volume 4104 \\(152 voxels; tolerance 10%, try a larger --max-tetrahedra\\)"
-       ${DATA_DIR}/totalseg_abdomen_small.nrrd -o ${WORK_DIR}/budget.mesh --max-tetrahedra 30000 --quiet)
+       ${DATA_DIR}/totalseg_abdomen_small.nrrd -o ${WORK_DIR}/budget.mesh --max-tetrahedra 30000 --quiet
+       --report ${WORK_DIR}/budget.json)
+# Its report says how the budget was met and where the time went.
+file(READ ${WORK_DIR}/budget.json budget_report)
+if(NOT budget_report MATCHES "\"budget_predictions\": [1-9]"
+   OR NOT budget_report MATCHES "\"stage_seconds\": {\"sizing_field\": [0-9.e-]+, \"background_mesh\": [0-9.e-]+, \"budget_search\": [0-9.e-]+,")
+  message(SEND_ERROR "--report: no budget predictions or stage seconds:\n${budget_report}")
+else()
+  message(STATUS "ok: --report gives budget_predictions and stage_seconds")
+endif()
 expect(0 "warning: the tetrahedron budget of 500 \\(--max-tetrahedra\\) cannot be met without losing labels"
        ${mickey} -o ${WORK_DIR}/budget.mesh --max-tetrahedra 500 --quiet)
 file(REMOVE ${WORK_DIR}/budget.mesh)

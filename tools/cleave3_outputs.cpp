@@ -105,7 +105,18 @@ void write_meshing_report(std::ostream& os, const Cleave3_options& o, const Run_
     // chosen and the size predicted there (0: no budget).
     os << "  \"interface_floor\": " << json_number(s.interface_floor) << ",\n";
     os << "  \"predicted_tetrahedra\": " << s.predicted_tetrahedra << ",\n";
+    os << "  \"budget_predictions\": " << s.budget_predictions << ",\n";
   }
+  // Where the meshing time went (Cleaving_statistics; the budget search
+  // is part of the background mesh's time, the sizing field is not).
+  os << "  \"stage_seconds\": {\"sizing_field\": " << json_number(s.seconds_sizing)
+     << ", \"background_mesh\": " << json_number(s.seconds_grading)
+     << ", \"budget_search\": " << json_number(s.seconds_budget)
+     << ", \"labels\": " << json_number(s.seconds_labels) << ", \"band\": " << json_number(s.seconds_band)
+     << ", \"interface_points\": " << json_number(s.seconds_interfaces)
+     << ", \"snap_and_warp\": " << json_number(s.seconds_snap_warp)
+     << ", \"stencil_and_output\": " << json_number(s.seconds_stencil)
+     << ", \"quality_pass\": " << json_number(s.seconds_quality_pass) << "},\n";
   // The background mesh that was cleaved (uniform: all at level 0).
   os << "  \"background_vertices\": " << s.lattice_vertices << ",\n";
   os << "  \"background_tetrahedra\": " << s.lattice_tetrahedra << ",\n";
