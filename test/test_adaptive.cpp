@@ -283,6 +283,22 @@ TEST(Adaptive, BudgetSearchFindsTheFloor) {
     EXPECT_EQ(choice.predictions, calls);
     EXPECT_LE(calls, 8);
   }
+  // A size that flattens out at coarse cells (a part no floor coarsens:
+  // labels at their own floors, the box): the secant overshoots, and the
+  // bracket brings it back to a fit in [85%, 100%] of the budget.
+  for (double flat : {0.2, 0.5, 0.8}) {
+    const double budget = 1e5;
+    int calls = 0;
+    const auto choice = LC::internal::cell_size_for_budget(1.0, budget, [&](double h) {
+      ++calls;
+      const double n = c / std::pow(h, 2.5) + flat * budget;
+      return n <= 4 * budget ? LC::internal::Size_prediction(n)
+                             : LC::internal::Size_prediction(std::max(4 * budget * 1.001, n / 10), true);
+    });
+    EXPECT_LE(choice.predicted, budget) << flat;
+    EXPECT_GE(choice.predicted, 0.85 * budget) << flat;
+    EXPECT_LE(calls, 10) << flat;
+  }
 }
 
 // Mean thickness T = 2 V / A: a sheet 3 voxels thick across a box of

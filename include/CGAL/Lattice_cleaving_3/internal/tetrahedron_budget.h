@@ -61,15 +61,31 @@ struct Budget_choice {
   int predictions = 0;   // octree builds the search took
 };
 
+/// The search's next cell after a prediction n at cell h: a secant step
+/// by `slope` towards `target` (from a lower bound too: the true size is
+/// larger, so the step falls short, by at least a factor 2 in cell since
+/// the bound is at least 4x the budget), or, once a cell fits, the secant
+/// step from the smallest one that does (fits_h, fits_n). Kept strictly inside the
+/// bracket (over_h, fits_h) once there is one (the geometric mean
+/// otherwise): the size is not smooth where small labels halve their
+/// floors, and a step out of the bracket would repeat a cell.
+inline double next_cell(double h, double n, bool lower_bound, double slope, double target, double fits_h,
+                        double fits_n, double over_h) {
+  double next = h * std::pow(target / n, 1.0 / slope);
+  if (lower_bound && fits_h > 0) next = fits_h * std::pow(target / fits_n, 1.0 / slope);
+  if (fits_h > 0 && over_h < fits_h && !(next > over_h * 1.001 && next < fits_h / 1.001))
+    next = std::sqrt(over_h * fits_h);
+  else if (fits_h > 0)
+    next = std::min(next, fits_h);
+  return next;
+}
+
 /// The smallest finest cell h >= h0 (up to the search's resolution of a few
 /// percent of the budget) with predict(h) <= budget; predict(h) is the
 /// predicted output size with finest cell h (a Size_prediction, or a
 /// double: exact). Gives h0 when it fits. A lower bound above the budget
-/// rules its cell out and moves the search on as if the size fell only as
-/// h^-1, the shallowest slope the search allows: the true size is larger,
-/// so a step by the slope of the exact predictions would fall short (a
-/// step past the answer costs one exact prediction, of a smaller octree).
-/// Only exact predictions give the slope.
+/// rules its cell out (next_cell says where the search goes from it); only
+/// exact predictions give the slope.
 /// `h_max` caps the cell: a floor beyond the box coarsens nothing more, and
 /// far beyond it the sizing grid's quantum would grow past the small labels'
 /// cell (they would be lost). The prediction need not fall with the cell
@@ -98,18 +114,18 @@ Budget_choice cell_size_for_budget(double h0, double budget, Predict&& predict,
       min_h = hh, min_n = q.tetrahedra, min_bound = q.lower_bound;
   };
   // Aim a little below the budget so that the accepted prediction lands in
-  // [0.85, 1] x budget; at most 8 predictions.
+  // [0.85, 1] x budget; at most 10 predictions (lower bounds cost little).
   const double target = 0.93 * budget;
   double slope = -2.0, h_prev = 0, n_prev = 0;  // the last exact prediction
   double fits_h = 0, fits_n = 0;                // smallest cell found that fits
-  for (int step = 0; step < 7; ++step) {
+  double over_h = h0;                           // largest cell found that does not
+  for (int step = 0; step < 9; ++step) {
     if (!p.lower_bound) {
       if (h_prev > 0 && h != h_prev && n != n_prev && n > 0 && n_prev > 0)
         slope = std::clamp(std::log(n / n_prev) / std::log(h / h_prev), -3.5, -1.0);
       h_prev = h, n_prev = n;
     }
-    const double next = h * std::pow(target / n, 1.0 / (p.lower_bound ? -1.0 : slope));
-    h = fits_h > 0 ? std::min(next, fits_h) : next;
+    h = next_cell(h, n, p.lower_bound, slope, target, fits_h, fits_n, over_h);
     if (!(h > h0)) h = h0 * 1.01;
     h = std::min(h, h_max);
     p = predict(h);
@@ -117,8 +133,10 @@ Budget_choice cell_size_for_budget(double h0, double budget, Predict&& predict,
     note(h, p);
     const bool fits = n <= budget && !p.lower_bound;
     if (fits && (fits_h == 0 || h < fits_h)) fits_h = h, fits_n = n;
+    if (!fits) over_h = std::max(over_h, h);
     if (fits && n >= 0.85 * budget) break;
-    if (h >= h_max && !fits) break;  // nothing coarser is possible
+    if (h >= h_max && !fits) break;                                      // nothing coarser is possible
+    if (fits_h > 0 && over_h < fits_h && fits_h < 1.01 * over_h) break;  // bracketed to 1%
   }
   if (fits_h == 0) {
     // Not reached in the steps given: double the cell until it fits, a
