@@ -235,7 +235,7 @@ struct Floor_choice {
 
 /// Predictions stop once they are known to exceed this multiple of the
 /// budget (Octree_lattice_3's max_leaves): far enough above it that the
-/// search's next cell, stepped from the bound, is at least twice as coarse.
+/// search's next cell, stepped from the bound, is at least 1.5x as coarse.
 constexpr double prediction_cap = 4.0;
 
 /// The interface floor for the tetrahedron budget (tetrahedron_budget.h):

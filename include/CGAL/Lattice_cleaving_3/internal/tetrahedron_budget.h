@@ -63,8 +63,9 @@ struct Budget_choice {
 
 /// The search's next cell after a prediction n at cell h: a secant step
 /// by `slope` towards `target` (from a lower bound too: the true size is
-/// larger, so the step falls short, by at least a factor 2 in cell since
-/// the bound is at least 4x the budget), or, once a cell fits, the secant
+/// larger, so the step falls short; it still coarsens the cell by at
+/// least (4 / 0.93)^(1 / 3.5) = 1.5x, the bound being at least 4x the
+/// budget and the slope at most -3.5), or, once a cell fits, the secant
 /// step from the smallest one that does (fits_h, fits_n). Kept strictly inside the
 /// bracket (over_h, fits_h) once there is one (the geometric mean
 /// otherwise): the size is not smooth where small labels halve their
