@@ -321,8 +321,14 @@ def run_matched_budget(opts, volume, target):
                 t = math.log(target / lo["tets"]) / math.log(hi["tets"] / lo["tets"])
                 v = float(round(math.exp(math.log(lo["value"]) + t * math.log(hi["value"] / lo["value"]))))
             else:
-                a = min(pool, key=lambda r: abs(math.log(r["tets"] / target)))
-                v = float(round(a["value"] * target / a["tets"]))
+                # Scale the budget of the run closest in count; where that budget was run already (the
+                # search landed two budgets on one floor: Colin27 at 3.25M and 3.77M both gave 2.80M),
+                # the next closest run's, so that the budget keeps moving towards the target.
+                v = None
+                for a in sorted(pool, key=lambda r: (abs(math.log(r["tets"] / target)), -r["value"])):
+                    v = float(round(a["value"] * target / a["tets"]))
+                    if not any(r["value"] == v for r in pool):
+                        break
             if any(r["value"] == v for r in pool):
                 return
         r = cleave3(opts, "adaptive_matched", opts.cleave3_bin, volume,
