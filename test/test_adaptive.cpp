@@ -246,19 +246,24 @@ TEST(Adaptive, MaxCellSizeCapsTheOctree) {
 // budget), and takes few predictions; a budget the first cell meets keeps it.
 TEST(Adaptive, BudgetSearchFindsTheFloor) {
   const double c = 4e7;
-  for (double budget : {1e5, 1e6, 3e6}) {
-    int calls = 0;
-    const auto choice = LC::internal::cell_size_for_budget(1.0, budget, [&](double h) {
-      ++calls;
-      return c / std::pow(h, 2.5);
-    });
+  // The floor of n(h) = c / h^2.5, found within max_calls predictions.
+  auto expect_floor = [&](const LC::internal::Budget_choice& choice, double budget, int calls,
+                          int max_calls) {
     const double exact = std::pow(c / budget, 1 / 2.5);
     EXPECT_LE(choice.predicted, budget);
     EXPECT_GE(choice.predicted, 0.85 * budget);
     EXPECT_GE(choice.cell_size, exact * (1 - 1e-12));
     EXPECT_LE(choice.cell_size, 1.07 * exact);
     EXPECT_EQ(choice.predictions, calls);
-    EXPECT_LE(calls, 5);
+    EXPECT_LE(calls, max_calls);
+  };
+  for (double budget : {1e5, 1e6, 3e6}) {
+    int calls = 0;
+    const auto choice = LC::internal::cell_size_for_budget(1.0, budget, [&](double h) {
+      ++calls;
+      return c / std::pow(h, 2.5);
+    });
+    expect_floor(choice, budget, calls, 5);
   }
   const auto fits = LC::internal::cell_size_for_budget(1.0, 1e9, [](double h) { return 4e7 / h; });
   EXPECT_EQ(fits.cell_size, 1.0);
@@ -274,14 +279,8 @@ TEST(Adaptive, BudgetSearchFindsTheFloor) {
       ++bounds;
       return LC::internal::Size_prediction(std::max(4 * budget * 1.001, n / 10), true);
     });
-    const double exact = std::pow(c / budget, 1 / 2.5);
     EXPECT_GT(bounds, 0);
-    EXPECT_LE(choice.predicted, budget);
-    EXPECT_GE(choice.predicted, 0.85 * budget);
-    EXPECT_GE(choice.cell_size, exact * (1 - 1e-12));
-    EXPECT_LE(choice.cell_size, 1.07 * exact);
-    EXPECT_EQ(choice.predictions, calls);
-    EXPECT_LE(calls, 8);
+    expect_floor(choice, budget, calls, 8);
   }
   // A size that flattens out at coarse cells (a part no floor coarsens:
   // labels at their own floors, the box): the secant overshoots, and the
