@@ -233,11 +233,6 @@ struct Floor_choice {
   std::unique_ptr<Octree_lattice_3> leaves;
 };
 
-/// Predictions stop once they are known to exceed this multiple of the
-/// budget (Octree_lattice_3's max_leaves): far enough above it that the
-/// search's next cell, stepped from the bound, is at least 1.5x as coarse.
-constexpr double prediction_cap = 4.0;
-
 /// The interface floor for the tetrahedron budget (tetrahedron_budget.h):
 /// h0 when the predicted mesh fits, else the smallest floor that fits. At
 /// h0 the exact lattice (keeps_voxel_lattice) comes first: it is taken when it
@@ -253,8 +248,7 @@ Floor_choice floor_for_budget(const Domain& domain, const Vec3& lo, const Vec3& 
     choice.budget = {h0, 0, 0};
     return choice;
   }
-  // A leaf weighs at least 1.13 x 12.1 predicted tetrahedra.
-  const std::size_t max_leaves = std::size_t(prediction_cap * double(budget) / (1.13 * 12.1)) + 1;
+  const std::size_t max_leaves = prediction_max_leaves(budget);
   auto leaves_at = [&](double floor, int align) {
     const double h = lattice_cell_for_floor(floor, h0, lo, hi, max_vertices);
     return std::make_unique<Octree_lattice_3>(adaptive_background_mesh(

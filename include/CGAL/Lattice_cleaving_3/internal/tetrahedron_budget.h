@@ -40,11 +40,24 @@ namespace internal {
 /// shared), a leaf of a coarser level about 17.5 (its faces are split next
 /// to finer leaves); cleaving then replaces each cut tetrahedron by a few,
 /// about 13% more in all (both measured on the shared head volumes).
+constexpr double fine_leaf_tetrahedra = 12.1, coarse_leaf_tetrahedra = 17.5, cleaving_growth = 1.13;
+
 inline double predicted_tetrahedra(const std::vector<std::uint64_t>& leaves_per_level) {
   double n = 0;
   for (std::size_t l = 0; l < leaves_per_level.size(); ++l)
-    n += double(leaves_per_level[l]) * (l == 0 ? 12.1 : 17.5);
-  return 1.13 * n;
+    n += double(leaves_per_level[l]) * (l == 0 ? fine_leaf_tetrahedra : coarse_leaf_tetrahedra);
+  return cleaving_growth * n;
+}
+
+/// Predictions stop once they are known to exceed this multiple of the
+/// budget (Octree_lattice_3's max_leaves): far enough above it that the
+/// search's next cell, stepped from the bound, is at least 1.5x as coarse.
+constexpr double prediction_cap = 4.0;
+
+/// The leaves beyond which a prediction for `budget` stops: every leaf
+/// weighs at least a fine leaf's predicted tetrahedra.
+inline std::size_t prediction_max_leaves(std::size_t budget) {
+  return std::size_t(prediction_cap * double(budget) / (cleaving_growth * fine_leaf_tetrahedra)) + 1;
 }
 
 /// A predicted size, or only a lower bound of it (a prediction stopped
@@ -72,8 +85,8 @@ struct Budget_choice {
 /// floors, and a step out of the bracket would repeat a cell.
 inline double next_cell(double h, double n, bool lower_bound, double slope, double target, double fits_h,
                         double fits_n, double over_h) {
-  double next = h * std::pow(target / n, 1.0 / slope);
-  if (lower_bound && fits_h > 0) next = fits_h * std::pow(target / fits_n, 1.0 / slope);
+  const bool from_fit = lower_bound && fits_h > 0;
+  double next = (from_fit ? fits_h : h) * std::pow(target / (from_fit ? fits_n : n), 1.0 / slope);
   if (fits_h > 0 && over_h < fits_h && !(next > over_h * 1.001 && next < fits_h / 1.001))
     next = std::sqrt(over_h * fits_h);
   else if (fits_h > 0)
@@ -98,16 +111,16 @@ Budget_choice cell_size_for_budget(double h0, double budget, Predict&& predict,
                                    double h_max = std::numeric_limits<double>::infinity()) {
   h_max = std::max(h_max, 1.01 * h0);
   Budget_choice best;
+  auto fits = [budget](const Size_prediction& q) { return q.tetrahedra <= budget && !q.lower_bound; };
   double h = h0;
   Size_prediction p = predict(h);
-  double n = p.tetrahedra;
   best.predictions = 1;
-  if (n <= budget && !p.lower_bound) {
-    best.cell_size = h, best.predicted = n;
+  if (fits(p)) {
+    best.cell_size = h, best.predicted = p.tetrahedra;
     return best;
   }
   // The smallest prediction so far (an exact one before any lower bound).
-  double min_h = h, min_n = n;
+  double min_h = h, min_n = p.tetrahedra;
   bool min_bound = p.lower_bound;
   auto note = [&](double hh, const Size_prediction& q) {
     ++best.predictions;
@@ -121,6 +134,7 @@ Budget_choice cell_size_for_budget(double h0, double budget, Predict&& predict,
   double fits_h = 0, fits_n = 0;                // smallest cell found that fits
   double over_h = h0;                           // largest cell found that does not
   for (int step = 0; step < 9; ++step) {
+    const double n = p.tetrahedra;
     if (!p.lower_bound) {
       if (h_prev > 0 && h != h_prev && n != n_prev && n > 0 && n_prev > 0)
         slope = std::clamp(std::log(n / n_prev) / std::log(h / h_prev), -3.5, -1.0);
@@ -130,13 +144,12 @@ Budget_choice cell_size_for_budget(double h0, double budget, Predict&& predict,
     if (!(h > h0)) h = h0 * 1.01;
     h = std::min(h, h_max);
     p = predict(h);
-    n = p.tetrahedra;
     note(h, p);
-    const bool fits = n <= budget && !p.lower_bound;
-    if (fits && (fits_h == 0 || h < fits_h)) fits_h = h, fits_n = n;
-    if (!fits) over_h = std::max(over_h, h);
-    if (fits && n >= 0.85 * budget) break;
-    if (h >= h_max && !fits) break;                                      // nothing coarser is possible
+    const bool fit = fits(p);
+    if (fit && (fits_h == 0 || h < fits_h)) fits_h = h, fits_n = p.tetrahedra;
+    if (!fit) over_h = std::max(over_h, h);
+    if (fit && p.tetrahedra >= 0.85 * budget) break;
+    if (h >= h_max && !fit) break;                                       // nothing coarser is possible
     if (fits_h > 0 && over_h < fits_h && fits_h < 1.01 * over_h) break;  // bracketed to 1%
   }
   if (fits_h == 0) {
@@ -144,10 +157,9 @@ Budget_choice cell_size_for_budget(double h0, double budget, Predict&& predict,
     // bounded number of times, up to h_max; else the smallest prediction.
     for (double x = std::min(2 * h, h_max); h < h_max; x = std::min(2 * x, h_max)) {
       const Size_prediction px = predict(x);
-      const double nx = px.tetrahedra;
       note(x, px);
-      if (nx <= budget && !px.lower_bound) {
-        fits_h = x, fits_n = nx;
+      if (fits(px)) {
+        fits_h = x, fits_n = px.tetrahedra;
         break;
       }
       if (x >= h_max || best.predictions >= 28) break;
