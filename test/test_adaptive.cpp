@@ -315,11 +315,21 @@ TEST(Adaptive, LabelThicknessOfASheet) {
   ASSERT_EQ(t.pair_area.size(), 1u);
   EXPECT_DOUBLE_EQ(t.pair_area.at({0, 1}), 2 * 40 * 40 * 0.25);
   EXPECT_EQ(t.material[5 + 40 * (5 + 40 * 11)], 1);
+  EXPECT_EQ(t.voxels.at(1), 3u * 40 * 40);  // counted by runs of one label
+  EXPECT_EQ(t.voxels.at(0), 37u * 40 * 40);
   // One label, no interface: infinite thickness, no pairs.
   const LC::internal::Label_thickness none =
       LC::internal::label_thickness(LC::internal::Voxel_labels({4, 4, 4}, {1, 1, 1}, {0, 0, 0}));
   EXPECT_TRUE(std::isinf(none.thickness.at(0)));
   EXPECT_TRUE(none.pair_area.empty());
+}
+
+// The per-voxel lookup by material index (voxel_material's dense indices).
+TEST(Adaptive, PerMaterialLooksUpEveryMaterial) {
+  const std::map<int, int> values = {{2, 20}, {5, 50}, {0, 10}};
+  const std::vector<int> a = LC::internal::per_material(values);
+  ASSERT_EQ(a.size(), 6u);
+  for (const auto& [m, value] : values) EXPECT_EQ(a[std::size_t(m)], value) << m;
 }
 
 // The floor shifts minimise sqrt(interface cost) x worst h / T
@@ -462,6 +472,64 @@ TEST(Adaptive, BudgetTooSmallForTheLabelsKeepsThem) {
   EXPECT_LE(r.stats.interface_floor, 1.01 * extent);
   EXPECT_LT(r.mesh.tetrahedra.size(), full.mesh.tetrahedra.size());
   EXPECT_EQ(labels_present(full), labels_present(r));
+}
+
+// The small-label floor (label_sizes.h): a label of fewer than
+// min_steering_voxels voxels is refined on its largest 6-connected
+// component only, from that component's size; larger labels keep their
+// whole count.
+TEST(Adaptive, SmallLabelsAreRefinedOnTheirLargestComponent) {
+  const std::array<std::size_t, 3> d = {12, 12, 12};
+  std::vector<int> material(d[0] * d[1] * d[2], 0);
+  auto at = [&](std::size_t i, std::size_t j, std::size_t k) -> int& {
+    return material[i + d[0] * (j + d[1] * k)];
+  };
+  for (std::size_t u = 0; u < 8; ++u) at(2 + u % 2, 2 + u / 2 % 2, 2 + u / 4) = 2;  // a 2^3 cube
+  at(4, 4, 4) = 2;                    // touches it on a corner only
+  at(9, 9, 9) = 2, at(9, 9, 10) = 2;  // a pair of voxels
+  at(6, 1, 8) = 3, at(1, 9, 2) = 3;   // two single voxels: the first one wins the tie
+  std::map<int, std::uint64_t> voxels;
+  for (const int m : material) ++voxels[m];
+  const std::vector<std::uint32_t> size = LC::internal::label_sizes(material, d, voxels);
+  const std::uint32_t none = 0xffffffffu;
+  for (std::size_t u = 0; u < material.size(); ++u) {
+    if (material[u] == 0) {
+      EXPECT_EQ(size[u], voxels[0]) << u;  // at least 1000 voxels: the whole label
+    }
+  }
+  EXPECT_EQ(size[2 + d[0] * (2 + d[1] * 2)], 8u);
+  EXPECT_EQ(size[3 + d[0] * (3 + d[1] * 3)], 8u);
+  EXPECT_EQ(size[4 + d[0] * (4 + d[1] * 4)], none);
+  EXPECT_EQ(size[9 + d[0] * (9 + d[1] * 9)], none);
+  EXPECT_EQ(size[1 + d[0] * (9 + d[1] * 2)], 1u);  // index 321 < 1014: first
+  EXPECT_EQ(size[6 + d[0] * (1 + d[1] * 8)], none);
+}
+
+// A small label in many fragments under a budget: the mesh keeps the label
+// (at least its largest fragment, a 3^3 cube) and fits the budget. When
+// every fragment was refined at the cell of the label's volume, this
+// budget (a twentieth of the unbudgeted mesh) gave 41,117 tetrahedra, 30%
+// over it (no prediction fitted), and at twice the budget the cube held
+// 15.8 of its 27 voxels.
+TEST(Adaptive, BudgetKeepsAFragmentedSmallLabel) {
+  const long n = 64;
+  const LC::Label_image image = lc3_phantoms::generate(std::size_t(n), [](long i, long j, long k) {
+    if (i >= 40 && i < 43 && j >= 40 && j < 43 && k >= 40 && k < 43) return 2;
+    if (i % 12 == 5 && j % 12 == 5 && k % 12 == 5) return 2;  // 125 single voxels
+    const long di = i - 28, dj = j - 30, dk = k - 26;
+    return di * di + dj * dj + dk * dk <= 18 * 18 ? 1 : 0;
+  });
+  CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
+  const Result full = run(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::max_tetrahedra = 0));
+  for (const std::size_t parts : {20, 8}) {
+    const std::size_t budget = full.mesh.tetrahedra.size() / parts;
+    const Result r = run(domain, CGAL::Cleaving_criteria_3<K>(CGAL::parameters::max_tetrahedra = budget));
+    expect_valid(r);
+    EXPECT_GT(r.stats.interface_floor, 2.0) << describe(r);
+    EXPECT_LE(double(r.mesh.tetrahedra.size()), 1.25 * double(budget)) << describe(r);
+    EXPECT_GE(material_volume(r, 2), 0.8 * 27.0) << describe(r);
+    EXPECT_LE(material_volume(r, 2), 1.1 * 152.0) << describe(r);
+  }
 }
 
 // A graded mesh ends with the sliver pass (sliver_pass_options(): vertex

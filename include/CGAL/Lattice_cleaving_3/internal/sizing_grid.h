@@ -55,9 +55,11 @@ struct Sizing_grid_options {
   // - thin labels: at a voxel whose label has floor shift k
   //   (label_floors.h: chosen from the labels' mean thickness), the floor
   //   is min_cell_size / 2^k;
-  // - small labels: the floor is halved until the voxel's label
-  //   (label_sizes(): its voxel count, times voxel_volume) holds two cells
-  //   of it in volume: at a coarser floor it could vanish between vertices.
+  // - small labels: the floor is halved until the voxel's label (or, for
+  //   labels of fewer than min_steering_voxels voxels, the label's largest
+  //   component; label_sizes(): that voxel count, times voxel_volume)
+  //   holds two cells of it in volume: at a coarser floor it could vanish
+  //   between vertices.
   //   Halving, not a jump to fine_cell_size, keeps the floors growing with
   //   min_cell_size, so the budget's predictions fall as it grows.
   const std::vector<std::uint8_t>* label_floor_shift = nullptr;
