@@ -451,6 +451,44 @@ TEST(SizingGrid, MinInBoxMatchesBruteForce) {
   }
 }
 
+// The budget search builds each prediction's grid in the storage of the
+// last one (make_cleaved_mesh_3.h): the values and the pyramid must be
+// those of a fresh grid, whether the recycled grid was larger or smaller.
+TEST(SizingGrid, RecycledStorageGivesTheSameGrid) {
+  std::mt19937 rng(13);
+  Sizing_grid previous;
+  for (int trial = 0; trial < 12; ++trial) {
+    Random_field f = random_field(rng);
+    if (trial % 3 == 0) {  // larger grids, with more pyramid levels, in between
+      f.d = {std::size_t(20 + rng() % 20), std::size_t(10 + rng() % 20), std::size_t(5 + rng() % 10)};
+      f.lfs.assign(f.d[0] * f.d[1] * f.d[2], 0.0f);
+      std::uniform_real_distribution<float> v(0.2f, 30.0f);
+      for (float& x : f.lfs) x = v(rng);
+    }
+    Sizing_grid_options o;
+    o.min_cell_size = 0.4 + 0.1 * (trial % 4);
+    o.grading_rate = trial % 2 ? 0.3 : std::numeric_limits<double>::infinity();
+    const Sizing_grid fresh(f.lfs, f.d, f.s, {0, 0, 0}, o);
+    Sizing_grid recycled(f.lfs, f.d, f.s, {0, 0, 0}, o, std::move(previous));
+    ASSERT_EQ(recycled.memory_bytes(), fresh.memory_bytes()) << "trial " << trial;
+    for (std::size_t k = 0; k < f.d[2]; ++k)
+      for (std::size_t j = 0; j < f.d[1]; ++j)
+        for (std::size_t i = 0; i < f.d[0]; ++i)
+          ASSERT_EQ(recycled.voxel_size(i, j, k), fresh.voxel_size(i, j, k)) << "trial " << trial;
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int query = 0; query < 100; ++query) {
+      Vec3 lo, hi;
+      for (std::size_t a = 0; a < 3; ++a) {
+        const double extent = double(f.d[a]) * f.s[a], x = unit(rng) * extent, y = unit(rng) * extent;
+        lo[a] = std::min(x, y);
+        hi[a] = std::max(x, y);
+      }
+      ASSERT_EQ(recycled.min_in_box(lo, hi), fresh.min_in_box(lo, hi)) << "trial " << trial;
+    }
+    previous = std::move(recycled);
+  }
+}
+
 TEST(SizingGrid, RejectsBadParameters) {
   const std::vector<float> lfs(8, 1.0f);
   Sizing_grid_options o;

@@ -129,9 +129,11 @@ Data_sizing_inputs data_sizing_inputs(const Domain& domain, bool with_label_size
 /// floor `floor` / 2^k chosen from their mean thickness (label_floors.h),
 /// and small labels one at which they hold two cells (label_sizes.h),
 /// never below h0 (doc/grading.md, rule 5).
+/// `recycled`, if any, lends its storage (Sizing_grid's recycling constructor).
 template <class Domain>
-std::shared_ptr<const Sizing_grid> data_sizing(const Domain& domain, const Data_sizing_inputs& in,
-                                               double floor, double h0, const Cleaving_parameters& params) {
+std::shared_ptr<Sizing_grid> data_sizing(const Domain& domain, const Data_sizing_inputs& in, double floor,
+                                         double h0, const Cleaving_parameters& params,
+                                         std::shared_ptr<Sizing_grid> recycled = nullptr) {
   if constexpr (Has_voxel_grid<Domain>::value) {
     if (!in.lfs) return nullptr;
     Sizing_grid_options o;
@@ -147,9 +149,10 @@ std::shared_ptr<const Sizing_grid> data_sizing(const Domain& domain, const Data_
       if (in.label_sizes) o.label_sizes = in.label_sizes.get();
       if (in.floor_shifts) o.label_floor_shift = in.floor_shifts.get();
     }
-    return std::make_shared<const Sizing_grid>(*in.lfs, domain.dims(), domain.spacing(), domain.origin(), o);
+    return std::make_shared<Sizing_grid>(*in.lfs, domain.dims(), domain.spacing(), domain.origin(), o,
+                                         recycled ? std::move(*recycled) : Sizing_grid());
   } else {
-    (void)domain, (void)in, (void)floor, (void)h0, (void)params;
+    (void)domain, (void)in, (void)floor, (void)h0, (void)params, (void)recycled;
     return nullptr;
   }
 }
@@ -249,10 +252,16 @@ Floor_choice floor_for_budget(const Domain& domain, const Vec3& lo, const Vec3& 
     return choice;
   }
   const std::size_t max_leaves = prediction_max_leaves(budget);
+  // Each prediction builds its sizing grid in the storage of the last one
+  // (no longer referenced once its octree is built).
+  std::shared_ptr<Sizing_grid> spare;
   auto leaves_at = [&](double floor, int align) {
     const double h = lattice_cell_for_floor(floor, h0, lo, hi, max_vertices);
-    return std::make_unique<Octree_lattice_3>(adaptive_background_mesh(
-        domain, lo, hi, h, floor, params, data_sizing(domain, in, floor, h0, params), align, max_leaves));
+    std::shared_ptr<Sizing_grid> sizing = data_sizing(domain, in, floor, h0, params, std::move(spare));
+    auto leaves = std::make_unique<Octree_lattice_3>(
+        adaptive_background_mesh(domain, lo, hi, h, floor, params, sizing, align, max_leaves));
+    if (sizing.use_count() == 1) spare = std::move(sizing);
+    return leaves;
   };
   unsigned exact_predictions = 0;
   if (exact) {

@@ -114,7 +114,20 @@ class Sizing_grid {
   Sizing_grid(const std::vector<float>& lfs, const std::array<std::size_t, 3>& dims,
               const std::array<double, 3>& spacing, const std::array<double, 3>& origin,
               const Sizing_grid_options& options)
-      : dims_(dims), spacing_(spacing), origin_(origin) {
+      : Sizing_grid(lfs, dims, spacing, origin, options, Sizing_grid()) {}
+
+  /// The same, built in the storage of `recycled`, a grid no longer
+  /// needed: the budget search builds one grid per size prediction
+  /// (make_cleaved_mesh_3.h), and on a large image the first-touch page
+  /// faults of fresh storage were a fifth of its time. Same values.
+  Sizing_grid(const std::vector<float>& lfs, const std::array<std::size_t, 3>& dims,
+              const std::array<double, 3>& spacing, const std::array<double, 3>& origin,
+              const Sizing_grid_options& options, Sizing_grid&& recycled)
+      : dims_(dims),
+        spacing_(spacing),
+        origin_(origin),
+        size_(std::move(recycled.size_)),
+        spare_levels_(std::move(recycled.levels_)) {
     check(lfs.size(), options);
     choose_quantum(options);
     fill_targets(lfs, options);
@@ -337,11 +350,14 @@ class Sizing_grid {
 
   void build_pyramid() {
     levels_.clear();
+    level_dims_.clear();
     std::array<std::size_t, 3> d = dims_;
     const Values* below = &size_;
     while (levels_.empty() || d[0] > 1 || d[1] > 1 || d[2] > 1) {
       const std::array<std::size_t, 3> u = {(d[0] + 1) / 2, (d[1] + 1) / 2, (d[2] + 1) / 2};
-      Values level(u[0] * u[1] * u[2]);
+      Values level;
+      if (levels_.size() < spare_levels_.size()) level = std::move(spare_levels_[levels_.size()]);
+      level.resize(u[0] * u[1] * u[2]);
       // Planes of the coarser level in parallel, each node the minimum of
       // its (up to) eight children in the two planes below.
       parallel_chunks(u[2], 1, [&](std::size_t K, std::size_t) {
@@ -360,6 +376,7 @@ class Sizing_grid {
       below = &levels_.back();
       d = u;
     }
+    spare_levels_.clear();
   }
 
   // Level 0 is the voxel grid; level l >= 1 is levels_[l-1].
@@ -410,6 +427,7 @@ class Sizing_grid {
   using Values = std::vector<std::uint32_t, Default_init_allocator<std::uint32_t>>;
   Values size_;
   std::vector<Values> levels_;
+  std::vector<Values> spare_levels_;  // a recycled grid's levels, until build_pyramid reuses them
   std::vector<std::array<std::size_t, 3>> level_dims_;
 };
 
