@@ -245,7 +245,7 @@ class Sizing_grid {
     if ((o.label_sizes && o.label_sizes->size() != lfs.size()) ||
         (o.label_floor_shift && o.label_floor_shift->size() != lfs.size()))
       throw std::invalid_argument("Sizing_grid: the label sizes do not have one value per voxel");
-    const std::uint32_t hi = std::max(lo, std::uint32_t(std::floor(max_ / quantum_)));
+    const std::uint32_t hi = top_ = std::max(lo, std::uint32_t(std::floor(max_ / quantum_)));
     size_.resize(lfs.size());
     // Planes in parallel: the sizing field must answer concurrent calls.
     parallel_chunks(dims_[2], 1, [&](std::size_t k, std::size_t) {
@@ -314,7 +314,10 @@ class Sizing_grid {
   /// The neighbours in the 12 earlier rows are final, so their minimum
   /// runs step by step along the row (branch-free, vectorisable); then the
   /// row's own predecessor as a running minimum. Integer min-plus: the
-  /// order does not change the result.
+  /// order does not change the result. Every size is at most top_ <= 2^31:
+  /// a step of weight >= top_ never wins, and below that a sum cannot
+  /// wrap, so the loop needs no saturation (half the instructions where
+  /// SSE2 has no unsigned 32-bit minimum).
   template <class Steps>
   void sweep_row(const Steps& steps, int direction, std::ptrdiff_t j, std::ptrdiff_t k) {
     const std::ptrdiff_t nx = std::ptrdiff_t(dims_[0]), ny = std::ptrdiff_t(dims_[1]),
@@ -322,8 +325,8 @@ class Sizing_grid {
     std::uint32_t* row = size_.data() + nx * (j + ny * k);
     std::uint32_t in_row = std::numeric_limits<std::uint32_t>::max();
     for (const auto& s : steps) {
-      // Weights of 2^32 or more never win: a size fits 32 bits.
-      const std::uint32_t w = std::uint32_t(std::min<std::uint64_t>(s.weight, 0xffffffffu));
+      if (s.weight >= top_) continue;
+      const std::uint32_t w = std::uint32_t(s.weight);
       if (s.dy == 0 && s.dz == 0) {
         in_row = w;
         continue;
@@ -331,11 +334,7 @@ class Sizing_grid {
       if (j + s.dy < 0 || j + s.dy >= ny || k + s.dz < 0 || k + s.dz >= nz) continue;
       const std::uint32_t* from = row + s.offset;
       const std::ptrdiff_t i0 = std::max<std::ptrdiff_t>(0, -s.dx), i1 = std::min(nx, nx - s.dx);
-      for (std::ptrdiff_t i = i0; i < i1; ++i) {
-        const std::uint32_t sum = from[i] + w;
-        const std::uint32_t candidate = sum < w ? 0xffffffffu : sum;  // saturated
-        row[i] = std::min(row[i], candidate);
-      }
+      for (std::ptrdiff_t i = i0; i < i1; ++i) row[i] = std::min(row[i], from[i] + w);
     }
     if (in_row == std::numeric_limits<std::uint32_t>::max()) return;
     auto relax = [&](std::ptrdiff_t i, std::ptrdiff_t before) {
@@ -423,6 +422,7 @@ class Sizing_grid {
   std::array<std::size_t, 3> dims_{};
   std::array<double, 3> spacing_{}, origin_{};
   double quantum_ = 1, max_ = 0, chamfer_factor_ = 1;
+  std::uint32_t top_ = 0;  // the largest size, in quanta (fill_targets)
   // Written in full by parallel loops: no zero fill.
   using Values = std::vector<std::uint32_t, Default_init_allocator<std::uint32_t>>;
   Values size_;
