@@ -377,7 +377,8 @@ TEST(Adaptive, SmallLabelsDoNotSteerTheFloors) {
   EXPECT_EQ(LC::internal::label_floor_shifts(steering, t.pair_area),
             (Shifts{{0, 0}, {1, 3}, {2, 0}, {3, 0}}));
   t.material = {0, 1, 2, 3};
-  EXPECT_EQ(LC::internal::voxel_floor_shifts(t), (std::vector<std::uint8_t>{0, 3, 0, 0}));
+  EXPECT_EQ(LC::internal::voxel_floor_shifts(t),
+            (LC::internal::Default_init_vector<std::uint8_t>{0, 3, 0, 0}));
   // At exactly min_steering_voxels a label steers.
   t.voxels[2] = LC::internal::min_steering_voxels;
   EXPECT_EQ(LC::internal::steering_thickness(t).at(2), 0.25);
@@ -389,7 +390,7 @@ TEST(Adaptive, SmallLabelsDoNotSteerTheFloors) {
 TEST(Adaptive, ThinAndSmallLabelsGetFinerFloors) {
   const std::array<std::size_t, 3> dims = {6, 1, 1};
   const std::vector<float> lfs(6, 0.0f);  // every target is the floor
-  const std::vector<std::uint8_t> shifts = {0, 0, 1, 2, 3, 9};
+  const LC::internal::Default_init_vector<std::uint8_t> shifts = {0, 0, 1, 2, 3, 9};
   LC::internal::Sizing_grid_options o;
   o.min_cell_size = 16;
   o.fine_cell_size = 1;
@@ -398,7 +399,7 @@ TEST(Adaptive, ThinAndSmallLabelsGetFinerFloors) {
   const double expected[6] = {16, 16, 8, 4, 2, 1};
   for (std::size_t i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ(g.voxel_size(i, 0, 0), expected[i]) << i;
   // Small labels: 2 * 16^3 > 5000 >= 2 * 8^3, and 1 voxel only fits 1^3.
-  const std::vector<std::uint32_t> sizes = {100000, 5000, 1, 100000, 100000, 100000};
+  const LC::internal::Default_init_vector<std::uint32_t> sizes = {100000, 5000, 1, 100000, 100000, 100000};
   o.label_sizes = &sizes;
   o.voxel_volume = 1;
   const LC::internal::Sizing_grid s(lfs, dims, {1, 1, 1}, {0, 0, 0}, o);
@@ -480,7 +481,7 @@ TEST(Adaptive, BudgetTooSmallForTheLabelsKeepsThem) {
 // whole count.
 TEST(Adaptive, SmallLabelsAreRefinedOnTheirLargestComponent) {
   const std::array<std::size_t, 3> d = {12, 12, 12};
-  std::vector<int> material(d[0] * d[1] * d[2], 0);
+  LC::internal::Default_init_vector<int> material(d[0] * d[1] * d[2], 0);
   auto at = [&](std::size_t i, std::size_t j, std::size_t k) -> int& {
     return material[i + d[0] * (j + d[1] * k)];
   };
@@ -490,7 +491,8 @@ TEST(Adaptive, SmallLabelsAreRefinedOnTheirLargestComponent) {
   at(6, 1, 8) = 3, at(1, 9, 2) = 3;   // two single voxels: the first one wins the tie
   std::map<int, std::uint64_t> voxels;
   for (const int m : material) ++voxels[m];
-  const std::vector<std::uint32_t> size = LC::internal::label_sizes(material, d, voxels);
+  const LC::internal::Default_init_vector<std::uint32_t> size =
+      LC::internal::label_sizes(material, d, voxels);
   const std::uint32_t none = 0xffffffffu;
   for (std::size_t u = 0; u < material.size(); ++u) {
     if (material[u] == 0) {

@@ -93,8 +93,8 @@ struct Has_voxel_grid<
 /// to measure).
 struct Data_sizing_inputs {
   std::shared_ptr<const std::vector<float>> lfs;
-  std::shared_ptr<const std::vector<std::uint32_t>> label_sizes;
-  std::shared_ptr<const std::vector<std::uint8_t>> floor_shifts;
+  std::shared_ptr<const Default_init_vector<std::uint32_t>> label_sizes;
+  std::shared_ptr<const Default_init_vector<std::uint8_t>> floor_shifts;
 };
 
 template <class Domain>
@@ -105,12 +105,12 @@ Data_sizing_inputs data_sizing_inputs(const Domain& domain, bool with_label_size
     // One scan of the labels gives both the sizes and the floor shifts.
     auto from_labels = [&](const auto& labels) {
       if (!with_thickness) {
-        in.label_sizes = std::make_shared<const std::vector<std::uint32_t>>(label_sizes(labels));
+        in.label_sizes = std::make_shared<const Default_init_vector<std::uint32_t>>(label_sizes(labels));
         return;
       }
       const Label_thickness t = label_thickness(labels);
-      in.label_sizes = std::make_shared<const std::vector<std::uint32_t>>(label_sizes(t));
-      in.floor_shifts = std::make_shared<const std::vector<std::uint8_t>>(voxel_floor_shifts(t));
+      in.label_sizes = std::make_shared<const Default_init_vector<std::uint32_t>>(label_sizes(t));
+      in.floor_shifts = std::make_shared<const Default_init_vector<std::uint8_t>>(voxel_floor_shifts(t));
     };
     if (with_label_sizes) {
       if constexpr (Has_voxel_labels<Domain>::value)

@@ -126,12 +126,12 @@ inline std::map<int, double> steering_thickness(const Label_thickness& t) {
 }
 
 /// The floor shift of each voxel's label (x fastest).
-inline std::vector<std::uint8_t> voxel_floor_shifts(const Label_thickness& t) {
+inline Default_init_vector<std::uint8_t> voxel_floor_shifts(const Label_thickness& t) {
   std::map<int, std::uint8_t> k;
   for (const auto& [label, shift] : label_floor_shifts(steering_thickness(t), t.pair_area))
     k[label] = std::uint8_t(shift);
   const std::vector<std::uint8_t> shift_of = per_material(k);
-  std::vector<std::uint8_t> out(t.material.size());
+  Default_init_vector<std::uint8_t> out(t.material.size());
   parallel_chunks(out.size(), std::size_t(1) << 16, [&](std::size_t b, std::size_t e) {
     for (std::size_t u = b; u < e; ++u) out[u] = shift_of[std::size_t(t.material[u])];
   });

@@ -51,10 +51,10 @@ constexpr std::uint32_t no_size = 0xffffffffu;  // no small-label floor
 // component's voxels. Union-find over those materials' voxels only (at
 // most that many per material), in index order, the smaller root kept: a
 // root is its component's first voxel, the tie-break, whatever the threads.
-inline void set_largest_small_components(const std::vector<int>& material,
+inline void set_largest_small_components(const Default_init_vector<int>& material,
                                          const std::array<std::size_t, 3>& d,
                                          const std::map<int, std::uint64_t>& voxels,
-                                         std::vector<std::uint32_t>& size) {
+                                         Default_init_vector<std::uint32_t>& size) {
   std::map<int, char> small_of;
   for (const auto& [m, n] : voxels) small_of[m] = n < min_steering_voxels;
   const std::vector<char> small = per_material(small_of);
@@ -104,15 +104,15 @@ inline void set_largest_small_components(const std::vector<int>& material,
 /// materials of at least min_steering_voxels voxels; for smaller ones, the
 /// size of the material's largest component on that component and
 /// 2^32 - 1 (no floor) elsewhere. Counts saturate at 2^32 - 1.
-inline std::vector<std::uint32_t> label_sizes(const std::vector<int>& material,
-                                              const std::array<std::size_t, 3>& d,
-                                              const std::map<int, std::uint64_t>& voxels) {
+inline Default_init_vector<std::uint32_t> label_sizes(const Default_init_vector<int>& material,
+                                                      const std::array<std::size_t, 3>& d,
+                                                      const std::map<int, std::uint64_t>& voxels) {
   using namespace label_sizes_detail;
   std::map<int, std::uint32_t> count;
   for (const auto& [m, n] : voxels)
     count[m] = n < min_steering_voxels ? no_size : std::uint32_t(std::min<std::uint64_t>(n, no_size));
   const std::vector<std::uint32_t> of_material = per_material(count);
-  std::vector<std::uint32_t> size(material.size());
+  Default_init_vector<std::uint32_t> size(material.size());
   parallel_chunks(size.size(), std::size_t(1) << 16, [&](std::size_t b, std::size_t e) {
     for (std::size_t u = b; u < e; ++u) size[u] = of_material[std::size_t(material[u])];
   });
@@ -123,14 +123,14 @@ inline std::vector<std::uint32_t> label_sizes(const std::vector<int>& material,
 /// The same for `labels`, with dims() and voxel_material(i, j, k) (a
 /// label-image domain or Voxel_labels).
 template <class Labels>
-std::vector<std::uint32_t> label_sizes(const Labels& labels) {
+Default_init_vector<std::uint32_t> label_sizes(const Labels& labels) {
   const Voxel_materials scan = voxel_materials(labels);
   return label_sizes(scan.material, labels.dims(), scan.voxels);
 }
 
 /// The same from label_thickness(), whose scan already has the labels and
 /// their counts (no second pass over the image).
-inline std::vector<std::uint32_t> label_sizes(const Label_thickness& t) {
+inline Default_init_vector<std::uint32_t> label_sizes(const Label_thickness& t) {
   return label_sizes(t.material, t.dims, t.voxels);
 }
 

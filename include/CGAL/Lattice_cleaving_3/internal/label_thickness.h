@@ -35,7 +35,7 @@ struct Label_thickness {
   std::map<int, double> thickness;                  // T per label (+inf: no interface)
   std::map<std::pair<int, int>, double> pair_area;  // (a, b), a < b: the area of their shared faces
   std::map<int, std::uint64_t> voxels;              // voxels per label
-  std::vector<int> material;                        // the label of each voxel (x fastest)
+  Default_init_vector<int> material;                // the label of each voxel (x fastest)
   std::array<std::size_t, 3> dims{};                // of the voxel grid
 };
 
@@ -52,7 +52,7 @@ std::vector<T> per_material(const std::map<int, T>& values) {
 
 /// The material of every voxel (x fastest) and the voxels per material.
 struct Voxel_materials {
-  std::vector<int> material;
+  Default_init_vector<int> material;
   std::map<int, std::uint64_t> voxels;
 };
 
@@ -91,7 +91,7 @@ Label_thickness label_thickness(const Labels& labels) {
   const auto& sp = labels.spacing();
   const std::size_t plane = d[0] * d[1];
   Voxel_materials scan = voxel_materials(labels);
-  const std::vector<int>& material = scan.material;
+  const Default_init_vector<int>& material = scan.material;
   // Per plane k: the faces to the +x, +y and +z neighbours per pair of
   // labels, normal to x, y, z (integers, so that sums in any grouping are
   // exact); a label's faces are those of its pairs.

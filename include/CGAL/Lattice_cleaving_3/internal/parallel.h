@@ -73,6 +73,11 @@ struct Default_init_allocator : std::allocator<T> {
   }
 };
 
+/// A per-voxel array that a parallel loop fills: no serial zero fill, and
+/// its pages are first touched by the threads that write them.
+template <class T>
+using Default_init_vector = std::vector<T, Default_init_allocator<T>>;
+
 /// Number of chunks of [0, n) of `grain` items (the last may be shorter).
 inline std::size_t number_of_chunks(std::size_t n, std::size_t grain) {
   grain = std::max<std::size_t>(1, grain);

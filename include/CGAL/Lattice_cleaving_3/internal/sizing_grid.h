@@ -62,8 +62,8 @@ struct Sizing_grid_options {
   //   between vertices.
   //   Halving, not a jump to fine_cell_size, keeps the floors growing with
   //   min_cell_size, so the budget's predictions fall as it grows.
-  const std::vector<std::uint8_t>* label_floor_shift = nullptr;
-  const std::vector<std::uint32_t>* label_sizes = nullptr;
+  const Default_init_vector<std::uint8_t>* label_floor_shift = nullptr;
+  const Default_init_vector<std::uint32_t>* label_sizes = nullptr;
   double voxel_volume = 0;
   double fine_cell_size = 0;
 };
