@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
@@ -532,6 +533,34 @@ TEST(Adaptive, BudgetKeepsAFragmentedSmallLabel) {
     EXPECT_GE(material_volume(r, 2), 0.8 * 27.0) << describe(r);
     EXPECT_LE(material_volume(r, 2), 1.1 * 152.0) << describe(r);
   }
+}
+
+// Under a tetrahedron budget a small material's volume budget can run out
+// before the sliver pass lifts its worst sliver (doc/quality.md): the
+// default pass then runs once more with ten times the budget, and only
+// then. totalseg_torso at a 238,476 budget: 2.81 degrees as cleaved, 3.38
+// after the one pass that explicit options run, 8.02 by default; each
+// material within 0.1% + 1% of its cleaved volume.
+TEST(Adaptive, SliverPassRaisesItsBudgetWhenASliverStays) {
+  const std::string path = std::string(LC3_SHARED_DATA_DIR) + "/totalseg_torso.nrrd";
+  if (!std::ifstream(path).good()) GTEST_SKIP() << "no " << path;
+  const LC::Label_image image = LC::read_label_image(path);
+  CGAL::Labeled_image_cleaving_domain_3<K> domain(image);
+  const CGAL::Cleaving_criteria_3<K> criteria(CGAL::parameters::max_tetrahedra = 238476);
+  LC::Quality_statistics once;
+  LC::Quality_options given = LC::sliver_pass_options();
+  given.statistics = &once;
+  CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::improve_quality = given);
+  EXPECT_LT(once.dihedral_min_after, 4.0) << "the case no longer needs the second pass";
+  const Result r = run(domain, criteria);
+  expect_valid(r, 4.0, 172.0);
+  const Mesh cleaved = CGAL::make_cleaved_mesh_3(domain, criteria, CGAL::parameters::improve_quality = false);
+  LC::Mesh_check_options options;
+  options.box = domain.bbox().bbox();
+  const LC::Mesh_check_report before = LC::check_mesh(cleaved, options);
+  ASSERT_EQ(before.materials.size(), r.report.materials.size());
+  for (const auto& [m, b] : before.materials)
+    EXPECT_NEAR(material_volume(r, m), b.volume, 0.011 * b.volume) << "material " << m;
 }
 
 // A graded mesh ends with the sliver pass (sliver_pass_options(): vertex

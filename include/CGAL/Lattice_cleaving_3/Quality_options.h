@@ -123,7 +123,8 @@ struct Quality_options {
 /// of the material when that is more (a material of few cells); within that
 /// budget every vertex of several materials may move (triple lines and
 /// quadruple points too), and the budget goes to the moves that gain the
-/// most angle for it.
+/// most angle for it. make_cleaved_mesh_3 runs it once more with ten times
+/// the budget when it leaves a tetrahedron outside [4, 172] degrees.
 inline Quality_options sliver_pass_options() {
   Quality_options o;
   o.min_dihedral_target = 8.0;

@@ -44,6 +44,7 @@
 #include <optional>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 
 namespace CGAL {
 namespace Lattice_cleaving_3 {
@@ -85,6 +86,19 @@ inline std::optional<Quality_options> quality_request(bool on) {
 }
 inline std::optional<Quality_options> quality_request(const Quality_options& o) { return o; }
 
+/// Whether the named parameters give `improve_quality` (else the mesher
+/// runs its default pass).
+template <class... NamedParameters>
+struct Gives_quality_pass {
+  using Given = std::decay_t<decltype(boost::parameter::compose(std::declval<const NamedParameters&>()...)
+                                          [CGAL::parameters::improve_quality | Default_quality_pass()])>;
+  static constexpr bool value = !std::is_same<Given, Default_quality_pass>::value;
+};
+template <>
+struct Gives_quality_pass<> {
+  static constexpr bool value = false;
+};
+
 }  // namespace internal
 
 /// The quality pass asked for by the named parameter
@@ -107,13 +121,7 @@ std::optional<Quality_options> quality_options_from(const NamedParameters&... np
 /// lattice, whose angles are the paper's; `improve_quality = false`: none.
 template <class... NamedParameters>
 std::optional<Quality_options> quality_pass_from(bool graded, const NamedParameters&... np) {
-  if constexpr (sizeof...(NamedParameters) > 0) {
-    const auto args = boost::parameter::compose(np...);
-    using Given =
-        std::decay_t<decltype(args[CGAL::parameters::improve_quality | internal::Default_quality_pass()])>;
-    if constexpr (!std::is_same<Given, internal::Default_quality_pass>::value)
-      return quality_options_from(np...);
-  }
+  if constexpr (internal::Gives_quality_pass<NamedParameters...>::value) return quality_options_from(np...);
   if (graded) return sliver_pass_options();
   return std::nullopt;
 }
