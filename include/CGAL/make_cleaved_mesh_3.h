@@ -403,20 +403,9 @@ void run_quality_pass(Cleaved_mesh_3<K>& mesh, bool graded, const Progress_callb
   const auto quality = quality_pass_from(graded, np...);
   if (!quality) return;
   if (progress) progress("improving quality", 0);
-  Quality_statistics q = improve_quality(mesh, *quality);
-  // The default pass leaves a tetrahedron outside [4, 172] degrees, the
-  // bound of the default meshes, only when a material's volume budget ran
-  // out first (under a tetrahedron budget: doc/quality.md); then once more
-  // with ten times the budget, the first pass's moves kept.
-  if (!Gives_quality_pass<NamedParameters...>::value && q.bad_tetrahedra_after > 0 &&
-      (q.dihedral_min_after < 4 || q.dihedral_max_after > 172)) {
-    Quality_options more = *quality;
-    more.max_relative_volume_change *= 10;
-    more.volume_budget_floor *= 10;
-    const Quality_statistics again = improve_quality(mesh, more);
-    q.vertices_moved += again.vertices_moved;
-    q.seconds += again.seconds;
-  }
+  const Quality_statistics q = Gives_quality_pass<NamedParameters...>::value
+                                   ? improve_quality(mesh, *quality)
+                                   : default_quality_pass(mesh, *quality);
   stats.quality_pass_vertices_moved = q.vertices_moved;
   stats.dihedral_min_before_quality_pass = q.dihedral_min_before;
   stats.dihedral_max_before_quality_pass = q.dihedral_max_before;

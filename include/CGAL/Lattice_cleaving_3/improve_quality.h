@@ -126,6 +126,37 @@ std::optional<Quality_options> quality_pass_from(bool graded, const NamedParamet
   return std::nullopt;
 }
 
+namespace internal {
+
+/// The angle bound the default meshes keep (degrees, issue 9), and the
+/// factor of the volume budget of the default pass's second try.
+constexpr double default_pass_min_dihedral = 4, default_pass_max_dihedral = 172;
+constexpr double default_pass_retry_budget = 10;
+
+/// The mesher's default pass: `options` (sliver_pass_options()), and when it
+/// leaves a tetrahedron outside the bound above, once more on its result
+/// with `default_pass_retry_budget` times the volume budget. That happens
+/// only when a material's budget ran out before its worst sliver was
+/// lifted (under a tetrahedron budget, doc/quality.md). The statistics are
+/// the first pass's, with both passes' moved vertices and seconds summed (a
+/// vertex moved by both counts twice).
+template <class K>
+Quality_statistics default_quality_pass(Cleaved_mesh_3<K>& mesh, const Quality_options& options) {
+  Quality_statistics q = improve_quality(mesh, options);
+  if (q.bad_tetrahedra_after == 0 || (q.dihedral_min_after >= default_pass_min_dihedral &&
+                                      q.dihedral_max_after <= default_pass_max_dihedral))
+    return q;
+  Quality_options more = options;
+  more.max_relative_volume_change *= default_pass_retry_budget;
+  more.volume_budget_floor *= default_pass_retry_budget;
+  const Quality_statistics again = improve_quality(mesh, more);
+  q.vertices_moved += again.vertices_moved;
+  q.seconds += again.seconds;
+  return q;
+}
+
+}  // namespace internal
+
 }  // namespace Lattice_cleaving_3
 }  // namespace CGAL
 

@@ -106,6 +106,9 @@ inline double chamfer_ratio(const std::array<double, 3>& spacing) {
 }
 
 class Sizing_grid {
+  // Written in full by parallel loops: no zero fill.
+  using Values = Default_init_vector<std::uint32_t>;
+
  public:
   Sizing_grid() = default;
 
@@ -123,16 +126,12 @@ class Sizing_grid {
   Sizing_grid(const std::vector<float>& lfs, const std::array<std::size_t, 3>& dims,
               const std::array<double, 3>& spacing, const std::array<double, 3>& origin,
               const Sizing_grid_options& options, Sizing_grid&& recycled)
-      : dims_(dims),
-        spacing_(spacing),
-        origin_(origin),
-        size_(std::move(recycled.size_)),
-        spare_levels_(std::move(recycled.levels_)) {
+      : dims_(dims), spacing_(spacing), origin_(origin), size_(std::move(recycled.size_)) {
     check(lfs.size(), options);
     choose_quantum(options);
     fill_targets(lfs, options);
     if (options.grading_rate < std::numeric_limits<double>::infinity()) limit_grading(options.grading_rate);
-    build_pyramid();
+    build_pyramid(std::move(recycled.levels_));
   }
 
   /// Cell size at voxel (i, j, k).
@@ -347,7 +346,8 @@ class Sizing_grid {
       for (std::ptrdiff_t i = nx - 2; i >= 0; --i) relax(i, i + 1);
   }
 
-  void build_pyramid() {
+  /// `spare`: levels whose storage to reuse (a recycled grid's).
+  void build_pyramid(std::vector<Values> spare) {
     levels_.clear();
     level_dims_.clear();
     std::array<std::size_t, 3> d = dims_;
@@ -355,7 +355,7 @@ class Sizing_grid {
     while (levels_.empty() || d[0] > 1 || d[1] > 1 || d[2] > 1) {
       const std::array<std::size_t, 3> u = {(d[0] + 1) / 2, (d[1] + 1) / 2, (d[2] + 1) / 2};
       Values level;
-      if (levels_.size() < spare_levels_.size()) level = std::move(spare_levels_[levels_.size()]);
+      if (levels_.size() < spare.size()) level = std::move(spare[levels_.size()]);
       level.resize(u[0] * u[1] * u[2]);
       // Planes of the coarser level in parallel, each node the minimum of
       // its (up to) eight children in the two planes below.
@@ -375,7 +375,6 @@ class Sizing_grid {
       below = &levels_.back();
       d = u;
     }
-    spare_levels_.clear();
   }
 
   // Level 0 is the voxel grid; level l >= 1 is levels_[l-1].
@@ -423,11 +422,8 @@ class Sizing_grid {
   std::array<double, 3> spacing_{}, origin_{};
   double quantum_ = 1, max_ = 0, chamfer_factor_ = 1;
   std::uint32_t top_ = 0;  // the largest size, in quanta (fill_targets)
-  // Written in full by parallel loops: no zero fill.
-  using Values = std::vector<std::uint32_t, Default_init_allocator<std::uint32_t>>;
   Values size_;
   std::vector<Values> levels_;
-  std::vector<Values> spare_levels_;  // a recycled grid's levels, until build_pyramid reuses them
   std::vector<std::array<std::size_t, 3>> level_dims_;
 };
 
