@@ -231,12 +231,24 @@ void serial_edge_and_face_phases(LC::internal::Band_complex& B, LC::Cleaving_sta
     return r;
   };
   auto snap = [&](std::int32_t p, std::int32_t target) { B.points[std::size_t(p)].parent = B.find(target); };
+  // The records around each edge: its faces, and its tetrahedra of four
+  // labels (the only ones with a quadruple point).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for (std::uint32_t f = 0; f < B.faces.size(); ++f)
+    for (int i = 0; i < 3; ++i) pairs.emplace_back(B.faces[f].e[i], f);
+  Csr edge_faces, edge_tets;
+  edge_faces.build(B.edges.size(), pairs);
+  pairs.clear();
+  for (std::uint32_t t = 0; t < B.tets.size(); ++t)
+    if (B.tets[t].quad != no_point)
+      for (int i = 0; i < 6; ++i) pairs.emplace_back(B.tets[t].e[i], t);
+  edge_tets.build(B.edges.size(), pairs);
   for (std::uint32_t e = 0; e < B.edges.size(); ++e) {
     const std::int32_t c = B.edges[e].cut;
     if (c == no_point) continue;
     const std::int32_t target = B.find(c);
     const std::uint32_t a = B.edges[e].v[0], b = B.edges[e].v[1];
-    for (const std::uint32_t* f = B.edge_faces.begin(e); f != B.edge_faces.end(e); ++f) {
+    for (const std::uint32_t* f = edge_faces.begin(e); f != edge_faces.end(e); ++f) {
       const std::int32_t p = B.faces[*f].triple;
       if (p == no_point || !B.is_root(p)) continue;
       const Band_face& bf = B.faces[*f];
@@ -247,7 +259,7 @@ void serial_edge_and_face_phases(LC::internal::Band_complex& B, LC::Cleaving_sta
         ++stats.edge_snaps;
       }
     }
-    for (const std::uint32_t* t = B.edge_tets.begin(e); t != B.edge_tets.end(e); ++t) {
+    for (const std::uint32_t* t = edge_tets.begin(e); t != edge_tets.end(e); ++t) {
       const std::int32_t p = B.tets[*t].quad;
       if (p == no_point || !B.is_root(p)) continue;
       const Band_tet& bt = B.tets[*t];

@@ -451,12 +451,13 @@ Cleaved_mesh_3<K> make_cleaved_mesh_3(const Domain& domain, const Cleaving_crite
   Thread_arena arena(options.threads);
   arena.execute([&] {
     if (criteria.grading()) {
-      const Octree_lattice_3 octree = adaptive_lattice(domain, lo, hi, h, criteria, progress, stats);
+      // Not const: the pipeline frees its incidence after snap-and-warp.
+      Octree_lattice_3 octree = adaptive_lattice(domain, lo, hi, h, criteria, progress, stats);
       LC::Cleaving_parameters adaptive = criteria.parameters();
       adaptive.warp_guard_angle_ = criteria.warp_guard_angle();
       mesh = cleave_background_mesh<K>(domain, octree, adaptive, progress, stats);
     } else {
-      const BCC_lattice_3 lattice(lo, hi, h);
+      BCC_lattice_3 lattice(lo, hi, h);
       record_background_mesh(lattice, stats);
       mesh = cleave_background_mesh<K>(domain, lattice, criteria.parameters(), progress, stats);
     }

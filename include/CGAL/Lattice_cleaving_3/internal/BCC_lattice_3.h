@@ -184,6 +184,9 @@ class BCC_lattice_3 {
     return (kind(a) == Kind::PRIMAL) == (kind(b) == Kind::PRIMAL);
   }
 
+  /// Nothing to free: the incidence is arithmetic (BackgroundMesh_3).
+  void release_incidence() {}
+
   /// Direction class of a lattice edge, from the vertex kinds alone.
   Edge_class edge_class(Vertex_id a, Vertex_id b) const {
     if (is_long_edge(a, b)) return Edge_class::AXIS;

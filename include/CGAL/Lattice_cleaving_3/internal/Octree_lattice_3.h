@@ -46,6 +46,7 @@
 #include <CGAL/Lattice_cleaving_3/internal/geometry.h>
 #include <CGAL/Lattice_cleaving_3/internal/parallel.h>
 #include <CGAL/Lattice_cleaving_3/internal/tetrahedron_incidence.h>
+#include <CGAL/assertions.h>
 
 #include <tbb/parallel_sort.h>
 
@@ -307,8 +308,17 @@ class Octree_lattice_3 {
   }
 
   void incident_tetrahedra(Vertex_id v, std::vector<Tet_id>& out) const {
+    CGAL_assertion(!incident_start_.empty());
     for (std::uint32_t i = incident_start_[std::size_t(v)]; i < incident_start_[std::size_t(v) + 1]; ++i)
       out.push_back(incident_[i]);
+  }
+
+  /// Frees the vertex-to-tetrahedron incidence (4 bytes per corner), which
+  /// only snap-and-warp reads: the output stage, the memory peak of a run,
+  /// then runs without it. incident_tetrahedra is not called after this.
+  void release_incidence() {
+    std::vector<std::uint32_t>().swap(incident_start_);
+    std::vector<std::uint32_t>().swap(incident_);
   }
 
   Edge_class edge_class(Vertex_id a, Vertex_id b) const {

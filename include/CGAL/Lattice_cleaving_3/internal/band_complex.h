@@ -111,7 +111,17 @@ struct Band_complex {
   std::vector<Band_tet> tets;
   std::vector<Band_point> points;
 
-  Csr vertex_edges, vertex_faces, vertex_tets, edge_faces, edge_tets;
+  // Records around each vertex, for snap-and-warp only (released after it).
+  Csr vertex_edges, vertex_faces, vertex_tets;
+
+  /// Frees the vertex adjacency once snap-and-warp is done: the output
+  /// stage, the memory peak of a run, reads the records only.
+  void release_vertex_adjacency() {
+    for (Csr* c : {&vertex_edges, &vertex_faces, &vertex_tets}) {
+      std::vector<std::uint32_t>().swap(c->start);
+      std::vector<std::uint32_t>().swap(c->data);
+    }
+  }
 
   std::int32_t find(std::int32_t p) const {
     while (points[std::size_t(p)].parent != no_point) p = points[std::size_t(p)].parent;
@@ -136,7 +146,7 @@ struct Band_complex {
     return bits.capacity() * 8 + rank.capacity() * 4 + vertices.capacity() * sizeof(Band_vertex) +
            edges.capacity() * sizeof(Band_edge) + faces.capacity() * sizeof(Band_face) +
            tets.capacity() * sizeof(Band_tet) + points.capacity() * sizeof(Band_point) + csr(vertex_edges) +
-           csr(vertex_faces) + csr(vertex_tets) + csr(edge_faces) + csr(edge_tets);
+           csr(vertex_faces) + csr(vertex_tets);
   }
 };
 
@@ -277,8 +287,9 @@ void build_band(const Background_mesh& lattice, const std::vector<Label>& labels
     }
   }
 
-  // Adjacency, only where interface points can be: cut edges, faces with
-  // three labels (the only records), tetrahedra with four labels.
+  // Adjacency of the vertices (what snap-and-warp's vertex phase visits),
+  // only where interface points can be: cut edges, faces with three labels
+  // (the only records), tetrahedra with four labels.
   auto distinct = [&](const std::uint32_t* v, int n) {
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j)
@@ -291,23 +302,14 @@ void build_band(const Background_mesh& lattice, const std::vector<Label>& labels
     for (int i = 0; i < 2; ++i) pairs.emplace_back(band.edges[e].v[i], e);
   band.vertex_edges.build(nv, pairs);
   pairs.clear();
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> edge_pairs;
   for (std::uint32_t f = 0; f < band.faces.size(); ++f)
-    for (int i = 0; i < 3; ++i) {
-      pairs.emplace_back(band.faces[f].v[i], f);
-      edge_pairs.emplace_back(band.faces[f].e[i], f);
-    }
+    for (int i = 0; i < 3; ++i) pairs.emplace_back(band.faces[f].v[i], f);
   band.vertex_faces.build(nv, pairs);
-  band.edge_faces.build(band.edges.size(), edge_pairs);
   pairs.clear();
-  edge_pairs.clear();
   for (std::uint32_t t = 0; t < band.tets.size(); ++t)
-    if (distinct(band.tets[t].v, 4)) {
+    if (distinct(band.tets[t].v, 4))
       for (int i = 0; i < 4; ++i) pairs.emplace_back(band.tets[t].v[i], t);
-      for (int i = 0; i < 6; ++i) edge_pairs.emplace_back(band.tets[t].e[i], t);
-    }
   band.vertex_tets.build(nv, pairs);
-  band.edge_tets.build(band.edges.size(), edge_pairs);
 }
 
 }  // namespace internal

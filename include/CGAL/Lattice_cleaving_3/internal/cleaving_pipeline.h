@@ -30,7 +30,7 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 template <class K, class Domain, class Background_mesh>
-Cleaved_mesh_3<K> cleave_background_mesh(const Domain& domain, const Background_mesh& lattice,
+Cleaved_mesh_3<K> cleave_background_mesh(const Domain& domain, Background_mesh& lattice,
                                          const Cleaving_parameters& params, const Progress_callback& progress,
                                          Cleaving_statistics& stats) {
   auto t0 = std::chrono::steady_clock::now();
@@ -58,9 +58,12 @@ Cleaved_mesh_3<K> cleave_background_mesh(const Domain& domain, const Background_
   snapper.edge_phase();
   snapper.face_phase();
   stats.seconds_snap_warp = seconds_since(t0);
+  // What only snap-and-warp reads goes before the output stage, the peak.
+  stats.band_bytes = band.memory_bytes();
+  band.release_vertex_adjacency();
+  lattice.release_incidence();
 
   t0 = std::chrono::steady_clock::now();
-  stats.band_bytes = band.memory_bytes();
   Cleaved_mesh_3<K> mesh;
   const int nm = domain.number_of_materials();
   std::vector<typename Cleaved_mesh_3<K>::Material> material_of_index(static_cast<std::size_t>(nm));

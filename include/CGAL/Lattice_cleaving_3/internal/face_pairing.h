@@ -43,20 +43,24 @@ class Face_pairing {
   using Index = typename Mesh::Index;
 
  private:
-  // One side of a face: its key (sorted vertex indices), tetrahedron and
-  // local face.
+  // One side of a face: its key (sorted vertex indices) and tetrahedron.
+  // 20 bytes, no padding: the halves on background faces are the largest
+  // array of the output stage (4.2M on totalseg_torso at 3.1M
+  // tetrahedra), held until the end of the walk. The local face is not
+  // stored: it is the tetrahedron's vertex that is not in the key.
   struct Half {
-    std::uint64_t k0, k1;  // sorted vertex indices (a,b) and c
+    std::array<Index, 3> key;  // sorted vertex indices
     Index tet;
-    std::uint8_t face;                // local face (opposite vertex) of the tet
     std::int32_t neighbour_material;  // material across the background face if no stencil face pairs
+    // Element by element: std::array's operators call memcmp here.
     bool operator<(const Half& o) const {
-      if (k0 != o.k0) return k0 < o.k0;
-      if (k1 != o.k1) return k1 < o.k1;
+      for (std::size_t i = 0; i < 3; ++i)
+        if (key[i] != o.key[i]) return key[i] < o.key[i];
       return tet < o.tet;
     }
-    bool same(const Half& o) const { return k0 == o.k0 && k1 == o.k1; }
+    bool same(const Half& o) const { return key[0] == o.key[0] && key[1] == o.key[1] && key[2] == o.key[2]; }
   };
+  static_assert(sizeof(Half) == 5 * sizeof(Index), "Half is packed");
 
  public:
   /// What one chunk of the stream (or of the pairing) outputs: its
@@ -166,7 +170,7 @@ class Face_pairing {
         continue;
       }
       const auto mx = mesh_.materials[x.tet];
-      if (on_box(face(x.tet, x.face))) {
+      if (on_box(face(x.tet, local_face(x)))) {
         emit_interface(part, x, mx, Mesh::outside_material, false);
       } else if (x.neighbour_material != mx) {
         // Seen from the plain tetrahedron when its material is the smaller.
@@ -188,11 +192,20 @@ class Face_pairing {
   Half make_half(Index tet, std::uint8_t fo, std::int32_t nm) const {
     std::array<Index, 3> f = face(tet, fo);
     std::sort(f.begin(), f.end());
-    return Half{(std::uint64_t(f[0]) << 32) | f[1], f[2], tet, fo, nm};
+    return Half{f, tet, nm};
+  }
+
+  /// The local face of h in its tetrahedron: the vertex not in its key
+  /// (the four vertices of an output tetrahedron are distinct).
+  int local_face(const Half& h) const {
+    const auto& ids = mesh_.tetrahedra[h.tet];
+    for (int v = 0; v < 3; ++v)
+      if (!std::binary_search(h.key.begin(), h.key.end(), ids[std::size_t(v)])) return v;
+    return 3;
   }
 
   void emit_interface(Part& part, const Half& A, std::int32_t ma, std::int32_t mb, bool flip) const {
-    std::array<Index, 3> t = face(A.tet, A.face);
+    std::array<Index, 3> t = face(A.tet, local_face(A));
     if (flip) std::swap(t[1], t[2]);
     part.triangles.push_back(t);
     part.materials.push_back({ma, mb});
