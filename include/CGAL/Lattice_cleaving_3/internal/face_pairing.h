@@ -7,9 +7,20 @@
 // differ. Faces inside a background tetrahedron are paired on the spot
 // (within its stencil); faces on a face of the background tetrahedron (a
 // quadruple collapsed onto it puts interface triangles there) are paired
-// after the walk, by sorting. A half seen once lies on the box or faces a
-// plain background tetrahedron. Each triangle is oriented out of the
-// smaller material ({a, b} with a < b; box: {a, outside} oriented out).
+// by sorting, and their triangles come after the walk's in the order of
+// the sorted halves. A half seen once lies on the box or faces a plain
+// background tetrahedron. Each triangle is oriented out of the smaller
+// material ({a, b} with a < b; box: {a, outside} oriented out).
+//
+// The halves on background faces are the largest array of the output
+// stage, the peak of a run, and 90% of them pair. So they are paired
+// during the walk too, whenever their number doubles: the pairs found are
+// kept as their triangles (most pair two sides of one material and give
+// none), and only the halves still unpaired stay. The stream writes
+// tetrahedra in increasing index order, so every half appended later
+// sorts after every half of the same key held now: pairing the held ones
+// greedily from the start of each run of equal keys, keeping an odd run's
+// last, pairs exactly as one sort of all halves at the end would.
 //
 // The stream runs in chunks (tetrahedron_stream.h): each chunk fills its
 // own Part, and the parts are appended in chunk order, the order of a
@@ -71,8 +82,34 @@ class Face_pairing {
     std::vector<Half> halves, local;
   };
 
-  explicit Face_pairing(Mesh& mesh) : mesh_(mesh) {}
+  static constexpr std::size_t default_min_early_pairing = std::size_t(1) << 18;
 
+  /// Halves are paired during the walk once at least `min_early_pairing`
+  /// are held and their number has doubled since the last time (tests
+  /// vary it: the triangles do not depend on it).
+  explicit Face_pairing(Mesh& mesh, std::size_t min_early_pairing = default_min_early_pairing)
+      : mesh_(mesh), min_early_pairing_(min_early_pairing), pair_early_at_(min_early_pairing) {}
+
+ private:
+  /// A triangle of a background face with the half that orders it (the
+  /// first half of its pair, or the half seen once).
+  struct Keyed {
+    Half first;
+    typename Mesh::Triangle triangle;
+    typename Mesh::Material_pair materials;
+    bool operator<(const Keyed& o) const { return first < o.first; }
+  };
+
+  /// What one chunk of a walk over the sorted halves outputs: its
+  /// triangles in order, and the halves it leaves unpaired for later.
+  struct Walk_part {
+    std::vector<Keyed> triangles;
+    std::vector<Half> unpaired;
+  };
+
+  static constexpr std::size_t walk_grain = std::size_t(1) << 14;
+
+ public:
   void reserve(std::size_t halves) { halves_.reserve(halves); }
 
   /// Face fo of output tetrahedron tet lies on a face of its background
@@ -107,8 +144,9 @@ class Face_pairing {
     part.materials.push_back({m, Mesh::outside_material});
   }
 
-  /// Appends the parts, in order: triangles to the mesh, halves to those
-  /// paired at the end. Each part is copied at its offset, in parallel.
+  /// Appends the parts of the stream, in order: triangles to the mesh,
+  /// halves to those on background faces (paired early once they have
+  /// doubled). Each part is copied at its offset, in parallel.
   void append(std::vector<Part>& parts) {
     append_parts(
         parts, mesh_.triangles, [](Part & p) -> auto& { return p.triangles; });
@@ -116,6 +154,10 @@ class Face_pairing {
         parts, mesh_.triangle_materials, [](Part & p) -> auto& { return p.materials; });
     append_parts(
         parts, halves_, [](Part & p) -> auto& { return p.halves; });
+    if (halves_.size() >= pair_early_at_) {
+      pair_early();
+      pair_early_at_ = std::max(min_early_pairing_, 2 * halves_.size());
+    }
   }
 
   /// Pairs the faces on background faces; `on_box(face vertices)` tells
@@ -123,21 +165,72 @@ class Face_pairing {
   /// `on_box` is called concurrently.
   template <class On_box>
   void pair_background_faces(const On_box& on_box) {
-    // Keys are unique (a face of one tetrahedron), so any sort gives this order.
-    tbb::parallel_sort(halves_.begin(), halves_.end());
-    constexpr std::size_t grain = std::size_t(1) << 14;
-    std::vector<Part> parts(number_of_chunks(halves_.size(), grain));
-    parallel_chunks(halves_.size(), grain, [&](std::size_t b, std::size_t e) {
-      pair_sorted(parts[b / grain], first_unpaired(b), e, on_box);
+    std::vector<Walk_part> parts = walk_sorted_halves([&](Walk_part& part, const Half& x) {
+      typename Mesh::Material_pair m;
+      std::array<Index, 3> t;
+      if (single_triangle(x, on_box, t, m)) part.triangles.push_back({x, t, m});
     });
-    append(parts);
     std::vector<Half>().swap(halves_);
+    std::vector<Keyed> last;
+    append_parts(
+        parts, last, [](Walk_part & p) -> auto& { return p.triangles; });
+    tbb::parallel_sort(early_.begin(), early_.end());
+    // Both in the order of their first halves, which are distinct.
+    const std::size_t at = mesh_.triangles.size(), n = early_.size() + last.size();
+    mesh_.triangles.resize(at + n);
+    mesh_.triangle_materials.resize(at + n);
+    std::size_t i = 0, j = 0;
+    for (std::size_t k = at; k < at + n; ++k) {
+      const Keyed& next =
+          (j == last.size() || (i < early_.size() && early_[i] < last[j])) ? early_[i++] : last[j++];
+      mesh_.triangles[k] = next.triangle;
+      mesh_.triangle_materials[k] = next.materials;
+    }
+    std::vector<Keyed>().swap(early_);
   }
 
  private:
+  /// Pairs the halves held so far (see the header): their triangles join
+  /// early_, the halves left unpaired stay, in order.
+  void pair_early() {
+    std::vector<Walk_part> parts =
+        walk_sorted_halves([](Walk_part& part, const Half& x) { part.unpaired.push_back(x); });
+    halves_.clear();  // keeps its capacity: the next parts of the stream refill it
+    append_parts(
+        parts, halves_, [](Walk_part & p) -> auto& { return p.unpaired; });
+    append_parts(
+        parts, early_, [](Walk_part & p) -> auto& { return p.triangles; });
+  }
+
+  /// Sorts the halves and walks them in chunks: each pair's triangle, if
+  /// any, goes to its chunk's part; `single(part, half)` takes each half
+  /// the walk leaves unpaired (an odd run's last).
+  template <class Single>
+  std::vector<Walk_part> walk_sorted_halves(const Single& single) {
+    // (key, tet) is unique (the faces of one tetrahedron have distinct
+    // keys), so any sort gives this order.
+    tbb::parallel_sort(halves_.begin(), halves_.end());
+    std::vector<Walk_part> parts(number_of_chunks(halves_.size(), walk_grain));
+    parallel_chunks(halves_.size(), walk_grain, [&](std::size_t b, std::size_t e) {
+      Walk_part& part = parts[b / walk_grain];
+      for (std::size_t h = first_unpaired(b); h < e; ++h) {
+        const Half& x = halves_[h];
+        if (h + 1 < halves_.size() && x.same(halves_[h + 1])) {
+          typename Mesh::Material_pair m;
+          std::array<Index, 3> t;
+          if (pair_triangle(x, halves_[h + 1], t, m)) part.triangles.push_back({x, t, m});
+          ++h;
+          continue;
+        }
+        single(part, x);
+      }
+    });
+    return parts;
+  }
+
   /// Copies field(part) of every part, in order, at the end of `out`.
-  template <class T, class Field>
-  static void append_parts(std::vector<Part>& parts, std::vector<T>& out, const Field& field) {
+  template <class T, class P, class Field>
+  static void append_parts(std::vector<P>& parts, std::vector<T>& out, const Field& field) {
     std::vector<std::size_t> offset(parts.size() + 1, out.size());
     for (std::size_t c = 0; c < parts.size(); ++c) offset[c + 1] = offset[c] + field(parts[c]).size();
     out.resize(offset.back());
@@ -159,27 +252,18 @@ class Face_pairing {
     return (b - run) % 2 == 1 ? b + 1 : b;
   }
 
-  /// The serial walk over sorted halves [h, e) (a pair may end at e).
+  /// The triangle of a half seen once, if it is one: on the box, or
+  /// between two materials.
   template <class On_box>
-  void pair_sorted(Part& part, std::size_t h, std::size_t e, const On_box& on_box) const {
-    for (; h < e; ++h) {
-      const Half& x = halves_[h];
-      if (h + 1 < halves_.size() && x.same(halves_[h + 1])) {
-        emit_pair(part, x, halves_[h + 1]);
-        ++h;
-        continue;
-      }
-      const auto mx = mesh_.materials[x.tet];
-      if (on_box(face(x.tet, local_face(x)))) {
-        emit_interface(part, x, mx, Mesh::outside_material, false);
-      } else if (x.neighbour_material != mx) {
-        // Seen from the plain tetrahedron when its material is the smaller.
-        if (mx < x.neighbour_material)
-          emit_interface(part, x, mx, x.neighbour_material, false);
-        else
-          emit_interface(part, x, x.neighbour_material, mx, true);
-      }
-    }
+  bool single_triangle(const Half& x, const On_box& on_box, std::array<Index, 3>& t,
+                       typename Mesh::Material_pair& m) const {
+    const auto mx = mesh_.materials[x.tet];
+    if (on_box(face(x.tet, local_face(x))))
+      return interface_triangle(x, mx, Mesh::outside_material, false, t, m);
+    if (x.neighbour_material == mx) return false;
+    // Seen from the plain tetrahedron when its material is the smaller.
+    if (mx < x.neighbour_material) return interface_triangle(x, mx, x.neighbour_material, false, t, m);
+    return interface_triangle(x, x.neighbour_material, mx, true, t, m);
   }
 
   /// Vertices of face fo of output tetrahedron tet, oriented outwards.
@@ -204,24 +288,36 @@ class Face_pairing {
     return 3;
   }
 
-  void emit_interface(Part& part, const Half& A, std::int32_t ma, std::int32_t mb, bool flip) const {
-    std::array<Index, 3> t = face(A.tet, local_face(A));
+  /// Face of A between materials ma (the side it is oriented out of) and mb.
+  bool interface_triangle(const Half& A, std::int32_t ma, std::int32_t mb, bool flip, std::array<Index, 3>& t,
+                          typename Mesh::Material_pair& m) const {
+    t = face(A.tet, local_face(A));
     if (flip) std::swap(t[1], t[2]);
-    part.triangles.push_back(t);
-    part.materials.push_back({ma, mb});
+    m = {ma, mb};
+    return true;
+  }
+
+  /// The triangle between the two sides x and y of a face, if their
+  /// materials differ.
+  bool pair_triangle(const Half& x, const Half& y, std::array<Index, 3>& t,
+                     typename Mesh::Material_pair& m) const {
+    const auto mx = mesh_.materials[x.tet], my = mesh_.materials[y.tet];
+    if (mx == my) return false;
+    return mx < my ? interface_triangle(x, mx, my, false, t, m) : interface_triangle(y, my, mx, false, t, m);
   }
 
   void emit_pair(Part& part, const Half& x, const Half& y) const {
-    const auto mx = mesh_.materials[x.tet], my = mesh_.materials[y.tet];
-    if (mx == my) return;
-    if (mx < my)
-      emit_interface(part, x, mx, my, false);
-    else
-      emit_interface(part, y, my, mx, false);
+    typename Mesh::Material_pair m;
+    std::array<Index, 3> t;
+    if (!pair_triangle(x, y, t, m)) return;
+    part.triangles.push_back(t);
+    part.materials.push_back(m);
   }
 
   Mesh& mesh_;
-  std::vector<Half> halves_;
+  std::vector<Half> halves_;  // on background faces, not paired yet
+  std::vector<Keyed> early_;  // triangles of the pairs found during the walk
+  std::size_t min_early_pairing_, pair_early_at_;
 };
 
 }  // namespace internal
