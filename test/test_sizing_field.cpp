@@ -445,6 +445,14 @@ TEST(SizingGrid, MinInBoxMatchesBruteForce) {
             if (meets) expected = std::min(expected, grid.voxel_size(i, j, k));
           }
       ASSERT_EQ(grid.min_in_box(lo, hi), expected) << "trial " << trial << " query " << query;
+      // The octree's question, answered without the minimum: the same
+      // comparison bit for bit, also at the sizes where it turns.
+      constexpr double tolerance = 1 + 1e-12;
+      const double turn = expected * tolerance;
+      for (double size : {0.5 * expected, expected, std::nextafter(turn, 0.0), turn,
+                          std::nextafter(turn, 1e300), 1.7 * expected, 100 * expected})
+        ASSERT_EQ(grid.exceeds_min_in_box(lo, hi, size, tolerance), size > expected * tolerance)
+            << "trial " << trial << " query " << query << " size " << size;
       const Vec3 mid = 0.5 * (lo + hi);
       EXPECT_GE(grid.at(mid[0], mid[1], mid[2]), expected);
     }

@@ -220,7 +220,9 @@ Octree_lattice_3 adaptive_background_mesh(const Domain& domain, const Vec3& lo, 
   options.max_cell_size = params.max_cell_size_;
   options.sizing = params.sizing_field_;
   if (sizing)
-    options.interface_size = [sizing](const Vec3& a, const Vec3& b) { return sizing->min_in_box(a, b); };
+    options.larger_than_interface = [sizing](const Vec3& a, const Vec3& b, double size) {
+      return sizing->exceeds_min_in_box(a, b, size, 1 + 1e-12);
+    };
   const Vec3 spacing = Octree_lattice_3::fine_spacing(lo, hi, h, align);
   Octree_refinement<Domain> refinement(domain, lo, hi, spacing, options);
   return Octree_lattice_3(Octree_lattice_3::Leaves_only(), lo, hi, h, refinement.max_level(), refinement,

@@ -649,8 +649,28 @@ class Octree_lattice_3 {
     });
   }
 
+  /// Whether fine cell (i, j, k), in the box, lies in a leaf of level m.
+  bool in_leaf_of_level(std::int64_t i, std::int64_t j, std::int64_t k, int m) const {
+    return leaf_index_.find(block_key(std::uint32_t(i) >> m << m, std::uint32_t(j) >> m << m,
+                                      std::uint32_t(k) >> m << m, m)) != Leaf_hash::missing;
+  }
+
+  /// leaf_level for a fine cell of a leaf that touches a leaf of level l:
+  /// by the strong balance its level is l - 1, l or l + 1, asked first
+  /// (one to three lookups, not one per level from 0).
+  int leaf_level_near(std::int64_t i, std::int64_t j, std::int64_t k, int l) const {
+    if (i < 0 || j < 0 || k < 0 || i >= std::int64_t(n_[0]) || j >= std::int64_t(n_[1]) ||
+        k >= std::int64_t(n_[2]))
+      return -1;
+    for (int m : {l, l - 1, l + 1})
+      if (m >= 0 && m <= max_level_ && in_leaf_of_level(i, j, k, m)) return m;
+    return leaf_level(i, j, k);  // not reached once balanced
+  }
+
   /// A finer leaf touches the edge PQ (half coordinates; an edge of a face
   /// of a level-l leaf) iff a fine cell around its midpoint is finer than l.
+  /// The leaves around the edge touch the leaf, so by the strong balance a
+  /// finer one is of level l - 1: one lookup per cell.
   bool edge_is_split(const std::int64_t P[3], const std::int64_t Q[3], int l) const {
     std::int64_t M[3];
     int t = 0;
@@ -666,8 +686,11 @@ class Octree_lattice_3 {
           c[t] = M[t] / 2 + dt;
           c[r1] = M[r1] / 2 + d1;
           c[r2] = M[r2] / 2 + d2;
-          const int lc = leaf_level(c[0], c[1], c[2]);
-          if (lc >= 0 && lc < l) return true;
+          if (c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] >= std::int64_t(n_[0]) ||
+              c[1] >= std::int64_t(n_[1]) || c[2] >= std::int64_t(n_[2]))
+            continue;
+          CGAL_assertion(leaf_level(c[0], c[1], c[2]) >= l - 1);
+          if (in_leaf_of_level(c[0], c[1], c[2], l - 1)) return true;
         }
     return false;
   }
@@ -695,7 +718,7 @@ class Octree_lattice_3 {
         const int u = (a + 1) % 3, w = (a + 2) % 3;
         std::int64_t nb[3] = {std::int64_t(B.i), std::int64_t(B.j), std::int64_t(B.k)};
         nb[a] = side == 0 ? nb[a] - 1 : nb[a] + S;
-        const int ln = leaf_level(nb[0], nb[1], nb[2]);
+        const int ln = leaf_level_near(nb[0], nb[1], nb[2], l);
         auto corner = [&](int c, std::int64_t* P) {
           P[a] = O[a] + side * E;
           P[u] = O[u] + cu[c & 3] * E;
@@ -771,11 +794,35 @@ class Octree_lattice_3 {
         leaves_.size(), 512, [&](std::size_t b, std::size_t e, std::vector<Raw_tet>& out) {
           for (std::size_t x = b; x < e; ++x) leaf_tetrahedra(leaves_[x], out);
         });
+    // Each vertex is a corner of about 23 tetrahedra, most of them of the
+    // same or nearby leaves, whose tetrahedra are consecutive: made unique
+    // within each run of 16 tetrahedra first (a sort of 64 keys in cache),
+    // in place, the keys are about a quarter as many for the sort of all
+    // of them (totalseg_torso at 3.1M tetrahedra: 10.1M -> 2.8M, and the
+    // gathering and sorting 0.63 -> 0.41 s at one thread).
     keys_.resize(4 * raw.size());
-    parallel_chunks(raw.size(), 1 << 14, [&](std::size_t b, std::size_t e) {
-      for (std::size_t t = b; t < e; ++t)
-        for (std::size_t i = 0; i < 4; ++i) keys_[4 * t + i] = raw[t].v[i];
+    constexpr std::size_t grain = std::size_t(1) << 14, run = 16;
+    std::vector<std::size_t> kept(number_of_chunks(raw.size(), grain));
+    parallel_chunks(raw.size(), grain, [&](std::size_t b, std::size_t e) {
+      const auto start = keys_.begin() + std::ptrdiff_t(4 * b);
+      auto end = start;
+      for (std::size_t r = b; r < e; r += run) {
+        const auto first = end;
+        for (std::size_t t = r; t < std::min(e, r + run); ++t)
+          for (std::size_t i = 0; i < 4; ++i) *end++ = raw[t].v[i];
+        std::sort(first, end);
+        end = std::unique(first, end);
+      }
+      kept[b / grain] = std::size_t(end - start);
     });
+    // The chunks' keys, moved to the front in chunk order (each before its own slots).
+    std::size_t at = 0;
+    for (std::size_t c = 0; c < kept.size(); ++c) {
+      const auto from = keys_.begin() + std::ptrdiff_t(4 * c * grain);
+      std::move(from, from + std::ptrdiff_t(kept[c]), keys_.begin() + std::ptrdiff_t(at));
+      at += kept[c];
+    }
+    keys_.resize(at);
     // Sort by (z, y, x): the key's natural order.
     tbb::parallel_sort(keys_.begin(), keys_.end());
     keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());

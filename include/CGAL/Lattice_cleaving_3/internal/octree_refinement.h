@@ -76,10 +76,11 @@ struct Refinement_options {
   double min_cell_size = 0;                              // the finest cell (physical units)
   double max_cell_size = 0;                              // 0: no cap
   std::function<double(double, double, double)> sizing;  // user cap (physical units), optional
-  // The data's sizing field (Sizing_grid::min_in_box: its minimum over a
-  // physical box), the largest cell a non-homogeneous block may have;
-  // optional (then: min_cell_size).
-  std::function<double(const Vec3&, const Vec3&)> interface_size;
+  // Whether a block of this size over a physical box is larger than the
+  // data's sizing field somewhere in it (Sizing_grid::exceeds_min_in_box,
+  // with the tolerance 1 + 1e-12): the largest cell a non-homogeneous
+  // block may have; optional (then: min_cell_size).
+  std::function<bool(const Vec3&, const Vec3&, double)> larger_than_interface;
 };
 
 /// The split predicate of the adaptive octree for one domain.
@@ -116,9 +117,10 @@ class Octree_refinement {
     // Interfaces: the data's sizing field, else the finest cell; for an
     // implicit domain the user's sizing field, when given, is the size
     // there too (it has no data to measure).
-    double interface = options_.interface_size ? options_.interface_size(blo, bhi) : options_.min_cell_size;
     if (!Has_voxel_labels<Domain>::value && options_.sizing) return false;
-    if (!(size > interface * (1 + 1e-12))) return false;
+    const bool larger = options_.larger_than_interface ? options_.larger_than_interface(blo, bhi, size)
+                                                       : size > options_.min_cell_size * (1 + 1e-12);
+    if (!larger) return false;
     return !homogeneous(b, blo, bhi);
   }
 

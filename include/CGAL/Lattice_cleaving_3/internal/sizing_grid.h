@@ -157,19 +157,41 @@ class Sizing_grid {
   }
   /// Exact minimum over the voxels (i, j, k) with b0 <= (i, j, k) <= b1 (clamped).
   std::uint32_t min_in_index_box(std::array<std::size_t, 3> b0, std::array<std::size_t, 3> b1) const {
-    for (int a = 0; a < 3; ++a) {
-      b1[std::size_t(a)] = std::min(b1[std::size_t(a)], dims_[std::size_t(a)] - 1);
-      b0[std::size_t(a)] = std::min(b0[std::size_t(a)], b1[std::size_t(a)]);
-    }
-    int l = 0;
-    while (l < int(levels_.size()) && !((b1[0] >> l) - (b0[0] >> l) <= 1 &&
-                                        (b1[1] >> l) - (b0[1] >> l) <= 1 && (b1[2] >> l) - (b0[2] >> l) <= 1))
-      ++l;
     std::uint32_t best = std::numeric_limits<std::uint32_t>::max();
-    for (std::size_t k = b0[2] >> l; k <= b1[2] >> l; ++k)
-      for (std::size_t j = b0[1] >> l; j <= b1[1] >> l; ++j)
-        for (std::size_t i = b0[0] >> l; i <= b1[0] >> l; ++i) visit(l, {i, j, k}, b0, b1, best);
+    visit_index_box(b0, b1, [&](int l, const std::array<std::size_t, 3>& b, const auto& q0, const auto& q1) {
+      visit(l, b, q0, q1, best);
+      return false;
+    });
     return best;
+  }
+
+  /// Whether size > min_in_box(lo, hi) * tolerance (tolerance > 0), the
+  /// same comparison bit for bit, without the exact minimum: the search
+  /// skips every block whose minimum cannot decide it and stops at the
+  /// first voxel that does. The octree asks this of every block it may
+  /// split (octree_refinement.h); most blocks are far below or far above
+  /// their size, where the minimum itself would be searched to the voxel.
+  bool exceeds_min_in_box(const Vec3& lo, const Vec3& hi, double size, double tolerance) const {
+    // The comparison is monotone in the voxel value v: it holds exactly for
+    // v < t. Estimate t, then settle it with the comparison itself.
+    constexpr std::uint64_t top = std::uint64_t(1) << 32;
+    auto holds = [&](std::uint64_t v) { return size > double(v) * quantum_ * tolerance; };
+    const double estimate = size / (quantum_ * tolerance);
+    std::uint64_t t = !(estimate > 0)           ? 0
+                      : estimate >= double(top) ? top
+                                                : std::uint64_t(std::ceil(estimate));
+    while (t > 0 && !holds(t - 1)) --t;
+    while (t < top && holds(t)) ++t;
+    if (t == 0) return false;
+    std::array<std::size_t, 3> b0, b1;
+    for (int a = 0; a < 3; ++a) {
+      b0[std::size_t(a)] = voxel_index(std::min(lo[std::size_t(a)], hi[std::size_t(a)]), a, -0.5);
+      b1[std::size_t(a)] = voxel_index(std::max(lo[std::size_t(a)], hi[std::size_t(a)]), a, +0.5);
+    }
+    return visit_index_box(b0, b1,
+                           [&](int l, const std::array<std::size_t, 3>& b, const auto& q0, const auto& q1) {
+                             return any_below(l, b, q0, q1, t);
+                           });
   }
 
   const std::array<std::size_t, 3>& dims() const { return dims_; }
@@ -382,6 +404,48 @@ class Sizing_grid {
     if (l == 0) return size_[b[0] + dims_[0] * (b[1] + dims_[1] * b[2])];
     const auto& u = level_dims_[std::size_t(l - 1)];
     return levels_[std::size_t(l - 1)][b[0] + u[0] * (b[1] + u[1] * b[2])];
+  }
+
+  /// Calls f(level, block, b0, b1) on the blocks of the coarsest pyramid
+  /// level at which the clamped index box [b0, b1] spans at most two
+  /// blocks per axis, until f returns true; returns whether it did.
+  template <class F>
+  bool visit_index_box(std::array<std::size_t, 3> b0, std::array<std::size_t, 3> b1, const F& f) const {
+    for (int a = 0; a < 3; ++a) {
+      b1[std::size_t(a)] = std::min(b1[std::size_t(a)], dims_[std::size_t(a)] - 1);
+      b0[std::size_t(a)] = std::min(b0[std::size_t(a)], b1[std::size_t(a)]);
+    }
+    int l = 0;
+    while (l < int(levels_.size()) && !((b1[0] >> l) - (b0[0] >> l) <= 1 &&
+                                        (b1[1] >> l) - (b0[1] >> l) <= 1 && (b1[2] >> l) - (b0[2] >> l) <= 1))
+      ++l;
+    for (std::size_t k = b0[2] >> l; k <= b1[2] >> l; ++k)
+      for (std::size_t j = b0[1] >> l; j <= b1[1] >> l; ++j)
+        for (std::size_t i = b0[0] >> l; i <= b1[0] >> l; ++i)
+          if (f(l, std::array<std::size_t, 3>{i, j, k}, b0, b1)) return true;
+    return false;
+  }
+
+  /// Whether a voxel of block b (level l) inside [q0, q1] has a value below t.
+  bool any_below(int l, const std::array<std::size_t, 3>& b, const std::array<std::size_t, 3>& q0,
+                 const std::array<std::size_t, 3>& q1, std::uint64_t t) const {
+    bool inside = true;
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t lo = b[std::size_t(a)] << l, hi = ((b[std::size_t(a)] + 1) << l) - 1;
+      if (hi < q0[std::size_t(a)] || lo > q1[std::size_t(a)]) return false;
+      if (lo < q0[std::size_t(a)] || hi > q1[std::size_t(a)]) inside = false;
+    }
+    if (node(l, b) >= t) return false;  // no voxel below can be below t
+    if (inside || l == 0) return true;
+    const auto& d = l - 1 == 0 ? dims_ : level_dims_[std::size_t(l - 2)];
+    for (int c = 0; c < 8; ++c) {
+      const std::array<std::size_t, 3> child = {2 * b[0] + std::size_t(c & 1),
+                                                2 * b[1] + std::size_t((c >> 1) & 1),
+                                                2 * b[2] + std::size_t((c >> 2) & 1)};
+      if (child[0] < d[0] && child[1] < d[1] && child[2] < d[2] && any_below(l - 1, child, q0, q1, t))
+        return true;
+    }
+    return false;
   }
 
   void visit(int l, const std::array<std::size_t, 3>& b, const std::array<std::size_t, 3>& q0,
