@@ -57,8 +57,8 @@ class Face_pairing {
   // One side of a face: its key (sorted vertex indices) and tetrahedron.
   // 20 bytes, no padding: the halves on background faces are the largest
   // array of the output stage (4.2M on totalseg_torso at 3.1M
-  // tetrahedra), held until the end of the walk. The local face is not
-  // stored: it is the tetrahedron's vertex that is not in the key.
+  // tetrahedra), each held until its other side comes. The local face is
+  // not stored: it is the tetrahedron's vertex that is not in the key.
   struct Half {
     std::array<Index, 3> key;  // sorted vertex indices
     Index tet;
