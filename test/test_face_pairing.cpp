@@ -108,7 +108,9 @@ Triangles paired(const Cube_mesh& cubes, std::size_t min_early_pairing, unsigned
     std::vector<Pairing::Part> parts(3);
     for (; t < end; ++t) {
       if (!cubes.band[t]) continue;
-      Pairing::Part& part = parts[t % 3 == 0 ? 0 : (t * 7 / 3) % 3];
+      // Spread over the three parts of one append in no stream order: the
+      // halves of one append are sorted together, so it must not matter.
+      Pairing::Part& part = parts[t % 3];
       for (std::uint8_t f = 0; f < 4; ++f) {
         const Index u = cubes.neighbour[4 * t + f];
         pairing.add_on_background_face(part, t, f, u == Cube_mesh::no_neighbour ? -7 : mesh.materials[u]);
