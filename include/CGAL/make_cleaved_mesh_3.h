@@ -221,7 +221,7 @@ Octree_lattice_3 adaptive_background_mesh(const Domain& domain, const Vec3& lo, 
   options.sizing = params.sizing_field_;
   if (sizing)
     options.larger_than_interface = [sizing](const Vec3& a, const Vec3& b, double size) {
-      return sizing->exceeds_min_in_box(a, b, size, 1 + 1e-12);
+      return sizing->exceeds_min_in_box(a, b, size, size_tolerance);
     };
   const Vec3 spacing = Octree_lattice_3::fine_spacing(lo, hi, h, align);
   Octree_refinement<Domain> refinement(domain, lo, hi, spacing, options);

@@ -343,13 +343,9 @@ class Octree_lattice_3 {
 
   /// Level of the leaf holding fine cell (i, j, k), -1 outside the box.
   int leaf_level(std::int64_t i, std::int64_t j, std::int64_t k) const {
-    if (i < 0 || j < 0 || k < 0 || i >= std::int64_t(n_[0]) || j >= std::int64_t(n_[1]) ||
-        k >= std::int64_t(n_[2]))
-      return -1;
+    if (!in_box(i, j, k)) return -1;
     for (int m = 0; m <= max_level_; ++m)
-      if (leaf_index_.find(block_key(std::uint32_t(i) >> m << m, std::uint32_t(j) >> m << m,
-                                     std::uint32_t(k) >> m << m, m)) != Leaf_hash::missing)
-        return m;
+      if (in_leaf_of_level(i, j, k, m)) return m;
     return -1;  // not reached: the leaves tile the box
   }
 
@@ -649,6 +645,11 @@ class Octree_lattice_3 {
     });
   }
 
+  bool in_box(std::int64_t i, std::int64_t j, std::int64_t k) const {
+    return i >= 0 && j >= 0 && k >= 0 && i < std::int64_t(n_[0]) && j < std::int64_t(n_[1]) &&
+           k < std::int64_t(n_[2]);
+  }
+
   /// Whether fine cell (i, j, k), in the box, lies in a leaf of level m.
   bool in_leaf_of_level(std::int64_t i, std::int64_t j, std::int64_t k, int m) const {
     return leaf_index_.find(block_key(std::uint32_t(i) >> m << m, std::uint32_t(j) >> m << m,
@@ -659,9 +660,7 @@ class Octree_lattice_3 {
   /// by the strong balance its level is l - 1, l or l + 1, asked first
   /// (one to three lookups, not one per level from 0).
   int leaf_level_near(std::int64_t i, std::int64_t j, std::int64_t k, int l) const {
-    if (i < 0 || j < 0 || k < 0 || i >= std::int64_t(n_[0]) || j >= std::int64_t(n_[1]) ||
-        k >= std::int64_t(n_[2]))
-      return -1;
+    if (!in_box(i, j, k)) return -1;
     for (int m : {l, l - 1, l + 1})
       if (m >= 0 && m <= max_level_ && in_leaf_of_level(i, j, k, m)) return m;
     return leaf_level(i, j, k);  // not reached once balanced
@@ -686,9 +685,7 @@ class Octree_lattice_3 {
           c[t] = M[t] / 2 + dt;
           c[r1] = M[r1] / 2 + d1;
           c[r2] = M[r2] / 2 + d2;
-          if (c[0] < 0 || c[1] < 0 || c[2] < 0 || c[0] >= std::int64_t(n_[0]) ||
-              c[1] >= std::int64_t(n_[1]) || c[2] >= std::int64_t(n_[2]))
-            continue;
+          if (!in_box(c[0], c[1], c[2])) continue;
           CGAL_assertion(leaf_level(c[0], c[1], c[2]) >= l - 1);
           if (in_leaf_of_level(c[0], c[1], c[2], l - 1)) return true;
         }

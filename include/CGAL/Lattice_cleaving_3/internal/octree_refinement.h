@@ -72,13 +72,17 @@ int indicator_support_voxels(const D& d) {
     return 2;
 }
 
+/// Sizes compare with this relative tolerance: a block exactly at its size
+/// (up to rounding) is not split.
+constexpr double size_tolerance = 1 + 1e-12;
+
 struct Refinement_options {
   double min_cell_size = 0;                              // the finest cell (physical units)
   double max_cell_size = 0;                              // 0: no cap
   std::function<double(double, double, double)> sizing;  // user cap (physical units), optional
   // Whether a block of this size over a physical box is larger than the
   // data's sizing field somewhere in it (Sizing_grid::exceeds_min_in_box,
-  // with the tolerance 1 + 1e-12): the largest cell a non-homogeneous
+  // with size_tolerance): the largest cell a non-homogeneous
   // block may have; optional (then: min_cell_size).
   std::function<bool(const Vec3&, const Vec3&, double)> larger_than_interface;
 };
@@ -104,7 +108,7 @@ class Octree_refinement {
     int l = 0;
     while (l < Octree_lattice_3::max_levels &&
            !(options_.max_cell_size > 0 &&
-             double(std::uint64_t(1) << (l + 1)) * hmax_ > options_.max_cell_size * (1 + 1e-12)))
+             double(std::uint64_t(1) << (l + 1)) * hmax_ > options_.max_cell_size * size_tolerance))
       ++l;
     return l;
   }
@@ -113,13 +117,13 @@ class Octree_refinement {
     const double size = double(std::uint64_t(1) << b.level) * hmax_;
     Vec3 blo, bhi;
     box(b, blo, bhi);
-    if (options_.sizing && size > sizing_min(blo, bhi) * (1 + 1e-12)) return true;
+    if (options_.sizing && size > sizing_min(blo, bhi) * size_tolerance) return true;
     // Interfaces: the data's sizing field, else the finest cell; for an
     // implicit domain the user's sizing field, when given, is the size
     // there too (it has no data to measure).
     if (!Has_voxel_labels<Domain>::value && options_.sizing) return false;
     const bool larger = options_.larger_than_interface ? options_.larger_than_interface(blo, bhi, size)
-                                                       : size > options_.min_cell_size * (1 + 1e-12);
+                                                       : size > options_.min_cell_size * size_tolerance;
     if (!larger) return false;
     return !homogeneous(b, blo, bhi);
   }

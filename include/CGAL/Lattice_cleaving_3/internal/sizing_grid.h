@@ -157,12 +157,11 @@ class Sizing_grid {
   }
   /// Exact minimum over the voxels (i, j, k) with b0 <= (i, j, k) <= b1 (clamped).
   std::uint32_t min_in_index_box(std::array<std::size_t, 3> b0, std::array<std::size_t, 3> b1) const {
-    std::uint32_t best = std::numeric_limits<std::uint32_t>::max();
+    std::uint64_t best = std::numeric_limits<std::uint32_t>::max();
     visit_index_box(b0, b1, [&](int l, const std::array<std::size_t, 3>& b, const auto& q0, const auto& q1) {
-      visit(l, b, q0, q1, best);
-      return false;
+      return lower(l, b, q0, q1, best, false);
     });
-    return best;
+    return std::uint32_t(best);
   }
 
   /// Whether size > min_in_box(lo, hi) * tolerance (tolerance > 0), the
@@ -190,7 +189,7 @@ class Sizing_grid {
     }
     return visit_index_box(b0, b1,
                            [&](int l, const std::array<std::size_t, 3>& b, const auto& q0, const auto& q1) {
-                             return any_below(l, b, q0, q1, t);
+                             return lower(l, b, q0, q1, t, true);
                            });
   }
 
@@ -426,49 +425,33 @@ class Sizing_grid {
     return false;
   }
 
-  /// Whether a voxel of block b (level l) inside [q0, q1] has a value below t.
-  bool any_below(int l, const std::array<std::size_t, 3>& b, const std::array<std::size_t, 3>& q0,
-                 const std::array<std::size_t, 3>& q1, std::uint64_t t) const {
+  /// Lowers `best` to the minimum of the voxels of block b (level l)
+  /// inside [q0, q1] where that is below it, skipping blocks whose minimum
+  /// is not; with `first`, stops (returns true) at the first value found
+  /// below `best`.
+  bool lower(int l, const std::array<std::size_t, 3>& b, const std::array<std::size_t, 3>& q0,
+             const std::array<std::size_t, 3>& q1, std::uint64_t& best, bool first) const {
     bool inside = true;
     for (int a = 0; a < 3; ++a) {
       const std::size_t lo = b[std::size_t(a)] << l, hi = ((b[std::size_t(a)] + 1) << l) - 1;
       if (hi < q0[std::size_t(a)] || lo > q1[std::size_t(a)]) return false;
       if (lo < q0[std::size_t(a)] || hi > q1[std::size_t(a)]) inside = false;
     }
-    if (node(l, b) >= t) return false;  // no voxel below can be below t
-    if (inside || l == 0) return true;
+    const std::uint32_t m = node(l, b);
+    if (m >= best) return false;  // nothing below can lower it
+    if (inside || l == 0) {
+      best = m;
+      return first;
+    }
     const auto& d = l - 1 == 0 ? dims_ : level_dims_[std::size_t(l - 2)];
     for (int c = 0; c < 8; ++c) {
       const std::array<std::size_t, 3> child = {2 * b[0] + std::size_t(c & 1),
                                                 2 * b[1] + std::size_t((c >> 1) & 1),
                                                 2 * b[2] + std::size_t((c >> 2) & 1)};
-      if (child[0] < d[0] && child[1] < d[1] && child[2] < d[2] && any_below(l - 1, child, q0, q1, t))
+      if (child[0] < d[0] && child[1] < d[1] && child[2] < d[2] && lower(l - 1, child, q0, q1, best, first))
         return true;
     }
     return false;
-  }
-
-  void visit(int l, const std::array<std::size_t, 3>& b, const std::array<std::size_t, 3>& q0,
-             const std::array<std::size_t, 3>& q1, std::uint32_t& best) const {
-    bool inside = true;
-    for (int a = 0; a < 3; ++a) {
-      const std::size_t lo = b[std::size_t(a)] << l, hi = ((b[std::size_t(a)] + 1) << l) - 1;
-      if (hi < q0[std::size_t(a)] || lo > q1[std::size_t(a)]) return;
-      if (lo < q0[std::size_t(a)] || hi > q1[std::size_t(a)]) inside = false;
-    }
-    const std::uint32_t m = node(l, b);
-    if (m >= best) return;  // nothing below can lower the minimum
-    if (inside || l == 0) {
-      best = m;
-      return;
-    }
-    for (int c = 0; c < 8; ++c) {
-      const std::array<std::size_t, 3> child = {2 * b[0] + std::size_t(c & 1),
-                                                2 * b[1] + std::size_t((c >> 1) & 1),
-                                                2 * b[2] + std::size_t((c >> 2) & 1)};
-      const auto& d = l - 1 == 0 ? dims_ : level_dims_[std::size_t(l - 2)];
-      if (child[0] < d[0] && child[1] < d[1] && child[2] < d[2]) visit(l - 1, child, q0, q1, best);
-    }
   }
 
   // Index of the voxel containing coordinate x on axis a, shifted by
